@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.20)
+project(medialoop VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# MEDIALOOP_SANITIZE=address  -> ASan + UBSan;  =thread -> TSan.
+set(MEDIALOOP_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' or 'thread'")
+if(MEDIALOOP_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(MEDIALOOP_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT MEDIALOOP_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "MEDIALOOP_SANITIZE must be empty, 'address' or 'thread'")
+endif()
+
+option(MEDIALOOP_BUILD_EXPLORER "Build the GLFW/OSMesa explorer" ON)
+option(MEDIALOOP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MEDIALOOP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+# Warnings apply to our targets only; third-party headers are included as SYSTEM.
+set(MEDIALOOP_WARNINGS -Wall -Wextra)
+
+# Debian's OpenSubdivConfig.cmake names a static library the package does not ship, so
+# the shared library is located directly.
+find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/bfr/surface.h REQUIRED)
+find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
+add_library(OpenSubdiv::osdCPU UNKNOWN IMPORTED)
+set_target_properties(OpenSubdiv::osdCPU PROPERTIES
+  IMPORTED_LOCATION ${OPENSUBDIV_CPU_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${OPENSUBDIV_INCLUDE_DIR})
+find_package(CGAL REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(MEDIALOOP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MEDIALOOP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

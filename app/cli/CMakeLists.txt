@@ -1,0 +1,12 @@
+add_executable(medialoop
+  main.cpp
+  CliCommon.cpp
+  CommandValidate.cpp
+  CommandGenerate.cpp
+  CommandMeshOps.cpp
+  CommandTessellate.cpp
+  CommandBench.cpp
+)
+target_link_libraries(medialoop PRIVATE medialoop_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(medialoop PRIVATE ${MEDIALOOP_WARNINGS})
+set_target_properties(medialoop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,63 @@
+#pragma once
+// What every subcommand shares: global options, progress bar, JSON summary, mesh loading.
+#include "medialoop/MeshValidation.h"
+#include "medialoop/Progress.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace medialoop::cli {
+
+struct GlobalOptions {
+    bool json = false;
+    bool quiet = false;
+    int threads = 0;  // 0: all cores
+};
+
+// Draws a one-line progress bar on stderr once a stage has run for a second.
+class ProgressBar {
+public:
+    explicit ProgressBar(bool enabled);
+    ~ProgressBar();
+    ProgressCallback callback();
+    void done();
+private:
+    void draw(const std::string& stage, double fraction);
+    bool enabled_;
+    bool tty_;
+    std::mutex mutex_;
+    std::string stage_;
+    std::chrono::steady_clock::time_point stageStart_;
+    bool drawn_ = false;
+};
+
+// Loads and validates a control mesh; prints repair warnings to stderr.
+ValidatedMesh loadMeshOrThrow(const std::string& path, const GlobalOptions& g);
+
+// Prints TEXT (human) or the JSON summary (with --json) to stdout.
+void report(const GlobalOptions& g, const std::string& text, const nlohmann::json& summary);
+
+std::string formatStatistics(const MeshStatistics& s);
+nlohmann::json statisticsJson(const MeshStatistics& s);
+
+// Subcommand registration: each adds its CLI::App and the function that runs it once
+// parsing (and the global options) are complete.
+struct Commands {
+    std::vector<std::pair<CLI::App*, std::function<void()>>> entries;
+    void add(CLI::App* sub, std::function<void()> run) { entries.emplace_back(sub, std::move(run)); }
+};
+void registerValidate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerGenerate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerMeshOps(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerBench(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+
+}  // namespace medialoop::cli

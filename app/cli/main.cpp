@@ -1,0 +1,49 @@
+// medialoop: medial axis, lfs and eps-sampling of Loop limit surfaces from the command line.
+#include "CliCommon.h"
+#include "medialoop/Errors.h"
+
+#include <tbb/global_control.h>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+    using namespace medialoop;
+    cli::GlobalOptions g;
+    CLI::App app{"medialoop: medial axis, local feature size and eps-sampling of Loop subdivision limit surfaces"};
+    app.require_subcommand(1);
+    app.fallthrough();
+    app.add_flag("--json", g.json, "Print a machine-readable JSON summary on stdout");
+    app.add_flag("-q,--quiet", g.quiet, "No progress bar, no warnings");
+    app.add_option("-j,--threads", g.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+
+    cli::Commands cmds;
+    cli::registerValidate(app, g, cmds);
+    cli::registerGenerate(app, g, cmds);
+    cli::registerMeshOps(app, g, cmds);
+    cli::registerTessellate(app, g, cmds);
+    cli::registerBench(app, g, cmds);
+
+    try {
+        app.parse(argc, argv);
+        std::unique_ptr<tbb::global_control> threadLimit;
+        if (g.threads > 0)
+            threadLimit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                                std::size_t(g.threads));
+        for (auto& [sub, run] : cmds.entries)
+            if (sub->parsed()) run();
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "medialoop: error: " << e.what() << "\n";
+        return 2;
+    } catch (const InputError& e) {
+        std::cerr << "medialoop: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "medialoop: internal error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,70 @@
+#pragma once
+// The smooth Loop limit surface of a control mesh, one patch per control face, evaluated
+// through OpenSubdiv's Bfr API (seed ch. 4.2). Construction is the only non-const step;
+// every query afterwards is const and safe to call from many threads at once.
+#include "medialoop/Progress.h"
+#include "medialoop/TriMesh.h"
+
+#include <memory>
+#include <vector>
+
+namespace medialoop {
+
+// Position, first and second partial derivatives at one (u, v) of a patch.
+struct SurfacePoint {
+    Vec3 p, du, dv, duu, duv, dvv;
+    // Unit outward normal (du x dv normalised); zero if the tangent plane degenerates.
+    Vec3 normal() const;
+};
+
+struct PatchInfo {
+    bool regular = true;                // exact quartic box spline (12-point stencil)
+    std::array<int, 3> cornerVertex{};  // control-vertex index of the face's corners
+    std::array<int, 3> cornerValence{};
+    std::array<bool, 3> cornerExtraordinary{};  // valence != 6: a Gregory end cap sits there
+    std::vector<int> controlVertices;           // control-mesh vertices the patch depends on
+    std::vector<Vec3> patchPoints;              // Bfr patch points (control points + refined points)
+    std::vector<Tri> hullTriangles;             // convex hull of patchPoints (indices into it)
+    bool touchesExtraordinary() const {
+        return cornerExtraordinary[0] || cornerExtraordinary[1] || cornerExtraordinary[2];
+    }
+};
+
+class LimitSurface {
+public:
+    struct Options {
+        int approxLevelSmooth = 6;  // Bfr refinement depth before a Gregory end cap (seed ch. 4.2.2)
+        int approxLevelSharp = 4;   // unused by closed, crease-free input; kept for completeness
+        bool computeHulls = true;
+    };
+
+    // CONTROL must be a validated closed manifold (see MeshValidation.h).
+    LimitSurface(const TriMesh& control, const Options& options, const ProgressCallback& progress = {},
+                 const CancelToken* cancel = nullptr);
+    explicit LimitSurface(const TriMesh& control) : LimitSurface(control, Options{}) {}
+    ~LimitSurface();
+    LimitSurface(const LimitSurface&) = delete;
+    LimitSurface& operator=(const LimitSurface&) = delete;
+
+    int numPatches() const { return int(patches_.size()); }
+    const TriMesh& controlMesh() const { return control_; }
+    const Options& options() const { return options_; }
+    const PatchInfo& patch(int k) const { return patches_[k]; }
+    double diameter() const { return diameter_; }
+
+    // (u, v) in the triangle T = {u, v >= 0, u + v <= 1}; corner i of the face is at
+    // (0,0), (1,0), (0,1) for i = 0, 1, 2.
+    SurfacePoint evaluate(int patch, double u, double v) const;
+    Vec3 position(int patch, double u, double v) const;
+    void evaluate(int patch, const std::vector<Vec2>& uv, std::vector<SurfacePoint>& out) const;
+
+private:
+    struct Impl;
+    TriMesh control_;
+    Options options_;
+    double diameter_ = 0.0;
+    std::vector<PatchInfo> patches_;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace medialoop

@@ -1,0 +1,22 @@
+#pragma once
+// Plain indexed triangle mesh: the currency between pipeline stages.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <vector>
+
+namespace medialoop {
+
+using Vec3 = Eigen::Vector3d;
+using Vec2 = Eigen::Vector2d;
+using Tri = std::array<int, 3>;
+
+struct TriMesh {
+    std::vector<Vec3> points;
+    std::vector<Tri> faces;
+};
+
+// Diameter of the axis-aligned bounding box: the unit all tolerances are relative to.
+double boundingBoxDiameter(const std::vector<Vec3>& points);
+
+}  // namespace medialoop

@@ -1,0 +1,63 @@
+#include "medialoop/ControlMeshOps.h"
+#include "medialoop/Errors.h"
+
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+
+#include <memory>
+
+namespace medialoop {
+namespace {
+using namespace OpenSubdiv;
+
+// Vertex primvar with the interface Far::PrimvarRefiner expects.
+struct Point3 {
+    double x = 0, y = 0, z = 0;
+    void Clear() { x = y = z = 0; }
+    void AddWithWeight(const Point3& p, float w) {
+        x += w * p.x;
+        y += w * p.y;
+        z += w * p.z;
+    }
+};
+}  // namespace
+
+TriMesh loopRefine(const TriMesh& control, int times) {
+    if (times < 0 || times > 6) throw InputError("refine --times must be in [0, 6], got " + std::to_string(times));
+    if (times == 0) return control;
+    std::vector<int> vertsPerFace(control.faces.size(), 3), indices;
+    for (const Tri& f : control.faces) indices.insert(indices.end(), f.begin(), f.end());
+    Far::TopologyDescriptor desc;
+    desc.numVertices = int(control.points.size());
+    desc.numFaces = int(control.faces.size());
+    desc.numVertsPerFace = vertsPerFace.data();
+    desc.vertIndicesPerFace = indices.data();
+    Sdc::Options sdc;
+    sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+    std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(desc, Factory::Options(Sdc::SCHEME_LOOP, sdc)));
+    if (!refiner) throw InputError("OpenSubdiv rejected the control mesh topology");
+    refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(times));
+
+    std::vector<Point3> buffer(refiner->GetNumVerticesTotal());
+    for (std::size_t i = 0; i < control.points.size(); ++i)
+        buffer[i] = {control.points[i].x(), control.points[i].y(), control.points[i].z()};
+    Far::PrimvarRefiner primvar(*refiner);
+    Point3* src = buffer.data();
+    for (int level = 1; level <= times; ++level) {
+        Point3* dst = src + refiner->GetLevel(level - 1).GetNumVertices();
+        primvar.Interpolate(level, src, dst);
+        src = dst;
+    }
+    const Far::TopologyLevel& last = refiner->GetLevel(times);
+    TriMesh out;
+    out.points.reserve(last.GetNumVertices());
+    for (int i = 0; i < last.GetNumVertices(); ++i) out.points.emplace_back(src[i].x, src[i].y, src[i].z);
+    for (int f = 0; f < last.GetNumFaces(); ++f) {
+        Far::ConstIndexArray fv = last.GetFaceVertices(f);
+        out.faces.push_back({fv[0], fv[1], fv[2]});
+    }
+    return out;
+}
+
+}  // namespace medialoop
