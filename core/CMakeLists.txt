@@ -8,10 +8,20 @@ add_library(medialoop_core STATIC
   src/Decimation.cpp
   src/LimitSurface.cpp
   src/Tessellation.cpp
+  src/PatchSampleGrid.cpp
+  src/PatchClosestPoint.cpp
+  src/PatchBvh.cpp
+  src/MedialSpheres.cpp
+  src/MedialAxis.cpp
+  src/MedialAxisCache.cpp
+  src/EnclosingSphere.cpp
+  src/EpsSampling.cpp
+  src/EpsTriangulation.cpp
+  src/Pipeline.cpp
 )
 target_include_directories(medialoop_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(medialoop_core
-  PUBLIC Eigen3::Eigen TBB::tbb Threads::Threads
+  PUBLIC Eigen3::Eigen TBB::tbb Threads::Threads Boost::boost
   PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 target_compile_options(medialoop_core PRIVATE ${MEDIALOOP_WARNINGS})
 # CGAL checks the FPU rounding mode at start-up, which valgrind does not emulate.
