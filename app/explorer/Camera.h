@@ -1,0 +1,43 @@
+#pragma once
+// Orbit camera around a target: yaw/pitch/distance, pan moves the target. Saved as JSON.
+#include <glm/glm.hpp>
+#include <string>
+
+namespace explorer {
+
+struct Camera {
+    glm::vec3 target{0.0f};
+    float distance = 5.0f;
+    float yaw = 0.7f;     // radians, around +z
+    float pitch = 0.45f;  // radians, above the xy plane
+    float fovDeg = 35.0f;
+    float sceneRadius = 1.0f;  // sets the near/far planes
+
+    // Home view, restored by reset(): set by frame().
+    glm::vec3 homeTarget{0.0f};
+    float homeDistance = 5.0f, homeYaw = 0.7f, homePitch = 0.45f;
+
+    // Looks at the box [LO, HI] from the current direction so that it fills the view; the
+    // result becomes the home view.
+    void frame(const glm::vec3& lo, const glm::vec3& hi);
+    void reset();
+    void orbit(float dYaw, float dPitch);
+    // Moves the target by a drag of (DX, DY) pixels in a viewport VIEWPORT_H pixels tall.
+    void pan(float dx, float dy, float viewportH);
+    void zoom(float steps);  // wheel steps, positive: closer
+
+    glm::vec3 eye() const;
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+    // World-space ray through pixel (PX, PY) (origin top-left) of a W x H viewport.
+    void ray(float px, float py, int w, int h, glm::vec3& origin, glm::vec3& dir) const;
+
+    std::string toJson() const;
+    // Throws std::runtime_error on malformed JSON.
+    void fromJson(const std::string& text);
+    void save(const std::string& path) const;
+    // Throws medialoop::InputError if the file is missing or malformed.
+    void load(const std::string& path);
+};
+
+}  // namespace explorer

@@ -1,0 +1,22 @@
+#pragma once
+// Colour maps and palettes shared by the GPU (as a 256-texel texture) and the UI legend.
+#include <glm/glm.hpp>
+#include <array>
+
+namespace explorer {
+
+// Viridis (matplotlib), t in [0, 1] (clamped). Degree-6 polynomial fit of the matplotlib
+// table (max error < 1/255 per channel).
+glm::vec3 viridis(float t);
+const std::array<glm::vec3, 256>& viridisLut();
+
+// Distinct colours for patches: golden-ratio hue walk at fixed saturation/value.
+glm::vec3 categorical(int i);
+
+// Colour of a control vertex by valence: 6 (regular) grey, 3 red, 4 orange, 5 yellow,
+// 7 cyan, 8 blue, 9+ magenta.
+glm::vec3 valenceColor(int valence);
+
+glm::vec3 hsvToRgb(float h, float s, float v);
+
+}  // namespace explorer

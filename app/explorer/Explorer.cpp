@@ -1,0 +1,245 @@
+#include "Explorer.h"
+
+#include "Colormap.h"
+#include "Screenshot.h"
+
+#include "medialoop/MeshIO.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+
+namespace explorer {
+
+using namespace medialoop;
+namespace fs = std::filesystem;
+
+Explorer::Explorer(ExplorerOptions options) : opt(std::move(options)) {
+    std::snprintf(meshPathBuf, sizeof meshPathBuf, "%s", opt.meshPath.c_str());
+    scanAssets();
+}
+
+void Explorer::scanAssets() {
+    assets.clear();
+    std::error_code ec;
+    if (!fs::is_directory(opt.assetsDir, ec)) return;
+    for (const auto& e : fs::recursive_directory_iterator(opt.assetsDir, ec)) {
+        if (!e.is_regular_file()) continue;
+        std::string ext = e.path().extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl") assets.push_back(e.path().string());
+    }
+    std::sort(assets.begin(), assets.end());
+}
+
+void Explorer::initGl() { renderer.init(opt.shaderDir); }
+
+void Explorer::runPipeline(bool synchronous) {
+    opt.meshPath = meshPathBuf;
+    opt.params.meshPath = opt.meshPath;
+    model.setThreads(opt.threads);
+    if (synchronous)
+        model.runSync(opt.params);
+    else
+        model.run(opt.params);
+}
+
+bool Explorer::syncWithModel() {
+    const std::uint64_t g = model.generation();
+    if (g == shownGeneration) return false;
+    auto r = model.result();
+    shownGeneration = g;
+    if (!r) return false;
+    // Rebuild only when something the layers show changed (new snapshot objects).
+    const bool same = shown && shown->mesh == r->mesh && shown->surface == r->surface && shown->axis == r->axis &&
+                      shown->spheres == r->spheres && shown->lfs == r->lfs && shown->foot == r->foot;
+    const bool newMesh = !shown || shown->mesh != r->mesh;
+    shown = r;
+    if (same) return true;
+    const int keepPick = newMesh ? -1 : layers.pickInfo.vertex;
+    layers.pickInfo = PickInfo{};
+    layers.pickInfo.vertex = keepPick;
+    const bool keepLfsRange = !newMesh && layers.hasLfs;
+    const float lmin = layers.lfsMin, lmax = layers.lfsMax;
+    layers.rebuild(*r, opt.displayLevel);
+    if (keepLfsRange && layers.hasLfs) {
+        layers.lfsMin = lmin;
+        layers.lfsMax = lmax;
+    }
+    if (layers.hasGeometry && (newMesh || !framedOnce)) {
+        if (!opt.cameraFromFile || framedOnce) camera.frame(layers.lo, layers.hi);
+        else camera.sceneRadius = 0.5f * glm::length(layers.hi - layers.lo);
+        framedOnce = true;
+    }
+    return true;
+}
+
+void Explorer::renderScene(int w, int h) {
+    const auto t0 = std::chrono::steady_clock::now();
+    renderer.render(layers, camera, w, h, settings);
+    lastRenderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Explorer::pickAt(float px, float py, int w, int h) {
+    if (!shown) return;
+    glm::vec3 o, d, hit;
+    camera.ray(px, py, w, h, o, d);
+    if (!layers.raycast(o, d, hit)) {
+        layers.pick(*shown, -1);
+        return;
+    }
+    if (settings.clip.enabled) {
+        const glm::vec4 pl = Renderer::clipPlane(layers, settings.clip);
+        if (glm::dot(glm::vec3(pl), hit) + pl.w < 0) return;  // hit a clipped-away part
+    }
+    layers.pick(*shown, layers.nearestFootVertex(*shown, hit));
+}
+
+void Explorer::pickVertex(int v) {
+    if (shown) layers.pick(*shown, v);
+}
+
+void Explorer::notify(const std::string& msg) {
+    status = msg;
+    std::printf("medialoop-explorer: %s\n", msg.c_str());
+    std::fflush(stdout);
+}
+
+void Explorer::saveScreenshot(const std::string& path, int w, int h) {
+    try {
+        writePng(path, w, h, readFramebuffer(w, h));
+        notify("wrote " + path);
+    } catch (const std::exception& e) {
+        notify(std::string("screenshot failed: ") + e.what());
+    }
+}
+
+void Explorer::exportObj() {
+    if (!shown) return;
+    try {
+        int n = 0;
+        if (const Tessellation* t = layers.displayTessellation()) {
+            ObjWriteOptions o;
+            const std::vector<Vec3> normals = t->normals();
+            o.normals = &normals;
+            std::vector<Vec3> colors;
+            if (layers.hasLfs) {
+                const auto& l = layers.displayLfs();
+                for (std::size_t i = 0; i < t->vertices.size(); ++i) {
+                    float x = i < l.size() ? l[i] : 0.0f;
+                    float s = layers.lfsLog ? (std::log(std::max(x, 1e-30f)) - std::log(layers.lfsMin)) /
+                                                  (std::log(layers.lfsMax) - std::log(layers.lfsMin))
+                                            : (x - layers.lfsMin) / (layers.lfsMax - layers.lfsMin);
+                    const glm::vec3 c = viridis(s);
+                    colors.emplace_back(c.r, c.g, c.b);
+                }
+                o.colors = &colors;
+            }
+            o.header = "medialoop-explorer: limit surface, display level " + std::to_string(layers.displayLevel) +
+                       (layers.hasLfs ? ", vertex colours = lfs (viridis)" : "");
+            writeObj(opt.exportPrefix + "-surface.obj", t->mesh(), o);
+            ++n;
+        }
+        if (shown->axis) {
+            for (int side = 0; side < 2; ++side) {
+                const MedialSoup& s = side == 0 ? shown->axis->inner : shown->axis->outer;
+                TriMesh m{s.points, s.triangles};
+                ObjWriteOptions o;
+                o.header = std::string("medialoop-explorer: ") + (side == 0 ? "inner" : "outer") + " medial axis soup";
+                writeObj(opt.exportPrefix + (side == 0 ? "-ma-inner.obj" : "-ma-outer.obj"), m, o);
+                ++n;
+            }
+        }
+        notify("exported " + std::to_string(n) + " OBJ file(s) to " + opt.exportPrefix + "-*.obj");
+    } catch (const std::exception& e) {
+        notify(std::string("export failed: ") + e.what());
+    }
+}
+
+void Explorer::onMouseButton(int button, bool down, float x, float y, bool shift) {
+    if (button < 0 || button > 2) return;
+    if (shift && button == 0) button = 1;  // shift + left drag pans
+    dragging_[button] = down;
+    if (down) {
+        downX_ = x;
+        downY_ = y;
+    }
+    lastX_ = x;
+    lastY_ = y;
+}
+
+void Explorer::onCursor(float x, float y, int viewportH) {
+    const float dx = x - lastX_, dy = y - lastY_;
+    lastX_ = x;
+    lastY_ = y;
+    if (dragging_[0]) camera.orbit(-dx * 0.008f, dy * 0.008f);
+    if (dragging_[1] || dragging_[2]) camera.pan(dx, dy, float(viewportH));
+}
+
+void Explorer::onScroll(float dy) { camera.zoom(dy); }
+
+void Explorer::onKey(int key, bool ctrl) {
+    switch (key) {
+        case GLFW_KEY_F:
+            if (layers.hasGeometry) {
+                const float yaw = camera.yaw, pitch = camera.pitch;
+                camera.frame(layers.lo, layers.hi);
+                camera.yaw = yaw;
+                camera.pitch = pitch;
+            }
+            break;
+        case GLFW_KEY_R: camera.reset(); break;
+        case GLFW_KEY_LEFT: camera.orbit(0.1f, 0); break;
+        case GLFW_KEY_RIGHT: camera.orbit(-0.1f, 0); break;
+        case GLFW_KEY_UP: camera.orbit(0, 0.1f); break;
+        case GLFW_KEY_DOWN: camera.orbit(0, -0.1f); break;
+        case GLFW_KEY_P: wantsScreenshot = true; break;
+        case GLFW_KEY_U: showUi = !showUi; break;
+        case GLFW_KEY_S:
+            if (ctrl) {
+                try {
+                    camera.save(opt.cameraPath);
+                    notify("saved camera to " + opt.cameraPath);
+                } catch (const std::exception& e) {
+                    notify(e.what());
+                }
+            }
+            break;
+        case GLFW_KEY_L:
+            if (ctrl) {
+                try {
+                    camera.load(opt.cameraPath);
+                    notify("loaded camera from " + opt.cameraPath);
+                } catch (const std::exception& e) {
+                    notify(e.what());
+                }
+            }
+            break;
+        default: break;
+    }
+}
+
+void Explorer::recordFrame(double frameMs, double renderMs) {
+    frames_.emplace_back(frameMs, renderMs);
+    while (frames_.size() > 120) frames_.pop_front();
+}
+
+double Explorer::avgFrameMs() const {
+    if (frames_.empty()) return 0;
+    double s = 0;
+    for (const auto& f : frames_) s += f.first;
+    return s / double(frames_.size());
+}
+
+double Explorer::maxFrameMs() const {
+    double m = 0;
+    for (const auto& f : frames_) m = std::max(m, f.first);
+    return m;
+}
+
+}  // namespace explorer

@@ -1,0 +1,86 @@
+#pragma once
+// Application state shared by the window and headless modes: pipeline model, layers,
+// renderer, camera, panel state, input handling.
+#include "Camera.h"
+#include "Layers.h"
+#include "Model.h"
+#include "Renderer.h"
+
+#include <chrono>
+#include <deque>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace explorer {
+
+struct ExplorerOptions {
+    std::string meshPath;
+    std::string cameraPath = "camera.json";
+    bool cameraFromFile = false;
+    std::string shaderDir = MEDIALOOP_SHADER_DIR;
+    std::string assetsDir = MEDIALOOP_ASSETS_DIR;
+    std::string screenshotPath = "medialoop-screenshot.png";
+    std::string exportPrefix = "medialoop-export";
+    int displayLevel = 8;
+    medialoop::PipelineParams params;
+    int threads = 0;
+    bool printFrameTimes = false;
+};
+
+class Explorer {
+public:
+    explicit Explorer(ExplorerOptions options);
+
+    // After a context is current: shaders, GPU objects.
+    void initGl();
+    // Starts the pipeline on the current options (background in the window).
+    void runPipeline(bool synchronous);
+    // Re-uploads layers when the model's generation changed; true if it did.
+    bool syncWithModel();
+    // Renders the scene (and the panel when UI is on: the caller wraps the ImGui frame).
+    void renderScene(int w, int h);
+    void drawPanel(int w, int h);  // ImGui calls; Panel.cpp
+    void pickAt(float px, float py, int w, int h);
+    void pickVertex(int v);
+    void saveScreenshot(const std::string& path, int w, int h);
+    void exportObj();
+    void notify(const std::string& msg);
+
+    // Input (window mode), in window pixels.
+    void onMouseButton(int button, bool down, float x, float y, bool shift);
+    void onCursor(float x, float y, int viewportH);
+    void onScroll(float dy);
+    void onKey(int key, bool ctrl);
+    bool wantsScreenshot = false;
+
+    // Frame timing.
+    void recordFrame(double frameMs, double renderMs);
+    double avgFrameMs() const;
+    double maxFrameMs() const;
+    double lastRenderMs = 0;
+
+    ExplorerOptions opt;
+    Model model;
+    Layers layers;
+    Renderer renderer;
+    Camera camera;
+    RenderSettings settings;
+    std::shared_ptr<const medialoop::PipelineResult> shown;
+    std::uint64_t shownGeneration = ~0ull;
+    bool framedOnce = false;
+    bool showUi = true;
+    std::string status;  // last message shown in the panel
+    std::vector<std::string> assets;
+    void scanAssets();
+    char meshPathBuf[1024] = {};
+
+private:
+    bool dragging_[3] = {false, false, false};
+    float lastX_ = 0, lastY_ = 0;
+    float downX_ = 0, downY_ = 0;
+    std::deque<std::pair<double, double>> frames_;
+};
+
+}  // namespace explorer

@@ -1,0 +1,36 @@
+#pragma once
+// The explorer's view of the pipeline: core's PipelineWorker (background thread) in the
+// window, runPipeline() synchronously for --headless. Built without core's Pipeline.cpp
+// (MEDIALOOP_HAVE_PIPELINE=0), a small local worker runs the mesh and limit-surface stages
+// only, publishing the same PipelineResult snapshots.
+#include "medialoop/Pipeline.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace explorer {
+
+class Model {
+public:
+    Model();
+    ~Model();
+    Model(const Model&) = delete;
+    Model& operator=(const Model&) = delete;
+
+    void run(const medialoop::PipelineParams& params);      // returns at once
+    void runSync(const medialoop::PipelineParams& params);  // blocks until finished
+    void cancel();
+    bool busy() const;
+    std::shared_ptr<const medialoop::PipelineResult> result() const;
+    std::uint64_t generation() const;
+    std::vector<medialoop::StageState> stages() const;
+    // Max TBB worker threads for the pipeline, 0 = all cores.
+    void setThreads(int n);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace explorer

@@ -1,0 +1,50 @@
+#pragma once
+// One renderer for both back ends: draws the layers into the current context's default
+// framebuffer. Knows nothing about GLFW or OSMesa.
+#include "Camera.h"
+#include "Layers.h"
+#include "ShaderProgram.h"
+
+#include <string>
+
+namespace explorer {
+
+struct ClipPlaneSettings {
+    bool enabled = false;
+    float azimuthDeg = 0.0f;    // plane normal direction
+    float elevationDeg = 0.0f;
+    float offset = 0.0f;        // along the normal from the box centre, in box half-diagonals
+};
+
+struct RenderSettings {
+    glm::vec3 background{1.0f, 1.0f, 1.0f};
+    ClipPlaneSettings clip;
+    float outerBoxScale = 1.5f;  // outer MA is clipped to this multiple of the bounding box
+    float pointSize = 9.0f;
+};
+
+class Renderer {
+public:
+    Renderer() = default;
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Needs a current GL 3.3 context with glad loaded. Throws std::runtime_error.
+    void init(const std::string& shaderDir);
+    void reloadShaders();  // throws; keeps the old programs on failure
+    void render(const Layers& layers, const Camera& camera, int width, int height, const RenderSettings& s);
+    const std::string& shaderDir() const { return shaderDir_; }
+    GLuint colormapTexture() const { return colormap_; }
+
+    // World-space plane (n, d) with dot(n, x) + d >= 0 kept.
+    static glm::vec4 clipPlane(const Layers& layers, const ClipPlaneSettings& c);
+
+private:
+    std::string shaderDir_;
+    ShaderProgram mesh_, line_;
+    GLuint colormap_ = 0;
+    GpuMesh sphere_;
+};
+
+}  // namespace explorer

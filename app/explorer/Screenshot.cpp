@@ -1,0 +1,36 @@
+#include "Screenshot.h"
+
+#include "Gl.h"
+
+#include <stb_image_write.h>
+
+#include <cstring>
+#include <stdexcept>
+
+namespace explorer {
+
+std::vector<unsigned char> readFramebuffer(int w, int h) {
+    std::vector<unsigned char> px(std::size_t(w) * std::size_t(h) * 4);
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    // GL rows are bottom-up.
+    const std::size_t row = std::size_t(w) * 4;
+    std::vector<unsigned char> tmp(row);
+    for (int y = 0; y < h / 2; ++y) {
+        unsigned char* a = px.data() + std::size_t(y) * row;
+        unsigned char* b = px.data() + std::size_t(h - 1 - y) * row;
+        std::memcpy(tmp.data(), a, row);
+        std::memcpy(a, b, row);
+        std::memcpy(b, tmp.data(), row);
+    }
+    for (std::size_t i = 3; i < px.size(); i += 4) px[i] = 255;  // opaque PNG
+    return px;
+}
+
+void writePng(const std::string& path, int w, int h, const std::vector<unsigned char>& rgba) {
+    if (!stbi_write_png(path.c_str(), w, h, 4, rgba.data(), w * 4))
+        throw std::runtime_error("cannot write PNG '" + path + "'");
+}
+
+}  // namespace explorer

@@ -1,0 +1,255 @@
+// medialoop-explorer [MESH]: interactive viewer (GLFW + OpenGL 3.3 core + Dear ImGui) and
+// --headless renderer (OSMesa) sharing one renderer, one set of shaders and one panel.
+#include "Contexts.h"
+#include "Explorer.h"
+#include "Gl.h"
+#include "ImGuiGlue.h"
+#include "Screenshot.h"
+
+#include "medialoop/Errors.h"
+
+#include <CLI/CLI.hpp>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+using namespace explorer;
+using medialoop::InputError;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& msg) {
+    std::fprintf(stderr, "medialoop-explorer: error: %s\n", msg.c_str());
+    std::exit(2);
+}
+
+void parseSize(const std::string& s, int& w, int& h) {
+    char x = 0;
+    std::istringstream in(s);
+    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || w < 16 || h < 16 || w > 8192 || h > 8192)
+        throw InputError("--size must be WIDTHxHEIGHT between 16 and 8192, got '" + s + "'");
+}
+
+void parseClip(const std::string& s, ClipPlaneSettings& c) {
+    char a = 0, b = 0;
+    std::istringstream in(s);
+    if (!(in >> c.azimuthDeg >> a >> c.elevationDeg >> b >> c.offset) || a != ',' || b != ',')
+        throw InputError("--clip must be AZIMUTH,ELEVATION,OFFSET (degrees, degrees, -1..1), got '" + s + "'");
+    c.enabled = true;
+}
+
+Explorer* g_app = nullptr;
+
+void cbMouseButton(GLFWwindow* w, int button, int action, int mods) {
+    double x, y;
+    glfwGetCursorPos(w, &x, &y);
+    const bool down = action == GLFW_PRESS;
+    if (down && ImGui::GetIO().WantCaptureMouse) return;
+    // A left click without drag picks a foot point.
+    static double downX = 0, downY = 0;
+    if (button == GLFW_MOUSE_BUTTON_LEFT && down) downX = x, downY = y;
+    if (button == GLFW_MOUSE_BUTTON_LEFT && !down && std::abs(x - downX) + std::abs(y - downY) < 3.0) {
+        int ww, wh, fw, fh;
+        glfwGetWindowSize(w, &ww, &wh);
+        glfwGetFramebufferSize(w, &fw, &fh);
+        g_app->pickAt(float(x) * float(fw) / float(ww), float(y) * float(fh) / float(wh), fw, fh);
+    }
+    g_app->onMouseButton(button, down, float(x), float(y), (mods & GLFW_MOD_SHIFT) != 0);
+}
+
+void cbCursor(GLFWwindow* w, double x, double y) {
+    int ww, wh;
+    glfwGetWindowSize(w, &ww, &wh);
+    g_app->onCursor(float(x), float(y), wh);
+}
+
+void cbScroll(GLFWwindow*, double, double dy) {
+    if (ImGui::GetIO().WantCaptureMouse) return;
+    g_app->onScroll(float(dy));
+}
+
+void cbKey(GLFWwindow*, int key, int, int action, int mods) {
+    if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
+    g_app->onKey(key, (mods & GLFW_MOD_CONTROL) != 0);
+}
+
+int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex,
+                const std::string& layerList) {
+    HeadlessContext ctx(w, h);
+    if (!layerList.empty()) app.layers.applyLayerList(layerList);
+    app.initGl();
+    const auto t0 = std::chrono::steady_clock::now();
+    app.runPipeline(true);
+    app.syncWithModel();
+    const double pipelineSec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!app.shown) fail("the pipeline produced no result");
+    if (!app.shown->error.empty()) fail(app.shown->error);
+    if (pickVertex >= 0) {
+        if (!app.shown->foot || pickVertex >= int(app.shown->foot->vertices.size()))
+            fail("--pick-vertex " + std::to_string(pickVertex) + " is not a foot-point vertex (" +
+                 std::to_string(app.shown->foot ? app.shown->foot->vertices.size() : 0) + " foot points)");
+        app.pickVertex(pickVertex);
+    }
+    if (ui) imguiInit(nullptr);
+    // Two frames with the panel: ImGui sizes auto-fit windows on the first.
+    const int frames = ui ? 3 : 1;
+    for (int f = 0; f < frames; ++f) {
+        const auto fs = std::chrono::steady_clock::now();
+        app.renderScene(w, h);
+        if (ui) {
+            imguiNewFrame(nullptr, w, h, 1.0f / 60.0f);
+            app.drawPanel(w, h);
+            imguiRender();
+        }
+        glFinish();
+        app.recordFrame(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - fs).count(),
+                        app.lastRenderMs);
+    }
+    if (app.opt.printFrameTimes)
+        std::printf("medialoop-explorer: %s; pipeline %.2f s, layers %.1f ms, frame %.1f ms\n", ctx.glInfo().c_str(),
+                    pipelineSec, app.layers.rebuildSeconds * 1000.0, app.avgFrameMs());
+    if (!screenshot.empty()) {
+        try {
+            writePng(screenshot, w, h, readFramebuffer(w, h));
+        } catch (const std::exception& e) {
+            fail(e.what());
+        }
+    }
+    if (ui) imguiShutdown(nullptr);
+    return 0;
+}
+
+int runWindow(Explorer& app, int w, int h, bool vsync, int maxFrames, const std::string& screenshot) {
+    WindowContext win(w, h, "medialoop explorer", vsync);
+    g_app = &app;
+    glfwSetMouseButtonCallback(win.window(), cbMouseButton);
+    glfwSetCursorPosCallback(win.window(), cbCursor);
+    glfwSetScrollCallback(win.window(), cbScroll);
+    glfwSetKeyCallback(win.window(), cbKey);
+    imguiInit(win.window());  // chains to the callbacks above
+    app.initGl();
+    if (app.opt.printFrameTimes) std::printf("medialoop-explorer: %s\n", win.glInfo().c_str());
+    if (!app.opt.meshPath.empty()) app.runPipeline(false);
+
+    auto last = std::chrono::steady_clock::now();
+    auto lastPrint = last;
+    int frame = 0;
+    while (!win.shouldClose()) {
+        glfwPollEvents();
+        app.syncWithModel();
+        int fw, fh;
+        win.framebufferSize(fw, fh);
+        if (fw <= 0 || fh <= 0) {
+            glfwWaitEvents();
+            continue;
+        }
+        app.renderScene(fw, fh);
+        if (app.showUi) {
+            imguiNewFrame(win.window(), fw, fh, 0);
+            app.drawPanel(fw, fh);
+            imguiRender();
+        }
+        ++frame;
+        const bool lastFrame = maxFrames > 0 && frame >= maxFrames;
+        if (app.wantsScreenshot || (lastFrame && !screenshot.empty())) {
+            app.saveScreenshot(lastFrame && !screenshot.empty() ? screenshot : app.opt.screenshotPath, fw, fh);
+            app.wantsScreenshot = false;
+        }
+        win.swap();
+        const auto now = std::chrono::steady_clock::now();
+        app.recordFrame(std::chrono::duration<double, std::milli>(now - last).count(), app.lastRenderMs);
+        last = now;
+        if (app.opt.printFrameTimes && now - lastPrint > std::chrono::seconds(1)) {
+            lastPrint = now;
+            std::string stage = "idle";
+            for (const auto& s : app.model.stages())
+                if (!s.done) stage = s.name + " " + std::to_string(int(s.fraction * 100)) + "%";
+            std::printf("frame-times: avg %.2f ms max %.2f ms render %.2f ms pipeline %s\n", app.avgFrameMs(),
+                        app.maxFrameMs(), app.lastRenderMs, app.model.busy() ? stage.c_str() : "idle");
+            std::fflush(stdout);
+        }
+        if (lastFrame) break;
+    }
+    imguiShutdown(win.window());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App cli{"medialoop-explorer: medial axis and lfs of Loop subdivision limit surfaces"};
+    ExplorerOptions opt;
+    std::string meshPos, meshOpt, size = "1280x800", screenshot, layerList, clip;
+    bool headless = false, ui = false, vsync = true, noCache = false;
+    int pickVertex = -1, frames = 0;
+    cli.add_option("mesh", meshPos, "Control mesh (OBJ, OFF, PLY, STL)");
+    cli.add_option("--mesh", meshOpt, "Control mesh (same as the positional argument)");
+    cli.add_flag("--headless", headless, "Render offscreen through OSMesa, write --screenshot, exit");
+    cli.add_option("--layers", layerList,
+                   "Comma-separated visible layers: control, extraordinary, surface, patches, ev-patches, lfs, "
+                   "tess-wire, ma-inner, ma-outer, eps, spheres");
+    auto* camOpt = cli.add_option("--camera", opt.cameraPath, "Camera JSON (loaded at start if given; Save/Load in the panel)");
+    cli.add_option("--size", size, "Framebuffer size WIDTHxHEIGHT")->capture_default_str();
+    cli.add_option("--screenshot", screenshot, "PNG to write (headless: after the pipeline; window: after --frames)");
+    cli.add_flag("--ui", ui, "Headless: draw the ImGui panel into the image too");
+    cli.add_option("--level", opt.params.level, "l: foot-point tessellation level")->capture_default_str();
+    cli.add_option("--start-level", opt.params.startLevel, "l': Newton start values")->capture_default_str();
+    cli.add_option("--tol-exp", opt.params.tolExp, "m: tau_mesh = D 10^-m")->capture_default_str();
+    cli.add_option("--eps", opt.params.eps, "eps in (0, 1]")->capture_default_str();
+    cli.add_option("--approx-level", opt.params.approxLevelSmooth, "Bfr approximation level")->capture_default_str();
+    cli.add_option("--display-level", opt.displayLevel, "Tessellation level of the displayed surface")
+        ->capture_default_str();
+    cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")->capture_default_str();
+    cli.add_option("--pick-vertex", pickVertex, "Show the medial spheres of this foot-point vertex");
+    cli.add_option("--clip", clip, "Clipping plane AZIMUTH,ELEVATION,OFFSET");
+    cli.add_flag("--no-cache", noCache, "Do not read or write the medial-axis cache");
+    cli.add_flag("--print-frame-times", opt.printFrameTimes, "Print frame times to stdout (once a second)");
+    cli.add_flag("!--no-vsync", vsync, "Window: do not wait for vertical sync");
+    cli.add_option("--frames", frames, "Window: exit after this many frames (0: run until closed)");
+    cli.add_option("--shader-dir", opt.shaderDir, "GLSL folder")->capture_default_str();
+    cli.add_option("--assets-dir", opt.assetsDir, "Folder listed in the panel's asset list")->capture_default_str();
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::ParseError& e) {
+        fail(e.what());
+    }
+
+    try {
+        if (!meshPos.empty() && !meshOpt.empty() && meshPos != meshOpt) throw InputError("two different meshes given");
+        opt.meshPath = meshOpt.empty() ? meshPos : meshOpt;
+        if (noCache) opt.params.useCache = false;
+        int w = 0, h = 0;
+        parseSize(size, w, h);
+        if (opt.displayLevel < 1 || opt.displayLevel > 64) throw InputError("--display-level must be in [1, 64]");
+        if (opt.params.level < 1) throw InputError("--level must be >= 1");
+        if (!(opt.params.eps > 0 && opt.params.eps <= 1)) throw InputError("--eps must be in (0, 1]");
+        Explorer app(opt);
+        if (!clip.empty()) parseClip(clip, app.settings.clip);
+        if (camOpt->count() > 0) {
+            app.opt.cameraFromFile = true;
+            if (headless || std::ifstream(opt.cameraPath)) app.camera.load(opt.cameraPath);
+            else app.opt.cameraFromFile = false;  // window: a new file, written by Save camera
+        }
+        if (headless) {
+            if (opt.meshPath.empty()) throw InputError("--headless needs a mesh (--mesh M)");
+            if (screenshot.empty()) throw InputError("--headless needs --screenshot out.png");
+            return runHeadless(app, w, h, screenshot, ui, pickVertex, layerList);
+        }
+        if (!layerList.empty()) app.layers.applyLayerList(layerList);
+        return runWindow(app, w, h, vsync, frames, screenshot);
+    } catch (const InputError& e) {
+        fail(e.what());
+    } catch (const std::exception& e) {
+        fail(e.what());
+    }
+}

@@ -1,0 +1,60 @@
+#version 330 core
+in vec3 vWorld;
+in vec3 vViewPos;
+in vec3 vNormal;
+in vec4 vColor;
+in float vScalar;
+
+uniform int uColorMode;      // 0: uColor, 1: vertex colour, 2: colour map of the scalar
+uniform vec4 uColor;
+uniform float uOpacity;
+uniform sampler2D uColormap; // 256 x 1 viridis
+uniform float uScalarMin;
+uniform float uScalarMax;
+uniform int uScalarLog;
+uniform int uFlatShading;    // 1: face normals from derivatives, facing the viewer (MA soups)
+uniform int uBoxClip;        // 1: discard outside [uBoxMin, uBoxMax] (outer MA)
+uniform vec3 uBoxMin;
+uniform vec3 uBoxMax;
+
+out vec4 fragColor;
+
+void main() {
+    if (uBoxClip == 1 && (any(lessThan(vWorld, uBoxMin)) || any(greaterThan(vWorld, uBoxMax))))
+        discard;
+
+    vec3 base = uColor.rgb;
+    if (uColorMode == 1) {
+        base = vColor.rgb;
+    } else if (uColorMode == 2) {
+        float t;
+        if (uScalarLog == 1) {
+            float lo = log(max(uScalarMin, 1e-30));
+            float hi = log(max(uScalarMax, 1e-30));
+            t = (log(max(vScalar, 1e-30)) - lo) / max(hi - lo, 1e-30);
+        } else {
+            t = (vScalar - uScalarMin) / max(uScalarMax - uScalarMin, 1e-30);
+        }
+        base = texture(uColormap, vec2(clamp(t, 0.0, 1.0) * (255.0 / 256.0) + 0.5 / 256.0, 0.5)).rgb;
+    }
+
+    vec3 V = normalize(-vViewPos);
+    vec3 n;
+    bool back = false;
+    if (uFlatShading == 1) {
+        n = normalize(cross(dFdx(vViewPos), dFdy(vViewPos)));
+        if (dot(n, V) < 0.0) n = -n;
+    } else {
+        n = normalize(vNormal);
+        if (!gl_FrontFacing) { n = -n; back = true; }
+    }
+
+    // Head light plus a weaker fill light, both in view space.
+    vec3 L1 = normalize(vec3(0.35, 0.45, 1.0));
+    vec3 L2 = normalize(vec3(-0.6, -0.3, 0.4));
+    float diff = max(dot(n, L1), 0.0) + 0.35 * max(dot(n, L2), 0.0);
+    float spec = pow(max(dot(reflect(-L1, n), V), 0.0), 40.0);
+    vec3 c = base * (0.22 + 0.70 * diff) + vec3(0.18) * spec;
+    if (back) c *= 0.55;  // inside of a clipped surface
+    fragColor = vec4(c, uOpacity);
+}
