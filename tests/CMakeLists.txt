@@ -1,1 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One executable per area. Data paths are compiled in: CGAL's sample meshes as unpacked by
+# scripts/setup.sh into the build tree, the committed control meshes and bad-input files,
+# and the CLI binary for the end-to-end error-reporting tests.
+function(medialoop_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE medialoop_core GTest::gtest_main ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE ${MEDIALOOP_WARNINGS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    MEDIALOOP_CGAL_DATA_DIR="${CMAKE_BINARY_DIR}/cgal-data/meshes"
+    MEDIALOOP_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+    MEDIALOOP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+medialoop_add_test(test_loop_surface)
+medialoop_add_test(test_tessellation LIBS CGAL::CGAL)
+medialoop_add_test(test_validation LIBS CGAL::CGAL)
+target_compile_definitions(test_validation PRIVATE MEDIALOOP_CLI="$<TARGET_FILE:medialoop>")
+add_dependencies(test_validation medialoop)
+medialoop_add_test(test_generators LIBS CGAL::CGAL)

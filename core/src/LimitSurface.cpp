@@ -12,6 +12,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <array>
 #include <mutex>
 
 namespace medialoop {
@@ -70,6 +72,33 @@ std::vector<Tri> convexHullTriangles(const std::vector<Vec3>& pts) {
     return tris;
 }
 
+// OpenSubdiv 3.5 (Far::internal::EvaluatePatchBasis) scales the second derivatives of a
+// rotated triangular sub-patch by -4^depth instead of 4^depth, so they come out negated.
+// Bfr's irregular Loop patches contain such sub-patches: the middle child of a refined
+// triangle. This replays Bfr's quadtree search (PatchTree::searchQuadtree, same tie-breaks)
+// for a closed, crease-free mesh, where refinement continues only in the corner child at
+// an extraordinary corner, down to DEPTH, and every middle child is a regular leaf.
+// (tests/test_loop_surface.cpp checks second derivatives against finite differences.)
+bool inRotatedSubPatch(std::array<bool, 3> extraordinary, int depth, double u, double v) {
+    double median = 0.5;
+    for (int d = 1; d <= depth; ++d, median *= 0.5) {
+        int q = 0;
+        if (u >= median) {
+            u -= median;
+            q = 1;
+        } else if (v >= median) {
+            v -= median;
+            q = 2;
+        } else if (u + v >= median) {
+            return true;
+        }
+        if (!extraordinary[q]) return false;
+        extraordinary = {false, false, false};  // the child's other corners are new, regular vertices
+        extraordinary[q] = true;
+    }
+    return false;
+}
+
 }  // namespace
 
 Vec3 SurfacePoint::normal() const {
@@ -96,7 +125,9 @@ LimitSurface::LimitSurface(const TriMesh& control, const Options& options, const
     impl_->refiner = makeRefiner(control);
     Bfr::SurfaceFactory::Options fopts;
     fopts.SetApproxLevelSmooth(options.approxLevelSmooth);
-    fopts.SetApproxLevelSharp(options.approxLevelSharp);
+    // Bfr caps the smooth level at the sharp one (Far's secondary adaptive level cannot exceed
+    // the primary), so a sharp level below the smooth one would silently lower the smooth depth.
+    fopts.SetApproxLevelSharp(std::max(options.approxLevelSharp, options.approxLevelSmooth));
     impl_->factory = std::make_unique<ThreadedFactory>(*impl_->refiner, fopts);
 
     const int K = int(control.faces.size());
@@ -143,6 +174,12 @@ SurfacePoint LimitSurface::evaluate(int patch, double u, double v) const {
     const double uv[2] = {u, v};
     impl_->surfaces[patch].Evaluate(uv, impl_->patchPoints[patch].data(), 3, r.p.data(), r.du.data(), r.dv.data(),
                                     r.duu.data(), r.duv.data(), r.dvv.data());
+    const PatchInfo& info = patches_[patch];
+    if (!info.regular && inRotatedSubPatch(info.cornerExtraordinary, options_.approxLevelSmooth, u, v)) {
+        r.duu = -r.duu;
+        r.duv = -r.duv;
+        r.dvv = -r.dvv;
+    }
     return r;
 }
 

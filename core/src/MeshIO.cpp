@@ -37,6 +37,14 @@ PolygonSoup readPolygonSoup(const std::string& path) {
     } catch (const std::exception&) {
         ok = false;
     }
+    // CGAL's OBJ reader keeps a face whose index is past the vertex list but reports failure;
+    // name that problem rather than a generic read error. (Its OFF reader replaces such an
+    // index by 0, so there only the generic message is possible.)
+    for (std::size_t f = 0; f < polys.size(); ++f)
+        for (std::size_t i : polys[f])
+            if (i >= pts.size())
+                throw InputError("corrupt mesh: face " + std::to_string(f) + " references vertex " +
+                                 std::to_string(i) + " of " + std::to_string(pts.size()) + " (index out of range)");
     if (!ok) throw InputError("corrupt or unreadable " + ext.substr(1) + " file: " + path);
     if (polys.empty()) throw InputError("empty mesh: " + path + " has no faces");
 
@@ -49,12 +57,7 @@ PolygonSoup readPolygonSoup(const std::string& path) {
     for (std::size_t f = 0; f < polys.size(); ++f) {
         std::vector<int> poly;
         poly.reserve(polys[f].size());
-        for (std::size_t i : polys[f]) {
-            if (i >= pts.size())
-                throw InputError("corrupt mesh: face " + std::to_string(f) + " references vertex " +
-                                 std::to_string(i) + " of " + std::to_string(pts.size()));
-            poly.push_back(int(i));
-        }
+        for (std::size_t i : polys[f]) poly.push_back(int(i));
         soup.polygons.push_back(std::move(poly));
     }
     return soup;
