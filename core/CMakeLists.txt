@@ -18,6 +18,7 @@ add_library(medialoop_core STATIC
   src/EpsSampling.cpp
   src/EpsTriangulation.cpp
   src/Pipeline.cpp
+  src/ResultIO.cpp
 )
 target_include_directories(medialoop_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(medialoop_core

@@ -6,6 +6,8 @@ add_executable(medialoop
   CommandMeshOps.cpp
   CommandTessellate.cpp
   CommandBench.cpp
+  PipelineOptions.cpp
+  CommandAxis.cpp
 )
 target_link_libraries(medialoop PRIVATE medialoop_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(medialoop PRIVATE ${MEDIALOOP_WARNINGS})

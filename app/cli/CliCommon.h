@@ -59,5 +59,8 @@ void registerGenerate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerMeshOps(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerBench(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 
 }  // namespace medialoop::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     cli::registerGenerate(app, g, cmds);
     cli::registerMeshOps(app, g, cmds);
     cli::registerTessellate(app, g, cmds);
+    cli::registerAxis(app, g, cmds);
     cli::registerBench(app, g, cmds);
 
     try {

@@ -105,7 +105,7 @@ MedialSphere shrinkingBall(const SearchContext& c) {
     int it = 0;
     for (; it < kMaxSphereSteps; ++it) {
         const Vec3 centre = c.p + r * c.d;
-        SurfaceHit hit = c.bvh.nearest(centre, r - c.tau, c.cp);
+        SurfaceHit hit = c.bvh.pointInside(centre, r - c.tau, c.cp);
         m.closestPointCalls += hit.closestPointCalls;
         if (hit.patch < 0) break;  // empty: only the foot point is within r - tau
         const Vec3 w = hit.p - c.p;
@@ -164,7 +164,7 @@ MedialSphere bisection(const SearchContext& c) {
         if (!intersects) {
             ClosestPointOptions cp = c.cp;
             cp.stopBelow = r - c.tau;
-            hit = c.bvh.nearest(centre, r - c.tau, cp);
+            hit = c.bvh.pointInside(centre, r - c.tau, cp);
             m.closestPointCalls += hit.closestPointCalls;
             intersects = hit.patch >= 0;
         }

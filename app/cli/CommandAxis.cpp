@@ -1,0 +1,50 @@
+#include "PipelineOptions.h"
+#include "medialoop/MeshIO.h"
+#include "medialoop/ResultIO.h"
+
+#include <filesystem>
+
+namespace medialoop::cli {
+
+void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
+    auto a = std::make_shared<PipelineArgs>();
+    auto spheres = std::make_shared<int>(0);
+    auto* sub = app.add_subcommand("axis", "Compute the inner and outer medial axis (spheres, MA soups) and write them");
+    addPipelineOptions(sub, *a, false);
+    sub->add_option("--spheres", *spheres, "Also write sphere meshes for N foot points")->check(CLI::NonNegativeNumber);
+    cmds.add(sub, [=, &g] {
+        a->params.computeSampling = false;
+        auto r = runWithProgress(*a, g);
+        prepareOutDir(a->outDir);
+        namespace fs = std::filesystem;
+        auto out = [&](const char* name) { return (fs::path(a->outDir) / name).string(); };
+        writeSpheresCsv(out("spheres_inner.csv"), *r->foot, r->spheres->inner);
+        writeSpheresCsv(out("spheres_outer.csv"), *r->foot, r->spheres->outer);
+        writeSoupObj(out("ma_inner.obj"), r->axis->inner);
+        writeSoupObj(out("ma_outer.obj"), r->axis->outer);
+        writeSoupMa(out("ma_inner.ma"), r->axis->inner);
+        writeSoupMa(out("ma_outer.ma"), r->axis->outer);
+        if (*spheres > 0) {
+            writeSphereMeshes(out("spheres_inner_mesh.obj"), r->spheres->inner, *spheres);
+            writeSphereMeshes(out("spheres_outer_mesh.obj"), r->spheres->outer, *spheres);
+        }
+        nlohmann::json j = {{"parameters", paramsJson(r->params)},
+                            {"control_mesh", statisticsJson(r->mesh->stats)},
+                            {"foot_points", r->foot->vertices.size()},
+                            {"medial_axis", sphereStatsJson(*r->spheres, *r->axis)},
+                            {"from_cache", r->axisFromCache},
+                            {"timings_s", timingsJson(*r)},
+                            {"peak_memory_mib", peakMemoryMiB()}};
+        writeTextFile(out("summary.json"), j.dump(2) + "\n");
+        const auto& ms = j["medial_axis"];
+        report(g,
+               "medial axis of " + a->params.meshPath + " at l=" + std::to_string(a->params.level) + ": " +
+                   std::to_string(r->foot->vertices.size()) + " foot points" + (r->axisFromCache ? " (cached)" : "") +
+                   "\n  inner: " + ms["inner"]["status"].dump() + ", " + ms["inner"]["triangles"].dump() +
+                   " triangles\n  outer: " + ms["outer"]["status"].dump() + ", " + ms["outer"]["triangles"].dump() +
+                   " triangles\nwrote " + a->outDir + "/{spheres_*.csv, ma_*.obj, ma_*.ma, summary.json}\n",
+               j);
+    });
+}
+
+}  // namespace medialoop::cli

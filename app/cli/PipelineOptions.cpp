@@ -1,0 +1,84 @@
+#include "PipelineOptions.h"
+#include "medialoop/Errors.h"
+
+#include <sys/resource.h>
+
+#include <filesystem>
+
+namespace medialoop::cli {
+
+void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
+    PipelineParams& p = a.params;
+    sub->add_option("mesh", p.meshPath, "Control mesh (.obj, .off, .ply, .stl)")->required();
+    sub->add_option("-l,--level", p.level, "Foot-point tessellation level l")->capture_default_str();
+    sub->add_option("--start-level", p.startLevel, "Newton start-value tessellation level l'")->capture_default_str();
+    sub->add_option("-m,--tol-exp", p.tolExp, "Tolerance exponent m: tau_mesh = D 10^-m")->capture_default_str();
+    sub->add_option("--approx-level", p.approxLevelSmooth, "Bfr smooth approximation level (Gregory end-cap depth)")
+        ->capture_default_str();
+    sub->add_option("--search", a.search, "Radius search: shrinking (fast) or bisection (the seed's)")
+        ->check(CLI::IsMember({"shrinking", "bisection"}))
+        ->capture_default_str();
+    sub->add_flag("--no-cache", a.noCache, "Recompute the medial axis even if cached");
+    sub->add_option("--cache-dir", p.cacheDir, "Medial-axis cache folder (default: ~/.cache/medialoop)");
+    sub->add_option("-o,--out", a.outDir, "Output folder")->required();
+    if (withEps) sub->add_option("-e,--eps", p.eps, "eps in (0, 1]")->capture_default_str();
+}
+
+std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g) {
+    a.params.useCache = !a.noCache;
+    a.params.search = a.search == "bisection" ? RadiusSearch::Bisection : RadiusSearch::ShrinkingBall;
+    ProgressBar bar(!g.quiet);
+    auto r = runPipeline(a.params, nullptr, bar.callback(), nullptr);
+    bar.done();
+    if (!r->error.empty()) throw InputError(r->error);
+    if (!g.quiet)
+        for (const auto& w : r->mesh->warnings) std::fprintf(stderr, "medialoop: warning: %s\n", w.c_str());
+    return r;
+}
+
+void prepareOutDir(const std::string& dir) {
+    std::error_code ec;
+    if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+        throw InputError("output folder is a file: " + dir);
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError("cannot create output folder " + dir + ": " + ec.message());
+}
+
+nlohmann::json paramsJson(const PipelineParams& p) {
+    return {{"mesh", p.meshPath},   {"level", p.level},   {"start_level", p.startLevel},
+            {"tol_exp", p.tolExp},  {"eps", p.eps},       {"approx_level_smooth", p.approxLevelSmooth},
+            {"search", p.search == RadiusSearch::Bisection ? "bisection" : "shrinking"}};
+}
+
+nlohmann::json timingsJson(const PipelineResult& r) {
+    nlohmann::json t = nlohmann::json::object();
+    for (const auto& [name, s] : r.timings) t[name] = s;
+    return t;
+}
+
+nlohmann::json sphereStatsJson(const MedialSpheres& s, const MedialAxis& a) {
+    auto side = [](const std::vector<MedialSphere>& v, const MedialSoup& soup) {
+        nlohmann::json st = nlohmann::json::object();
+        long calls = 0, iters = 0;
+        for (const auto& m : v) {
+            st[toString(m.status)] = st.value(toString(m.status), 0) + 1;
+            calls += m.closestPointCalls;
+            iters += m.iterations;
+        }
+        return nlohmann::json{{"spheres", v.size()},
+                              {"status", st},
+                              {"triangles", soup.triangles.size()},
+                              {"triangles_left_out_unbounded", soup.droppedTriangles},
+                              {"closest_point_calls_per_sphere", v.empty() ? 0.0 : double(calls) / v.size()},
+                              {"radius_steps_per_sphere", v.empty() ? 0.0 : double(iters) / v.size()}};
+    };
+    return {{"tau_mesh", s.tauMesh}, {"inner", side(s.inner, a.inner)}, {"outer", side(s.outer, a.outer)}};
+}
+
+double peakMemoryMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / 1024.0;
+}
+
+}  // namespace medialoop::cli

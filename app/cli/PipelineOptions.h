@@ -1,0 +1,28 @@
+#pragma once
+// Options shared by the commands that run the pipeline, named as in the seed.
+#include "CliCommon.h"
+#include "medialoop/Pipeline.h"
+
+namespace medialoop::cli {
+
+struct PipelineArgs {
+    PipelineParams params;
+    std::string outDir;
+    bool noCache = false;
+    std::string search = "shrinking";
+};
+
+void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps);
+
+// Runs the pipeline with a progress bar; throws InputError with the stage's message.
+std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g);
+
+// Creates the output folder (error if it is a file).
+void prepareOutDir(const std::string& dir);
+
+nlohmann::json paramsJson(const PipelineParams& p);
+nlohmann::json timingsJson(const PipelineResult& r);
+nlohmann::json sphereStatsJson(const MedialSpheres& s, const MedialAxis& a);
+double peakMemoryMiB();
+
+}  // namespace medialoop::cli
