@@ -8,7 +8,7 @@ uniform mat4 uView;
 uniform mat4 uProj;
 uniform vec4 uClipPlane;
 uniform float uPointSize;
-uniform float uDepthBias;  // pulls lines towards the camera so they win over the surface
+uniform float uDepthBias;  // moves lines this fraction of their distance towards the eye (same pixel)
 
 out vec4 vColor;
 
@@ -16,8 +16,8 @@ void main() {
     vec4 w = uModel * vec4(aPosition, 1.0);
     vColor = aColor;
     gl_ClipDistance[0] = dot(uClipPlane, w);
-    vec4 p = uProj * (uView * w);
-    p.z -= uDepthBias * p.w;
-    gl_Position = p;
+    vec4 v = uView * w;
+    v.xyz *= 1.0 - uDepthBias;
+    gl_Position = uProj * v;
     gl_PointSize = uPointSize;
 }

@@ -57,7 +57,7 @@ glm::vec3 Camera::eye() const {
 glm::mat4 Camera::view() const { return glm::lookAt(eye(), target, glm::vec3(0, 0, 1)); }
 
 glm::mat4 Camera::projection(float aspect) const {
-    const float nearP = std::max(distance - 4.0f * sceneRadius, distance * 1e-3f);
+    const float nearP = std::max(distance - 3.0f * sceneRadius, distance * 1e-2f);
     const float farP = distance + 4.0f * sceneRadius;
     return glm::perspective(glm::radians(fovDeg), aspect, nearP, farP);
 }

@@ -44,6 +44,8 @@ glm::vec3 hsvToRgb(float h, float s, float v) {
     }
 }
 
+glm::vec3 depthColor(int d, int maxDepth) { return viridis(maxDepth > 0 ? float(d) / float(maxDepth) : 0.0f); }
+
 glm::vec3 categorical(int i) { return hsvToRgb(0.13f + 0.618034f * float(i), 0.55f, 0.92f); }
 
 glm::vec3 valenceColor(int valence) {

@@ -17,6 +17,9 @@ glm::vec3 categorical(int i);
 // 7 cyan, 8 blue, 9+ magenta.
 glm::vec3 valenceColor(int valence);
 
+// Recursion depth D of MAX_DEPTH: discrete steps of viridis (depth 0 dark purple).
+glm::vec3 depthColor(int d, int maxDepth);
+
 glm::vec3 hsvToRgb(float h, float s, float v);
 
 }  // namespace explorer

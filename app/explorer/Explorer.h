@@ -27,6 +27,7 @@ struct ExplorerOptions {
     medialoop::PipelineParams params;
     int threads = 0;
     bool printFrameTimes = false;
+    bool hideTimings = false;  // panel shows no times (reproducible --ui screenshots)
 };
 
 class Explorer {

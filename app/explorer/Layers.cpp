@@ -2,6 +2,7 @@
 
 #include "Colormap.h"
 
+#include "medialoop/EpsSampling.h"
 #include "medialoop/Errors.h"
 #include "medialoop/MedialAxis.h"
 
@@ -124,6 +125,8 @@ void Layers::rebuild(const PipelineResult& r, int level) {
     maInner.clear();
     maOuter.clear();
     eps.clear();
+    epsWire.clear();
+    epsSamples = epsTriangles = epsMaxDepth = 0;
     display_.reset();
     surfaceCpu_.clear();
     displayLfsPerVertex_.clear();
@@ -294,11 +297,40 @@ void Layers::rebuild(const PipelineResult& r, int level) {
         (*this)[LayerId::Spheres].available = r.foot != nullptr;
     }
 
-    // HOOK(EpsSampling): when core defines struct EpsSampling (ε-sampled mesh with a recursion
-    // depth per vertex), build `eps` here: one Vertex per sample triangle corner, colour =
-    // categorical(depth) or viridis(depth / maxDepth), and set layers[Eps].available = true.
-    // r.eps is only forward-declared today, so nothing can be read from it yet.
-    (*this)[LayerId::Eps].available = false;
+    // eps-sampled mesh: flat triangles coloured by the recursion depth of their deepest
+    // corner (depth 0 = control vertex), plus its edges.
+#if MEDIALOOP_HAVE_PIPELINE
+    if (r.eps) {
+        const EpsSampling& e = *r.eps;
+        std::vector<Vertex> v, wire;
+        v.reserve(e.triangles.size() * 3);
+        wire.reserve(e.triangles.size() * 6);
+        epsMaxDepth = 0;
+        for (const auto& s : e.samples) epsMaxDepth = std::max(epsMaxDepth, s.depth);
+        for (const Tri& t : e.triangles) {
+            int d = 0;
+            for (int c = 0; c < 3; ++c) d = std::max(d, e.samples[std::size_t(t[std::size_t(c)])].depth);
+            const glm::vec4 col(depthColor(d, epsMaxDepth), 1.0f);
+            for (int c = 0; c < 3; ++c) {
+                Vertex x;
+                x.pos = toGlm(e.samples[std::size_t(t[std::size_t(c)])].p);
+                x.color = col;
+                x.scalar = float(d);
+                v.push_back(x);
+                Vertex a, b;
+                a.pos = x.pos;
+                b.pos = toGlm(e.samples[std::size_t(t[std::size_t((c + 1) % 3)])].p);
+                wire.push_back(a);
+                wire.push_back(b);
+            }
+        }
+        eps.upload(v, GL_TRIANGLES);
+        epsWire.upload(wire, GL_LINES);
+        epsSamples = int(e.samples.size());
+        epsTriangles = int(e.triangles.size());
+        (*this)[LayerId::Eps].available = epsTriangles > 0;
+    }
+#endif
 
     if (pickInfo.vertex >= 0) pick(r, pickInfo.vertex);
     rebuildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -100,7 +100,8 @@ public:
     bool surfaceWireOverlay = false;
 
     // GPU meshes.
-    GpuMesh control, extraordinary, surface, tessWire, maInner, maOuter, eps;
+    GpuMesh control, extraordinary, surface, tessWire, maInner, maOuter, eps, epsWire;
+    int epsSamples = 0, epsTriangles = 0, epsMaxDepth = 0;
     GpuMesh pickPoints, pickLines;
     float maScale = 1.0f;  // size of the scene, for unbounded-sphere lines
 

@@ -37,7 +37,10 @@ void Model::runSync(const PipelineParams& params) {
     std::vector<StageState> stages;
     auto t0 = std::chrono::steady_clock::now();
     auto progress = [&](const std::string& stage, double f) {
-        if (stages.empty() || stages.back().name != stage) stages.push_back({stage, 0, 0, false});
+        if (stages.empty() || stages.back().name != stage) {
+            stages.push_back({stage, 0, 0, false});
+            t0 = std::chrono::steady_clock::now();
+        }
         stages.back().fraction = f;
         stages.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };

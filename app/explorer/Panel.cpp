@@ -60,7 +60,10 @@ void Explorer::drawPanel(int w, int h) {
     ImGui::Begin("medialoop explorer", nullptr, ImGuiWindowFlags_NoMove);
     ImGui::PushItemWidth(-150.0f);
 
-    ImGui::Text("frame %.1f ms (max %.1f), render %.2f ms", avgFrameMs(), maxFrameMs(), lastRenderMs);
+    if (opt.hideTimings)
+        ImGui::TextUnformatted("frame -- ms (timings hidden)");
+    else
+        ImGui::Text("frame %.1f ms (max %.1f), render %.2f ms", avgFrameMs(), maxFrameMs(), lastRenderMs);
 
     // --- mesh and run -------------------------------------------------------------------
     if (ImGui::CollapsingHeader("Mesh and pipeline", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -96,8 +99,11 @@ void Explorer::drawPanel(int w, int h) {
 
         for (const StageState& s : model.stages()) {
             char overlay[128];
-            std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.2f s%s", s.name.c_str(), s.fraction * 100.0,
-                          s.seconds, s.done ? "" : " ...");
+            if (opt.hideTimings)
+                std::snprintf(overlay, sizeof overlay, "%s  %.0f%%", s.name.c_str(), s.fraction * 100.0);
+            else
+                std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.2f s%s", s.name.c_str(), s.fraction * 100.0,
+                              s.seconds, s.done ? "" : " ...");
             ImGui::ProgressBar(float(s.fraction), ImVec2(-1.0f, 0.0f), overlay);
         }
         if (shown && !shown->error.empty()) {
@@ -211,8 +217,10 @@ void Explorer::drawPanel(int w, int h) {
                     layers.innerStatus[2], layers.innerStatus[3]);
         ImGui::Text("outer spheres: conv %d unb %d focal %d cap %d", layers.outerStatus[0], layers.outerStatus[1],
                     layers.outerStatus[2], layers.outerStatus[3]);
+        ImGui::Text("eps sampling: %d samples, %d tris, max depth %d", layers.epsSamples, layers.epsTriangles,
+                    layers.epsMaxDepth);
         if (shown && shown->axisFromCache) ImGui::TextUnformatted("medial axis from cache");
-        ImGui::Text("layer upload %.1f ms", layers.rebuildSeconds * 1000.0);
+        if (!opt.hideTimings) ImGui::Text("layer upload %.1f ms", layers.rebuildSeconds * 1000.0);
     }
 
     // --- camera, export -----------------------------------------------------------------

@@ -133,7 +133,7 @@ void Renderer::render(const Layers& L, const Camera& cam, int w, int h, const Re
         {&L.surface, &surf, surfMode, false, false},
         {&L.maInner, &L[LayerId::MaInner], 0, true, false},
         {&L.maOuter, &L[LayerId::MaOuter], 0, true, true},
-        {&L.eps, &L[LayerId::Eps], 1, false, false},
+        {&L.eps, &L[LayerId::Eps], 1, true, false},
     };
     // Opaque first, then transparent (without depth writes), in list order.
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -164,18 +164,20 @@ void Renderer::render(const Layers& L, const Camera& cam, int w, int h, const Re
         line_.set("uDepthBias", bias);
         m.draw();
     };
-    if (L[LayerId::TessWire].visible) drawLines(L.tessWire, L[LayerId::TessWire], 0, 1.0f, false, 1e-4f);
-    if (L[LayerId::Control].visible) drawLines(L.control, L[LayerId::Control], 0, 1.0f, false, 2e-4f);
+    if (L[LayerId::TessWire].visible) drawLines(L.tessWire, L[LayerId::TessWire], 0, 1.0f, false, 1e-3f);
+    if (L[LayerId::Eps].visible) {
+        Layer wire = L[LayerId::Eps];
+        wire.color = glm::vec3(0.1f);
+        wire.opacity = 0.5f;
+        drawLines(L.epsWire, wire, 0, 1.0f, false, 1e-3f);
+    }
+    if (L[LayerId::Control].visible) drawLines(L.control, L[LayerId::Control], 0, 1.0f, false, 1e-3f);
     if (L[LayerId::Extraordinary].visible)
-        drawLines(L.extraordinary, L[LayerId::Extraordinary], 1, s.pointSize, true, 4e-4f);
+        drawLines(L.extraordinary, L[LayerId::Extraordinary], 1, s.pointSize, true, 2e-3f);
 
     // Picked medial spheres: markers always on top of the surface they sit on.
     const Layer& sph = L[LayerId::Spheres];
     if (sph.visible && L.pickInfo.valid) {
-        Layer marker = sph;
-        marker.opacity = 1.0f;
-        drawLines(L.pickLines, marker, 1, 1.0f, false, 4e-4f);
-        drawLines(L.pickPoints, marker, 1, s.pointSize, true, 6e-4f);
         if (L.pickInfo.hasSpheres) {
             mesh_.use();
             auto drawSphere = [&](const MedialSphere& m, const Layer& colorOf) {
@@ -192,7 +194,12 @@ void Renderer::render(const Layers& L, const Camera& cam, int w, int h, const Re
                 drawSphere(L.pickInfo.outer, L[LayerId::MaOuter]);
             }
             glDisable(GL_CULL_FACE);
+            line_.use();
         }
+        Layer marker = sph;
+        marker.opacity = 1.0f;
+        drawLines(L.pickLines, marker, 1, 1.0f, false, 1e-3f);
+        drawLines(L.pickPoints, marker, 1, s.pointSize, true, 2e-3f);
     }
     glBindVertexArray(0);
     glUseProgram(0);

@@ -207,9 +207,14 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")->capture_default_str();
     cli.add_option("--pick-vertex", pickVertex, "Show the medial spheres of this foot-point vertex");
+    float outerBox = 1.5f;
+    cli.add_option("--outer-box", outerBox, "Outer MA is clipped to this multiple of the bounding box")->capture_default_str();
     cli.add_option("--clip", clip, "Clipping plane AZIMUTH,ELEVATION,OFFSET");
     cli.add_flag("--no-cache", noCache, "Do not read or write the medial-axis cache");
     cli.add_flag("--print-frame-times", opt.printFrameTimes, "Print frame times to stdout (once a second)");
+    cli.add_flag("--no-timings", opt.hideTimings, "Panel shows no times (reproducible screenshots)");
+    std::vector<std::string> opacities;
+    cli.add_option("--opacity", opacities, "Layer opacity LAYER=F, e.g. --opacity surface=0.4 (repeatable)");
     cli.add_flag("!--no-vsync", vsync, "Window: do not wait for vertical sync");
     cli.add_option("--frames", frames, "Window: exit after this many frames (0: run until closed)");
     cli.add_option("--shader-dir", opt.shaderDir, "GLSL folder")->capture_default_str();
@@ -235,6 +240,20 @@ int main(int argc, char** argv) {
         if (!(opt.params.eps > 0 && opt.params.eps <= 1)) throw InputError("--eps must be in (0, 1]");
         Explorer app(opt);
         if (!clip.empty()) parseClip(clip, app.settings.clip);
+        if (!(outerBox >= 1.0f)) throw InputError("--outer-box must be >= 1");
+        app.settings.outerBoxScale = outerBox;
+        for (const std::string& o : opacities) {
+            const auto eq = o.find('=');
+            bool ok = false;
+            if (eq != std::string::npos) {
+                const std::string name = o.substr(0, eq);
+                char* end = nullptr;
+                const float f = std::strtof(o.c_str() + eq + 1, &end);
+                for (auto& l : app.layers.layers)
+                    if (name == l.key && end && *end == 0 && f > 0 && f <= 1) l.opacity = f, ok = true;
+            }
+            if (!ok) throw InputError("--opacity must be LAYER=F with F in (0, 1], got '" + o + "'");
+        }
         if (camOpt->count() > 0) {
             app.opt.cameraFromFile = true;
             if (headless || std::ifstream(opt.cameraPath)) app.camera.load(opt.cameraPath);

@@ -1,0 +1,298 @@
+// Screenshot regression tests: medialoop-explorer --headless renders fixed scenes through
+// OSMesa; each image is compared with screenshots/<name>.png.
+//
+// Metric: a pixel differs when any channel differs by more than kChannelTolerance (8/255);
+// a test fails when more than kMaxDifferingFraction (1%) of the pixels differ, or when the
+// sizes differ. On failure <out>/<name>.png (the render) and <out>/<name>-diff.png
+// (differing pixels red over a faded reference) are kept. Both the render and the
+// reference must pass content checks: enough non-background pixels and the colours the
+// layer must show.
+//
+// MEDIALOOP_UPDATE_SCREENSHOTS=1 rewrites the references instead of comparing
+// (cmake --build build --target update-screenshots, or scripts/update-screenshots.sh).
+#include "medialoop/MeshIO.h"
+#include "medialoop/ShapeGenerators.h"
+
+#include <gtest/gtest.h>
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace medialoop;
+
+namespace {
+
+constexpr int kChannelTolerance = 8;
+constexpr double kMaxDifferingFraction = 0.01;
+constexpr int kWidth = 640, kHeight = 480;
+
+struct Image {
+    int w = 0, h = 0;
+    std::vector<unsigned char> rgb;  // 3 bytes per pixel
+    const unsigned char* at(int i) const { return rgb.data() + 3 * std::size_t(i); }
+    int pixels() const { return w * h; }
+};
+
+bool loadPng(const std::string& path, Image& img) {
+    int n = 0;
+    unsigned char* d = stbi_load(path.c_str(), &img.w, &img.h, &n, 3);
+    if (!d) return false;
+    img.rgb.assign(d, d + std::size_t(img.w) * std::size_t(img.h) * 3);
+    stbi_image_free(d);
+    return true;
+}
+
+bool updating() {
+    const char* e = std::getenv("MEDIALOOP_UPDATE_SCREENSHOTS");
+    return e && *e && std::string(e) != "0";
+}
+
+// Hue in degrees [0, 360), saturation and value in [0, 1].
+void hsv(const unsigned char* p, float& h, float& s, float& v) {
+    const float r = p[0] / 255.0f, g = p[1] / 255.0f, b = p[2] / 255.0f;
+    const float mx = std::max({r, g, b}), mn = std::min({r, g, b}), d = mx - mn;
+    v = mx;
+    s = mx > 0 ? d / mx : 0;
+    if (d <= 1e-6f) {
+        h = 0;
+        return;
+    }
+    if (mx == r)
+        h = 60.0f * std::fmod((g - b) / d, 6.0f);
+    else if (mx == g)
+        h = 60.0f * ((b - r) / d + 2.0f);
+    else
+        h = 60.0f * ((r - g) / d + 4.0f);
+    if (h < 0) h += 360.0f;
+}
+
+double backgroundFraction(const Image& img) {
+    long n = 0;
+    for (int i = 0; i < img.pixels(); ++i) {
+        const unsigned char* p = img.at(i);
+        if (p[0] >= 250 && p[1] >= 250 && p[2] >= 250) ++n;
+    }
+    return double(n) / img.pixels();
+}
+
+// Fraction of pixels with hue in [h0, h1] (wrapping), saturation >= sMin, value >= vMin.
+double hueFraction(const Image& img, float h0, float h1, float sMin = 0.35f, float vMin = 0.15f) {
+    long n = 0;
+    for (int i = 0; i < img.pixels(); ++i) {
+        float h, s, v;
+        hsv(img.at(i), h, s, v);
+        if (s < sMin || v < vMin) continue;
+        const bool in = h0 <= h1 ? (h >= h0 && h <= h1) : (h >= h0 || h <= h1);
+        if (in) ++n;
+    }
+    return double(n) / img.pixels();
+}
+
+// Number of 30-degree hue bins holding at least MIN_FRACTION of the image (saturated pixels).
+int hueBins(const Image& img, double minFraction, float sMin = 0.35f) {
+    std::vector<long> bins(12, 0);
+    for (int i = 0; i < img.pixels(); ++i) {
+        float h, s, v;
+        hsv(img.at(i), h, s, v);
+        if (s >= sMin && v >= 0.15f) ++bins[std::size_t(int(h / 30.0f) % 12)];
+    }
+    int n = 0;
+    for (long b : bins)
+        if (double(b) / img.pixels() >= minFraction) ++n;
+    return n;
+}
+
+class ExplorerScreenshots : public ::testing::Test {
+protected:
+    static fs::path out() { return fs::path(SCREENSHOT_OUT_DIR); }
+
+    static void SetUpTestSuite() {
+        fs::create_directories(out());
+        writeObj((out() / "cuboid.obj").string(), makeCuboid(2, 1, 1));
+        writeObj((out() / "cross.obj").string(), crossPrism());
+        // A fixed camera per scene, so the references do not depend on framing code.
+        writeCamera("cam-cuboid.json", "[0, 0, 0]", 4.6, 0.7, 0.45);
+        writeCamera("cam-cuboid-close.json", "[0, 0, 0]", 2.9, 0.7, 0.45);
+        writeCamera("cam-cross.json", "[0, 0, 0]", 8.5, 0.45, 0.95);
+    }
+
+    static void writeCamera(const std::string& name, const std::string& target, double dist, double yaw,
+                            double pitch) {
+        std::ofstream f(out() / name);
+        f << "{\"target\": " << target << ", \"distance\": " << dist << ", \"yaw\": " << yaw
+          << ", \"pitch\": " << pitch << ", \"fov_deg\": 35, \"scene_radius\": 2.0}\n";
+    }
+
+    // Plus-shaped prism (arms 1.5 long, 1 wide, 0.8 high): four concave edges, so its
+    // limit surface has an outer medial axis (sheets along the diagonals).
+    static TriMesh crossPrism() {
+        const double a = 0.5, b = 1.5, h = 0.8;
+        const double poly[12][2] = {{a, -a}, {b, -a}, {b, a},   {a, a},   {a, b},   {-a, b},
+                                    {-a, a}, {-b, a}, {-b, -a}, {-a, -a}, {-a, -b}, {a, -b}};
+        TriMesh m;
+        for (double z : {-h / 2, h / 2})
+            for (const auto& p : poly) m.points.emplace_back(p[0], p[1], z);
+        m.points.emplace_back(0, 0, -h / 2);
+        m.points.emplace_back(0, 0, h / 2);
+        const int n = 12, cb = 24, ct = 25;
+        for (int i = 0; i < n; ++i) {
+            const int j = (i + 1) % n;
+            m.faces.push_back({i, j, n + j});
+            m.faces.push_back({i, n + j, n + i});
+            m.faces.push_back({ct, n + i, n + j});
+            m.faces.push_back({cb, j, i});
+        }
+        return m;
+    }
+
+    // Renders NAME with ARGS (run in the output folder, so paths in the panel are short).
+    Image render(const std::string& name, const std::string& args) {
+        const fs::path png = out() / (name + ".png");
+        fs::remove(png);
+        const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
+                                "' --headless --no-cache --size " + std::to_string(kWidth) + "x" +
+                                std::to_string(kHeight) + " --screenshot '" + png.string() + "' " + args +
+                                " > '" + name + ".log' 2>&1";
+        const int rc = std::system(cmd.c_str());
+        Image img;
+        EXPECT_EQ(rc, 0) << cmd << "\n(see " << (out() / (name + ".log")).string() << ")";
+        EXPECT_TRUE(loadPng(png.string(), img)) << "no image " << png;
+        return img;
+    }
+
+    // Compares IMG with the reference (or replaces it when updating); CHECK runs the
+    // content checks on both.
+    template <class Check>
+    void compare(const std::string& name, const Image& img, Check check) {
+        ASSERT_GT(img.pixels(), 0);
+        {
+            SCOPED_TRACE("render " + name);
+            check(img);
+        }
+        const fs::path ref = fs::path(SCREENSHOT_DIR) / (name + ".png");
+        if (updating()) {
+            ASSERT_FALSE(::testing::Test::HasFailure()) << "not updating " << ref << ": the render fails its checks";
+            fs::create_directories(ref.parent_path());
+            fs::copy_file(out() / (name + ".png"), ref, fs::copy_options::overwrite_existing);
+            std::printf("updated %s\n", ref.string().c_str());
+            return;
+        }
+        Image r;
+        ASSERT_TRUE(loadPng(ref.string(), r))
+            << "missing reference " << ref << " (cmake --build <build> --target update-screenshots)";
+        {
+            SCOPED_TRACE("reference " + name);
+            check(r);
+        }
+        ASSERT_EQ(r.w, img.w);
+        ASSERT_EQ(r.h, img.h);
+        long differing = 0;
+        std::vector<unsigned char> diff(r.rgb.size());
+        for (int i = 0; i < img.pixels(); ++i) {
+            const unsigned char *a = img.at(i), *b = r.at(i);
+            int d = 0;
+            for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a[c]) - int(b[c])));
+            unsigned char* o = diff.data() + 3 * std::size_t(i);
+            if (d > kChannelTolerance) {
+                ++differing;
+                o[0] = 255, o[1] = 0, o[2] = 0;
+            } else {
+                for (int c = 0; c < 3; ++c) o[c] = (unsigned char)(160 + b[c] * 95 / 255);
+            }
+        }
+        const double fraction = double(differing) / img.pixels();
+        if (fraction > kMaxDifferingFraction) {
+            const fs::path d = out() / (name + "-diff.png");
+            stbi_write_png(d.string().c_str(), img.w, img.h, 3, diff.data(), img.w * 3);
+            ADD_FAILURE() << name << ": " << fraction * 100 << "% of pixels differ by more than " << kChannelTolerance
+                          << "/255 (limit " << kMaxDifferingFraction * 100 << "%); render "
+                          << (out() / (name + ".png")) << ", diff " << d;
+        }
+    }
+};
+
+TEST_F(ExplorerScreenshots, LimitSurfacePatchColours) {
+    const Image img = render("surface-patches",
+                             "--mesh cuboid.obj --camera cam-cuboid.json --layers patches,control,extraordinary");
+    compare("surface-patches", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.08);
+        EXPECT_GE(hueBins(im, 0.004), 5) << "patch colours: expected many distinct hues";
+        EXPECT_GT(hueFraction(im, 20, 40, 0.7f, 0.6f), 0.0003) << "orange extraordinary-vertex markers";
+    });
+}
+
+TEST_F(ExplorerScreenshots, InnerMedialAxis) {
+    const Image img = render("ma-inner", "--mesh cuboid.obj --camera cam-cuboid.json --layers ma-inner,control");
+    compare("ma-inner", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.03);
+        EXPECT_GT(hueFraction(im, 350, 15), 0.02) << "the inner-MA red";
+    });
+}
+
+TEST_F(ExplorerScreenshots, OuterMedialAxis) {
+    const Image img = render("ma-outer", "--mesh cross.obj --camera cam-cross.json --layers ma-outer,surface "
+                                         "--opacity surface=0.5");
+    compare("ma-outer", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.10);
+        EXPECT_GT(hueFraction(im, 205, 235), 0.03) << "the outer-MA blue";
+    });
+}
+
+TEST_F(ExplorerScreenshots, LfsColourMap) {
+    const Image img = render("lfs", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers lfs");
+    compare("lfs", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
+        // viridis spans blue-violet, teal, green and yellow
+        EXPECT_GE(hueBins(im, 0.003), 3) << "several viridis colours";
+        EXPECT_GT(hueFraction(im, 45, 75), 0.002) << "viridis yellow (high lfs)";
+        EXPECT_GT(hueFraction(im, 160, 260), 0.002) << "viridis teal/blue (low lfs)";
+    });
+}
+
+TEST_F(ExplorerScreenshots, EpsSamplingDepth) {
+    const Image img = render("eps-depth", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers eps");
+    compare("eps-depth", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
+        EXPECT_GE(hueBins(im, 0.003, 0.3f), 2) << "depth colours";
+    });
+}
+
+TEST_F(ExplorerScreenshots, MedialSphereAtFootPoint) {
+    const Image img = render("sphere", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers surface,spheres "
+                                       "--opacity surface=0.3 --pick-vertex 20");
+    compare("sphere", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
+        EXPECT_GT(hueFraction(im, 340, 20, 0.25f), 0.01) << "the inner sphere";
+        EXPECT_GT(hueFraction(im, 50, 70, 0.6f, 0.8f), 0.00005) << "the yellow foot point";
+    });
+}
+
+TEST_F(ExplorerScreenshots, UiPanel) {
+    const Image img = render("ui", "--mesh cuboid.obj --camera cam-cuboid.json --layers patches,control "
+                                   "--ui --no-timings --assets-dir . --pick-vertex 20");
+    compare("ui", img, [](const Image& im) {
+        // The panel: dark pixels down the left side, the ImGui progress-bar yellow.
+        long dark = 0, total = 0;
+        for (int y = 20; y < im.h - 20; ++y)
+            for (int x = 12; x < 300; ++x) {
+                const unsigned char* p = im.at(y * im.w + x);
+                ++total;
+                if (p[0] < 90 && p[1] < 90 && p[2] < 110) ++dark;
+            }
+        EXPECT_GT(double(dark) / double(total), 0.4) << "the panel background";
+        EXPECT_GT(hueFraction(im, 40, 50, 0.8f, 0.7f), 0.002) << "progress bars";
+        EXPECT_GE(hueBins(im, 0.003), 4) << "the patch-coloured surface";
+    });
+}
+
+}  // namespace
