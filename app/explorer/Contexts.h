@@ -28,7 +28,7 @@ private:
 // A GLFW window with an OpenGL 3.3 core context.
 class WindowContext {
 public:
-    WindowContext(int width, int height, const std::string& title, bool vsync);  // throws
+    WindowContext(int width, int height, const std::string& title, bool vsync, int msaaSamples);  // throws
     ~WindowContext();
     WindowContext(const WindowContext&) = delete;
     WindowContext& operator=(const WindowContext&) = delete;

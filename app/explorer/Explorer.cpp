@@ -81,14 +81,16 @@ bool Explorer::syncWithModel() {
 
 void Explorer::renderScene(int w, int h) {
     const auto t0 = std::chrono::steady_clock::now();
-    renderer.render(layers, camera, w, h, settings);
+    renderer.render(layers, camera, sceneX(w), w, h, settings);
     lastRenderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Explorer::pickAt(float px, float py, int w, int h) {
     if (!shown) return;
     glm::vec3 o, d, hit;
-    camera.ray(px, py, w, h, o, d);
+    const int x0 = sceneX(w);
+    if (px < float(x0)) return;
+    camera.ray(px - float(x0), py, w - x0, h, o, d);
     if (!layers.raycast(o, d, hit)) {
         layers.pick(*shown, -1);
         return;

@@ -42,6 +42,9 @@ public:
     bool syncWithModel();
     // Renders the scene (and the panel when UI is on: the caller wraps the ImGui frame).
     void renderScene(int w, int h);
+    // Left edge of the 3D view: right of the panel when the panel is shown.
+    int sceneX(int w) const { return showUi && w > 2 * kPanelWidth ? kPanelWidth : 0; }
+    static constexpr int kPanelWidth = 366;
     void drawPanel(int w, int h);  // ImGui calls; Panel.cpp
     void pickAt(float px, float py, int w, int h);
     void pickVertex(int v);

@@ -115,28 +115,52 @@ void Layers::applyLayerList(const std::string& list) {
 
 void Layers::rebuild(const PipelineResult& r, int level) {
     const auto t0 = std::chrono::steady_clock::now();
+    // Only the parts whose inputs changed are rebuilt (each pipeline stage publishes a new
+    // snapshot that shares the earlier stages' objects).
+    const bool geomChanged = r.mesh.get() != lastMesh_ || r.surface.get() != lastSurface_ || level != displayLevel;
+    const bool lfsChanged = geomChanged || r.lfs.get() != lastLfs_;
+    const bool axisChanged = r.axis.get() != lastAxis_;
+    const bool epsChanged = r.eps.get() != lastEps_;
+    lastMesh_ = r.mesh.get();
+    lastSurface_ = r.surface.get();
+    lastLfs_ = r.lfs.get();
+    lastAxis_ = r.axis.get();
+    lastEps_ = r.eps.get();
     displayLevel = level;
-    hasGeometry = false;
-    for (auto& l : layers) l.available = false;
-    control.clear();
-    extraordinary.clear();
-    surface.clear();
-    tessWire.clear();
-    maInner.clear();
-    maOuter.clear();
-    eps.clear();
-    epsWire.clear();
-    epsSamples = epsTriangles = epsMaxDepth = 0;
-    display_.reset();
-    surfaceCpu_.clear();
-    displayLfsPerVertex_.clear();
-    hasLfs = false;
-    displayTriangles = innerTriangles = outerTriangles = innerDropped = outerDropped = 0;
+    if (geomChanged) {
+        hasGeometry = false;
+        for (LayerId id : {LayerId::Control, LayerId::Extraordinary, LayerId::Surface, LayerId::TessWire})
+            (*this)[id].available = false;
+        control.clear();
+        extraordinary.clear();
+        surface.clear();
+        tessWire.clear();
+        display_.reset();
+        surfaceCpu_.clear();
+        displayTriangles = 0;
+    }
+    if (lfsChanged) {
+        displayLfsPerVertex_.clear();
+        hasLfs = false;
+    }
+    if (axisChanged) {
+        (*this)[LayerId::MaInner].available = (*this)[LayerId::MaOuter].available = false;
+        maInner.clear();
+        maOuter.clear();
+        innerTriangles = outerTriangles = innerDropped = outerDropped = 0;
+    }
+    if (epsChanged) {
+        (*this)[LayerId::Eps].available = false;
+        eps.clear();
+        epsWire.clear();
+        epsSamples = epsTriangles = epsMaxDepth = 0;
+    }
     innerStatus.fill(0);
     outerStatus.fill(0);
+    (*this)[LayerId::Spheres].available = false;
 
     // Control mesh wireframe and extraordinary vertices.
-    if (r.mesh) {
+    if (geomChanged && r.mesh) {
         const TriMesh& m = r.mesh->mesh;
         std::vector<int> valence(m.points.size(), 0);
         std::vector<Vertex> lines;
@@ -176,7 +200,7 @@ void Layers::rebuild(const PipelineResult& r, int level) {
     }
 
     // Limit surface at the display level.
-    if (r.surface) {
+    if (geomChanged && r.surface) {
         display_ = std::make_unique<Tessellation>(tessellate(*r.surface, level));
         const Tessellation& t = *display_;
         glm::vec3 blo(std::numeric_limits<float>::max()), bhi(-std::numeric_limits<float>::max());
@@ -240,8 +264,10 @@ void Layers::rebuild(const PipelineResult& r, int level) {
         (*this)[LayerId::TessWire].available = true;
         hasGeometry = true;
 
+    }
 #if MEDIALOOP_HAVE_PIPELINE
-        if (r.lfs) {
+        if (lfsChanged && r.lfs && display_) {
+            const Tessellation& t = *display_;
             std::vector<Vec3> qs;
             qs.reserve(t.vertices.size());
             for (const auto& s : t.vertices) qs.push_back(s.geom.p);
@@ -261,8 +287,7 @@ void Layers::rebuild(const PipelineResult& r, int level) {
             }
         }
 #endif
-        uploadSurfaceColors();
-    }
+    if (lfsChanged) uploadSurfaceColors();
     maScale = glm::length(hi - lo);
 
     // Medial axis soups.
@@ -285,7 +310,7 @@ void Layers::rebuild(const PipelineResult& r, int level) {
         count = int(s.triangles.size());
         dropped = s.droppedTriangles;
     };
-    if (r.axis) {
+    if (axisChanged && r.axis) {
         soup(r.axis->inner, maInner, innerTriangles, innerDropped);
         soup(r.axis->outer, maOuter, outerTriangles, outerDropped);
         (*this)[LayerId::MaInner].available = innerTriangles > 0;
@@ -300,7 +325,7 @@ void Layers::rebuild(const PipelineResult& r, int level) {
     // eps-sampled mesh: flat triangles coloured by the recursion depth of their deepest
     // corner (depth 0 = control vertex), plus its edges.
 #if MEDIALOOP_HAVE_PIPELINE
-    if (r.eps) {
+    if (epsChanged && r.eps) {
         const EpsSampling& e = *r.eps;
         std::vector<Vertex> v, wire;
         v.reserve(e.triangles.size() * 3);

@@ -74,7 +74,7 @@ public:
     // "patches" and "lfs" switch the surface colouring. Throws InputError for unknown names.
     void applyLayerList(const std::string& list);
 
-    // Rebuilds every GPU mesh from R (the display tessellation at DISPLAY_LEVEL).
+    // Rebuilds the GPU meshes whose inputs in R changed (the surface at DISPLAY_LEVEL).
     void rebuild(const medialoop::PipelineResult& r, int displayLevel);
     void setColoring(SurfaceColoring c);
     SurfaceColoring coloring() const { return coloring_; }
@@ -118,6 +118,8 @@ public:
 private:
     void uploadSurfaceColors();
     SurfaceColoring coloring_ = SurfaceColoring::Uniform;
+    const void *lastMesh_ = nullptr, *lastSurface_ = nullptr, *lastLfs_ = nullptr, *lastAxis_ = nullptr,
+               *lastEps_ = nullptr;
     std::unique_ptr<medialoop::Tessellation> display_;
     std::vector<Vertex> surfaceCpu_;
     std::vector<int> surfaceTriPatch_;

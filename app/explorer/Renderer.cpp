@@ -62,13 +62,15 @@ glm::vec4 Renderer::clipPlane(const Layers& layers, const ClipPlaneSettings& c) 
     return glm::vec4(-n, glm::dot(n, p));
 }
 
-void Renderer::render(const Layers& L, const Camera& cam, int w, int h, const RenderSettings& s) {
-    glViewport(0, 0, w, h);
+void Renderer::render(const Layers& L, const Camera& cam, int x0, int fullW, int h, const RenderSettings& s) {
+    glViewport(0, 0, fullW, h);
     glClearColor(s.background.r, s.background.g, s.background.b, 1.0f);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (!L.hasGeometry) return;
+    const int w = std::max(fullW - x0, 16);
+    glViewport(fullW - w, 0, w, h);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);

@@ -33,7 +33,8 @@ public:
     // Needs a current GL 3.3 context with glad loaded. Throws std::runtime_error.
     void init(const std::string& shaderDir);
     void reloadShaders();  // throws; keeps the old programs on failure
-    void render(const Layers& layers, const Camera& camera, int width, int height, const RenderSettings& s);
+    // Clears the whole WIDTH x HEIGHT framebuffer, draws the scene in the part right of X0.
+    void render(const Layers& layers, const Camera& camera, int x0, int width, int height, const RenderSettings& s);
     const std::string& shaderDir() const { return shaderDir_; }
     GLuint colormapTexture() const { return colormap_; }
 

@@ -14,14 +14,14 @@ namespace {
 void glfwError(int code, const char* msg) { (void)code, (void)msg; }
 }  // namespace
 
-WindowContext::WindowContext(int width, int height, const std::string& title, bool vsync) {
+WindowContext::WindowContext(int width, int height, const std::string& title, bool vsync, int msaaSamples) {
     glfwSetErrorCallback(glfwError);
     if (!glfwInit()) throw std::runtime_error("cannot initialise GLFW (no display? use --headless)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    glfwWindowHint(GLFW_SAMPLES, msaaSamples);
     window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!window_) {
         glfwTerminate();

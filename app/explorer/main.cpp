@@ -96,6 +96,7 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
                  std::to_string(app.shown->foot ? app.shown->foot->vertices.size() : 0) + " foot points)");
         app.pickVertex(pickVertex);
     }
+    app.showUi = ui;
     if (ui) imguiInit(nullptr);
     // Two frames with the panel: ImGui sizes auto-fit windows on the first.
     const int frames = ui ? 3 : 1;
@@ -125,8 +126,8 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
     return 0;
 }
 
-int runWindow(Explorer& app, int w, int h, bool vsync, int maxFrames, const std::string& screenshot) {
-    WindowContext win(w, h, "medialoop explorer", vsync);
+int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, const std::string& screenshot) {
+    WindowContext win(w, h, "medialoop explorer", vsync, msaa);
     g_app = &app;
     glfwSetMouseButtonCallback(win.window(), cbMouseButton);
     glfwSetCursorPosCallback(win.window(), cbCursor);
@@ -187,7 +188,7 @@ int main(int argc, char** argv) {
     ExplorerOptions opt;
     std::string meshPos, meshOpt, size = "1280x800", screenshot, layerList, clip;
     bool headless = false, ui = false, vsync = true, noCache = false;
-    int pickVertex = -1, frames = 0;
+    int pickVertex = -1, frames = 0, msaa = 4;
     cli.add_option("mesh", meshPos, "Control mesh (OBJ, OFF, PLY, STL)");
     cli.add_option("--mesh", meshOpt, "Control mesh (same as the positional argument)");
     cli.add_flag("--headless", headless, "Render offscreen through OSMesa, write --screenshot, exit");
@@ -216,6 +217,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> opacities;
     cli.add_option("--opacity", opacities, "Layer opacity LAYER=F, e.g. --opacity surface=0.4 (repeatable)");
     cli.add_flag("!--no-vsync", vsync, "Window: do not wait for vertical sync");
+    cli.add_option("--msaa", msaa, "Window: multisample anti-aliasing samples (0: off)")->capture_default_str();
     cli.add_option("--frames", frames, "Window: exit after this many frames (0: run until closed)");
     cli.add_option("--shader-dir", opt.shaderDir, "GLSL folder")->capture_default_str();
     cli.add_option("--assets-dir", opt.assetsDir, "Folder listed in the panel's asset list")->capture_default_str();
@@ -265,7 +267,7 @@ int main(int argc, char** argv) {
             return runHeadless(app, w, h, screenshot, ui, pickVertex, layerList);
         }
         if (!layerList.empty()) app.layers.applyLayerList(layerList);
-        return runWindow(app, w, h, vsync, frames, screenshot);
+        return runWindow(app, w, h, vsync, msaa, frames, screenshot);
     } catch (const InputError& e) {
         fail(e.what());
     } catch (const std::exception& e) {

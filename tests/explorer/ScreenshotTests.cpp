@@ -156,12 +156,12 @@ protected:
     }
 
     // Renders NAME with ARGS (run in the output folder, so paths in the panel are short).
-    Image render(const std::string& name, const std::string& args) {
+    Image render(const std::string& name, const std::string& args, int w = kWidth, int h = kHeight) {
         const fs::path png = out() / (name + ".png");
         fs::remove(png);
         const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
-                                "' --headless --no-cache --size " + std::to_string(kWidth) + "x" +
-                                std::to_string(kHeight) + " --screenshot '" + png.string() + "' " + args +
+                                "' --headless --no-cache --size " + std::to_string(w) + "x" +
+                                std::to_string(h) + " --screenshot '" + png.string() + "' " + args +
                                 " > '" + name + ".log' 2>&1";
         const int rc = std::system(cmd.c_str());
         Image img;
@@ -279,12 +279,13 @@ TEST_F(ExplorerScreenshots, MedialSphereAtFootPoint) {
 
 TEST_F(ExplorerScreenshots, UiPanel) {
     const Image img = render("ui", "--mesh cuboid.obj --camera cam-cuboid.json --layers patches,control "
-                                   "--ui --no-timings --assets-dir . --pick-vertex 20");
+                                   "--ui --no-timings --assets-dir . --pick-vertex 20",
+                             1024, 640);
     compare("ui", img, [](const Image& im) {
         // The panel: dark pixels down the left side, the ImGui progress-bar yellow.
         long dark = 0, total = 0;
         for (int y = 20; y < im.h - 20; ++y)
-            for (int x = 12; x < 300; ++x) {
+            for (int x = 12; x < 340; ++x) {
                 const unsigned char* p = im.at(y * im.w + x);
                 ++total;
                 if (p[0] < 90 && p[1] < 90 && p[2] < 110) ++dark;
