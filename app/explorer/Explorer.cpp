@@ -55,15 +55,10 @@ bool Explorer::syncWithModel() {
     auto r = model.result();
     shownGeneration = g;
     if (!r) return false;
-    // Rebuild only when something the layers show changed (new snapshot objects).
-    const bool same = shown && shown->mesh == r->mesh && shown->surface == r->surface && shown->axis == r->axis &&
-                      shown->spheres == r->spheres && shown->lfs == r->lfs && shown->foot == r->foot;
+    // Layers rebuild only the parts whose inputs changed (each stage publishes a snapshot).
     const bool newMesh = !shown || shown->mesh != r->mesh;
     shown = r;
-    if (same) return true;
-    const int keepPick = newMesh ? -1 : layers.pickInfo.vertex;
-    layers.pickInfo = PickInfo{};
-    layers.pickInfo.vertex = keepPick;
+    if (newMesh) layers.pickInfo = PickInfo{};
     const bool keepLfsRange = !newMesh && layers.hasLfs;
     const float lmin = layers.lfsMin, lmax = layers.lfsMax;
     layers.rebuild(*r, opt.displayLevel);
