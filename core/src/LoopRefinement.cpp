@@ -14,7 +14,7 @@ using namespace OpenSubdiv;
 struct Point3 {
     double x = 0, y = 0, z = 0;
     void Clear() { x = y = z = 0; }
-    void AddWithWeight(const Point3& p, float w) {
+    void AddWithWeight(const Point3& p, double w) {
         x += w * p.x;
         y += w * p.y;
         z += w * p.z;
@@ -42,7 +42,9 @@ TriMesh loopRefine(const TriMesh& control, int times) {
     std::vector<Point3> buffer(refiner->GetNumVerticesTotal());
     for (std::size_t i = 0; i < control.points.size(); ++i)
         buffer[i] = {control.points[i].x(), control.points[i].y(), control.points[i].z()};
-    Far::PrimvarRefiner primvar(*refiner);
+    // Double-precision weights: Far::PrimvarRefiner's float weights would move extraordinary
+    // vertices by ~1e-8 D and so change the limit surface.
+    Far::PrimvarRefinerReal<double> primvar(*refiner);
     Point3* src = buffer.data();
     for (int level = 1; level <= times; ++level) {
         Point3* dst = src + refiner->GetLevel(level - 1).GetNumVertices();
