@@ -19,6 +19,7 @@ add_library(medialoop_core STATIC
   src/EpsTriangulation.cpp
   src/Pipeline.cpp
   src/ResultIO.cpp
+  src/EpsAnalysis.cpp
 )
 target_include_directories(medialoop_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(medialoop_core

@@ -8,6 +8,7 @@ add_executable(medialoop
   CommandBench.cpp
   PipelineOptions.cpp
   CommandAxis.cpp
+  CommandSample.cpp
 )
 target_link_libraries(medialoop PRIVATE medialoop_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(medialoop PRIVATE ${MEDIALOOP_WARNINGS})

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
     cli::registerMeshOps(app, g, cmds);
     cli::registerTessellate(app, g, cmds);
     cli::registerAxis(app, g, cmds);
+    cli::registerSample(app, g, cmds);
+    cli::registerAnalyze(app, g, cmds);
     cli::registerBench(app, g, cmds);
 
     try {

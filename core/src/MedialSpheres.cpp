@@ -96,32 +96,35 @@ void makeUnbounded(MedialSphere& m, const SearchContext& c) {
 }
 
 // Shrinking ball: the tangent ball through the nearest surface point q of the current
-// centre, r <- |q - p|^2 / (2 <d, q - p>), until the ball is empty.
+// centre, r <- |q - p|^2 / (2 <d, q - p>), until no surface point is closer than r - tau.
+// Every tangent ball through a surface point contains the medial ball, so r never drops
+// below the medial radius; it stops only at a certified empty ball.
 MedialSphere shrinkingBall(const SearchContext& c) {
     MedialSphere m;
     const bool curvatureLimited = c.rho < c.r0;
     double r = std::min(c.r0, c.rho);
-    bool touched = false;
+    bool touched = false, empty = false;
     int it = 0;
     for (; it < kMaxSphereSteps; ++it) {
         const Vec3 centre = c.p + r * c.d;
         SurfaceHit hit = c.bvh.pointInside(centre, r - c.tau, c.cp);
         m.closestPointCalls += hit.closestPointCalls;
-        if (hit.patch < 0) break;  // empty: only the foot point is within r - tau
+        if (hit.patch < 0) {
+            empty = true;
+            break;
+        }
         const Vec3 w = hit.p - c.p;
         const double h = 2 * c.d.dot(w);
         if (!(h > 0)) break;
-        const double rn = w.squaredNorm() / h;
         setTouch(m, hit);
         touched = true;
-        const bool done = r - rn < c.tau;
-        r = std::min(r, rn);
-        if (done) break;
+        r = std::min(r - c.tau, w.squaredNorm() / h);  // strictly decreasing: no stall on round-off
+        if (!(r > 0)) break;
     }
     m.iterations = it;
-    m.radius = r;
-    m.centre = c.p + r * c.d;
-    if (it >= kMaxSphereSteps) m.status = SphereStatus::IterationCap;
+    m.radius = std::max(r, 0.0);
+    m.centre = c.p + m.radius * c.d;
+    if (!empty) m.status = SphereStatus::IterationCap;
     else if (touched) m.status = SphereStatus::Converged;
     else if (curvatureLimited) m.status = SphereStatus::Focal;
     else if (c.fallback) makeUnbounded(m, c);

@@ -263,9 +263,11 @@ SurfaceHit PatchBvh::nearest(const Vec3& q, double radius, const ClosestPointOpt
     best.distance = radius;
     const auto cands = nearCandidates(q, radius);
     best.candidates = int(cands.size());
+    ClosestPointOptions certify = options;
+    certify.multiStart = std::max(options.multiStart, 4);
     for (const auto& [lb, k] : cands) {
         if (lb >= best.distance) break;  // sorted: no later patch can be closer
-        PatchPoint pp = closestPointOnPatch(surface_, grid_, k, q, options);
+        PatchPoint pp = closestPointOnPatch(surface_, grid_, k, q, certify);
         ++best.closestPointCalls;
         best.newtonIterations += pp.iterations;
         if (pp.distance < best.distance) {

@@ -2,6 +2,7 @@
 
 #include <boost/math/tools/minima.hpp>
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +27,15 @@ namespace {
 using Mat2 = Eigen::Matrix2d;
 
 bool insideT(const Vec2& x) { return x.x() >= 0 && x.y() >= 0 && x.x() + x.y() <= 1; }
+
+// Largest s >= 0 with a + s d inside T (a inside T).
+double maxStepInT(const Vec2& a, const Vec2& d) {
+    double s = std::numeric_limits<double>::infinity();
+    if (d.x() < 0) s = std::min(s, -a.x() / d.x());
+    if (d.y() < 0) s = std::min(s, -a.y() / d.y());
+    if (d.x() + d.y() > 0) s = std::min(s, (1 - a.x() - a.y()) / (d.x() + d.y()));
+    return std::isfinite(s) ? std::max(0.0, s) : 0.0;
+}
 
 // Point of segment [a, b] (a inside T) where it leaves T.
 Vec2 clipToT(const Vec2& a, const Vec2& b) {
@@ -98,12 +108,15 @@ double tangentialResidual(const SurfacePoint& sp, const Vec3& r) {
     return std::sqrt(a * a + b * b);
 }
 
-// 1D refinement along the edge of T nearest to UV (seed: "1D boundary refinement").
-Iterate refineOnEdge(const LimitSurface& s, const PatchSampleGrid& g, int patch, const Vec3& q, const Vec2& uv,
+// Distance in (u, v) from UV to edge E of T (edge j runs from corner j to corner j+1).
+double edgeDistance(const Vec2& uv, int e) {
+    return e == 0 ? std::abs(uv.y()) : (e == 1 ? std::abs(1 - uv.x() - uv.y()) / std::sqrt(2.0) : std::abs(uv.x()));
+}
+
+// 1D refinement along edge E of T (seed: "1D boundary refinement").
+Iterate refineOnEdge(const LimitSurface& s, const PatchSampleGrid& g, int patch, const Vec3& q, int e,
                      const ClosestPointOptions& o, int& iterations) {
     static const Vec2 corners[3] = {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)};
-    const double dist[3] = {std::abs(uv.y()), std::abs(1 - uv.x() - uv.y()) / std::sqrt(2.0), std::abs(uv.x())};
-    const int e = int(std::min_element(dist, dist + 3) - dist);
     const Vec2 A = corners[e], B = corners[(e + 1) % 3], ab = B - A;
     auto at = [&](double t) { return evalAt(s, patch, A + t * ab, q); };
 
@@ -159,26 +172,26 @@ Iterate refineOnEdge(const LimitSurface& s, const PatchSampleGrid& g, int patch,
     return it;
 }
 
-}  // namespace
-
-PatchPoint closestPointOnPatch(const LimitSurface& s, const PatchSampleGrid& g, int patch, const Vec3& q,
-                               const ClosestPointOptions& o) {
-    PatchPoint out;
-    out.patch = patch;
-    double startD2 = 0;
-    Iterate it = evalAt(s, patch, startValue(g, patch, q, o.tauUV, startD2), q);
+struct NewtonResult {
+    Iterate it;
     bool onBoundary = false;
-    int stallCount = 0;
     ClosestPointStop stop = ClosestPointStop::IterationCap;
+    int iterations = 0;
+};
+
+// The 2D Newton phase from START until convergence, a stop criterion, or leaving T.
+NewtonResult newton2D(const LimitSurface& s, int patch, const Vec3& q, Iterate it, const ClosestPointOptions& o) {
+    NewtonResult res;
+    int stallCount = 0;
     int k = 0;
     for (; k < o.maxIterations; ++k) {
         const Vec3 r = it.sp.p - q;
         if (o.stopBelow > 0 && it.f < o.stopBelow * o.stopBelow) {
-            stop = ClosestPointStop::EarlyExit;
+            res.stop = ClosestPointStop::EarlyExit;
             break;
         }
         if (tangentialResidual(it.sp, r) < o.tauMesh) {
-            stop = ClosestPointStop::Converged;
+            res.stop = ClosestPointStop::Converged;
             break;
         }
         const Vec2 grad(2 * it.sp.du.dot(r), 2 * it.sp.dv.dot(r));
@@ -186,23 +199,47 @@ PatchPoint closestPointOnPatch(const LimitSurface& s, const PatchSampleGrid& g, 
         H(0, 0) = 2 * (it.sp.du.dot(it.sp.du) + it.sp.duu.dot(r));
         H(0, 1) = H(1, 0) = 2 * (it.sp.du.dot(it.sp.dv) + it.sp.duv.dot(r));
         H(1, 1) = 2 * (it.sp.dv.dot(it.sp.dv) + it.sp.dvv.dot(r));
+        // Singularity tests relative to the Gauss-Newton matrix 2 J^T J, so that they do not
+        // depend on the model's scale (the seed's tau_UV thresholds, made dimensionless).
+        Mat2 Hgn;
+        Hgn(0, 0) = 2 * it.sp.du.dot(it.sp.du);
+        Hgn(0, 1) = Hgn(1, 0) = 2 * it.sp.du.dot(it.sp.dv);
+        Hgn(1, 1) = 2 * it.sp.dv.dot(it.sp.dv);
+        const double gnScale = Hgn(0, 0) * Hgn(1, 1);
         Vec2 delta;
-        if (H.determinant() > o.tauUV && H(0, 0) > o.tauUV) {
+        if (H.determinant() > o.tauUV * gnScale && H(0, 0) > o.tauUV * Hgn(0, 0)) {
             delta = -H.inverse() * grad;
         } else {
-            Mat2 Hgn;
-            Hgn(0, 0) = 2 * it.sp.du.dot(it.sp.du);
-            Hgn(0, 1) = Hgn(1, 0) = 2 * it.sp.du.dot(it.sp.dv);
-            Hgn(1, 1) = 2 * it.sp.dv.dot(it.sp.dv);
-            if (std::abs(Hgn.determinant()) < o.tauUV) {
+            if (std::abs(Hgn.determinant()) < o.tauUV * gnScale) {
                 const double lambda = o.tauUV * std::max({Hgn(0, 0), Hgn(1, 1), std::abs(Hgn(0, 1))});
                 Hgn += lambda * Mat2::Identity();
             }
-            if (std::abs(Hgn.determinant()) < o.tauUV) {
+            if (!(std::abs(Hgn.determinant()) >= o.tauUV * gnScale) || !(gnScale > 0)) {
                 const double gn = grad.norm();
                 delta = gn > 0 ? Vec2(-o.tauUV * grad / gn) : Vec2::Zero();
             } else {
                 delta = -Hgn.inverse() * grad;
+            }
+        }
+        // At a saddle (H indefinite) the gradient can vanish while a lower valley lies along
+        // the direction of negative curvature: try it too, and keep whichever step is better.
+        if (!(H.determinant() > 0 && H(0, 0) > 0)) {
+            Eigen::SelfAdjointEigenSolver<Mat2> es(H);
+            if (es.eigenvalues()(0) < 0) {
+                Vec2 e = es.eigenvectors().col(0);
+                if (e.dot(grad) > 0) e = -e;
+                const double smax = maxStepInT(it.uv, e);
+                if (smax > 1e-12) {
+                    auto phi = [&](double x) {
+                        const Vec2 y = it.uv + x * e;
+                        return (s.position(patch, y.x(), y.y()) - q).squaredNorm();
+                    };
+                    auto [sb, fb] = boost::math::tools::brent_find_minima(phi, 0.0, smax, 30);
+                    const Vec2 gnTry = it.uv + delta;
+                    const double fGn = insideT(gnTry) ? (s.position(patch, gnTry.x(), gnTry.y()) - q).squaredNorm()
+                                                      : std::numeric_limits<double>::infinity();
+                    if (fb < it.f && fb < fGn) delta = sb * e;
+                }
             }
         }
         Vec2 cand = it.uv + delta;
@@ -227,7 +264,10 @@ PatchPoint closestPointOnPatch(const LimitSurface& s, const PatchSampleGrid& g, 
             };
             auto [sb, fb] = boost::math::tools::brent_find_minima(phi, 0.0, 1.0, 20);
             if (!(fb < it.f)) {
-                stop = ClosestPointStop::NoImprovement;
+                res.stop = ClosestPointStop::NoImprovement;
+                // A step that cannot improve from the boundary still wants the edge search.
+                res.onBoundary = !insideT(it.uv + 1e-9 * dir) || it.uv.x() <= 0 || it.uv.y() <= 0 ||
+                                 it.uv.x() + it.uv.y() >= 1;
                 break;
             }
             next = evalAt(s, patch, from + sb * dir, q);
@@ -236,19 +276,65 @@ PatchPoint closestPointOnPatch(const LimitSurface& s, const PatchSampleGrid& g, 
         stallCount = std::abs(std::sqrt(next.f) - std::sqrt(it.f)) < o.tauMesh ? stallCount + 1 : 0;
         it = next;
         if (hitBoundary) {
-            onBoundary = true;
+            res.onBoundary = true;
             break;
         }
         if (stallCount >= 100) {
-            stop = ClosestPointStop::Stalled;
+            res.stop = ClosestPointStop::Stalled;
             break;
         }
     }
-    int iterations = k;
-    if (onBoundary) {
-        Iterate edge = refineOnEdge(s, g, patch, q, it.uv, o, iterations);
-        if (edge.f <= it.f) it = edge;
+    res.it = it;
+    res.iterations = k;
+    return res;
+}
+
+}  // namespace
+
+namespace {
+
+// Newton (2D, then 1D on the boundary) from one start value.
+PatchPoint solveFrom(const LimitSurface& s, const PatchSampleGrid& g, int patch, const Vec3& q, const Vec2& start,
+                     const ClosestPointOptions& o) {
+    PatchPoint out;
+    out.patch = patch;
+    NewtonResult nr = newton2D(s, patch, q, evalAt(s, patch, start, q), o);
+    Iterate it = nr.it;
+    ClosestPointStop stop = nr.stop;
+    int iterations = nr.iterations;
+    if (nr.onBoundary) {
+        // 1D Newton on the edge the iterate stopped on (both edges at a corner).
         stop = ClosestPointStop::Boundary;
+        for (int e = 0; e < 3; ++e) {
+            if (edgeDistance(nr.it.uv, e) > 1e-9) continue;
+            Iterate edge = refineOnEdge(s, g, patch, q, e, o, iterations);
+            if (edge.f <= it.f) it = edge;
+        }
+        // If the descent direction at the edge optimum points into T, the minimum is interior
+        // after all: one more 2D run from there, nudged inside.
+        const Vec3 r = it.sp.p - q;
+        const Vec2 grad(2 * it.sp.du.dot(r), 2 * it.sp.dv.dot(r));
+        const Vec2 probe = it.uv - 1e-6 * grad.normalized();
+        if (grad.norm() > 0 && insideT(probe) && !(it.f <= o.tauMesh * o.tauMesh)) {
+            Vec2 inner = it.uv;
+            const double nudge = 2 * o.tauUV;
+            inner.x() = std::max(inner.x(), nudge);
+            inner.y() = std::max(inner.y(), nudge);
+            if (inner.sum() > 1 - nudge) inner *= (1 - nudge) / inner.sum();
+            NewtonResult again = newton2D(s, patch, q, evalAt(s, patch, inner, q), o);
+            iterations += again.iterations;
+            if (again.it.f < it.f) {
+                it = again.it;
+                stop = again.stop;
+                if (again.onBoundary) {
+                    for (int e = 0; e < 3; ++e) {
+                        if (edgeDistance(again.it.uv, e) > 1e-9) continue;
+                        Iterate edge = refineOnEdge(s, g, patch, q, e, o, iterations);
+                        if (edge.f <= it.f) it = edge, stop = ClosestPointStop::Boundary;
+                    }
+                }
+            }
+        }
     }
     out.u = it.uv.x();
     out.v = it.uv.y();
@@ -257,6 +343,53 @@ PatchPoint closestPointOnPatch(const LimitSurface& s, const PatchSampleGrid& g, 
     out.stop = stop;
     out.iterations = iterations;
     return out;
+}
+
+// Grid samples that are local minima of the distance to Q among their grid neighbours,
+// nearest first: one Newton start per valley the grid resolves.
+std::vector<int> localMinimaSamples(const PatchSampleGrid& g, int patch, const Vec3& q, int maxCount) {
+    const auto& pos = g.positions[patch];
+    std::vector<double> d(pos.size());
+    for (std::size_t i = 0; i < pos.size(); ++i) d[i] = (pos[i] - q).squaredNorm();
+    std::vector<std::pair<double, int>> minima;
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+        bool isMin = true;
+        for (int t : g.vertexTriangles[i])
+            for (int j : g.triangles[t])
+                if (d[j] < d[i]) isMin = false;
+        if (isMin) minima.emplace_back(d[i], int(i));
+    }
+    std::sort(minima.begin(), minima.end());
+    std::vector<int> out;
+    for (std::size_t i = 0; i < minima.size() && int(i) < maxCount; ++i) out.push_back(minima[i].second);
+    return out;
+}
+
+}  // namespace
+
+PatchPoint closestPointOnPatch(const LimitSurface& s, const PatchSampleGrid& g, int patch, const Vec3& q,
+                               const ClosestPointOptions& o) {
+    double startD2 = 0;
+    PatchPoint best = solveFrom(s, g, patch, q, startValue(g, patch, q, o.tauUV, startD2), o);
+    if (o.multiStart > 1 && best.stop != ClosestPointStop::EarlyExit) {
+        const int nearest = g.nearestSample(patch, q);
+        for (int i : localMinimaSamples(g, patch, q, o.multiStart)) {
+            if (i == nearest) continue;
+            Vec2 start = g.uv[i];
+            const double nudge = 2 * o.tauUV;
+            start.x() = std::max(start.x(), nudge);
+            start.y() = std::max(start.y(), nudge);
+            if (start.sum() > 1 - nudge) start *= (1 - nudge) / start.sum();
+            PatchPoint other = solveFrom(s, g, patch, q, start, o);
+            best.iterations += other.iterations;
+            if (other.distance < best.distance) {
+                other.iterations = best.iterations;
+                best = other;
+            }
+            if (o.stopBelow > 0 && best.distance < o.stopBelow) break;
+        }
+    }
+    return best;
 }
 
 }  // namespace medialoop

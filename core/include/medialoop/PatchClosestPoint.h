@@ -24,6 +24,9 @@ struct ClosestPointOptions {
     double tauUV = 1e-9;
     int maxIterations = 500;
     double stopBelow = -1;  // > 0: return as soon as an iterate is closer than this
+    // > 1: also start from up to this many grid samples that are local minima of the
+    // distance (shallow valleys a single start from the nearest sample can miss).
+    int multiStart = 1;
 };
 
 struct PatchPoint {

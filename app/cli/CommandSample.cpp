@@ -1,0 +1,158 @@
+#include "PipelineOptions.h"
+#include "medialoop/EpsAnalysis.h"
+#include "medialoop/Errors.h"
+#include "medialoop/MeshIO.h"
+#include "medialoop/ResultIO.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace medialoop::cli {
+namespace {
+namespace fs = std::filesystem;
+
+std::string join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
+
+nlohmann::json epsJson(const EpsSampling& e) {
+    return {{"eps", e.eps},
+            {"samples", e.samples.size()},
+            {"triangles", e.triangles.size()},
+            {"max_depth", e.maxDepth},
+            {"sub_triangles_tested", e.subTriangles},
+            {"sub_triangles_discarded_thin", e.discarded},
+            {"sub_triangles_at_depth_cap", e.depthCapped}};
+}
+
+// The largest eps in (0, 1] whose triangulation has at most TARGET triangles: the count
+// only grows as eps shrinks, so bisect on log eps.
+std::shared_ptr<const PipelineResult> fitTriangleBudget(PipelineArgs& a, const GlobalOptions& g, long target,
+                                                        nlohmann::json& trace) {
+    a.params.eps = 1.0;
+    auto best = runWithProgress(a, g);
+    if (long(best->eps->triangles.size()) > target)
+        throw InputError("--triangles " + std::to_string(target) + " is below the " +
+                         std::to_string(best->eps->triangles.size()) + " triangles of eps = 1");
+    double lo = std::log(1e-3), hi = 0.0;  // hi satisfies the budget
+    auto prev = best;
+    for (int it = 0; it < 14; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        PipelineParams p = a.params;
+        p.eps = std::exp(mid);
+        auto r = runPipeline(p, prev, {}, nullptr);  // reuses the medial axis
+        if (!r->error.empty()) throw InputError(r->error);
+        const long n = long(r->eps->triangles.size());
+        trace.push_back({{"eps", p.eps}, {"triangles", n}});
+        if (n <= target) {
+            hi = mid;
+            best = r;
+        } else {
+            lo = mid;
+        }
+        prev = r;
+    }
+    return best;
+}
+
+}  // namespace
+
+void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
+    auto a = std::make_shared<PipelineArgs>();
+    auto triangles = std::make_shared<long>(0);
+    auto* sub = app.add_subcommand("sample", "eps-sample the limit surface and triangulate the samples");
+    addPipelineOptions(sub, *a, true);
+    sub->add_option("--triangles", *triangles, "Instead of --eps: the eps whose mesh has at most N triangles, closest to N")
+        ->check(CLI::PositiveNumber);
+    cmds.add(sub, [=, &g] {
+        nlohmann::json trace = nlohmann::json::array();
+        std::shared_ptr<const PipelineResult> r;
+        if (*triangles > 0) r = fitTriangleBudget(*a, g, *triangles, trace);
+        else r = runWithProgress(*a, g);
+        prepareOutDir(a->outDir);
+        const EpsSampling& e = *r->eps;
+        writeEpsMesh(join(a->outDir, "eps_mesh.obj"), e);
+        writeEpsDepthCsv(join(a->outDir, "eps_depth.csv"), e);
+        writeEpsPoints(join(a->outDir, "eps_points.csv"), e);
+        nlohmann::json j = {{"parameters", paramsJson(r->params)}, {"sampling", epsJson(e)},
+                            {"from_cache", r->axisFromCache},     {"timings_s", timingsJson(*r)},
+                            {"peak_memory_mib", peakMemoryMiB()}};
+        std::string text = "eps = " + std::to_string(e.eps) + ": " + std::to_string(e.samples.size()) + " samples, " +
+                           std::to_string(e.triangles.size()) + " triangles, max depth " + std::to_string(e.maxDepth) +
+                           "\n";
+        if (*triangles > 0) {
+            // For comparison, the uniform tessellation nearest in triangle count (F l^2 triangles).
+            const int F = int(r->mesh->mesh.faces.size());
+            const int level = std::max(1, int(std::lround(std::sqrt(double(*triangles) / F))));
+            Tessellation t = tessellate(*r->surface, level);
+            std::vector<Vec3> normals = t.normals();
+            ObjWriteOptions w;
+            w.normals = &normals;
+            writeObj(join(a->outDir, "uniform_mesh.obj"), t.mesh(), w);
+            j["triangle_budget"] = {{"target", *triangles}, {"bisection", trace},
+                                    {"uniform_level", level}, {"uniform_triangles", t.triangles.size()}};
+            text += "uniform tessellation for comparison: level " + std::to_string(level) + ", " +
+                    std::to_string(t.triangles.size()) + " triangles (uniform_mesh.obj)\n";
+        }
+        writeTextFile(join(a->outDir, "summary.json"), j.dump(2) + "\n");
+        report(g, text + "wrote " + a->outDir + "/{eps_mesh.obj, eps_points.csv, eps_depth.csv, summary.json}\n", j);
+    });
+}
+
+void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
+    auto a = std::make_shared<PipelineArgs>();
+    auto level = std::make_shared<int>(32);
+    auto refLevel = std::make_shared<int>(16);
+    auto* sub = app.add_subcommand("analyze", "Check an eps-sampling on a finer tessellation; lfs convergence of the MA");
+    addPipelineOptions(sub, *a, true);
+    sub->add_option("--analysis-level", *level, "Level of the independent check tessellation")->capture_default_str();
+    sub->add_option("--reference-level", *refLevel, "Foot-point level of the reference MA for the lfs RMSE (0: skip)")
+        ->capture_default_str();
+    cmds.add(sub, [=, &g] {
+        if (*level < 1 || *level > 256) throw InputError("--analysis-level must be in [1, 256]");
+        if (*refLevel < 0 || *refLevel > 128) throw InputError("--reference-level must be in [0, 128]");
+        auto r = runWithProgress(*a, g);
+        ProgressBar bar(!g.quiet);
+        const EpsAnalysis an = analyzeEpsSampling(*r->surface, *r->eps, *r->lfs, *level, bar.callback());
+        nlohmann::json j = {{"parameters", paramsJson(r->params)},
+                            {"analysis_level", *level},
+                            {"analysis_points", an.points.size()},
+                            {"ratio_max", an.maxRatio},
+                            {"ratio_q50", an.q50},
+                            {"ratio_q90", an.q90},
+                            {"ratio_q99", an.q99},
+                            {"violations", an.violations},
+                            {"violation_fraction", an.violationFraction},
+                            {"samples", r->eps->samples.size()}};
+        std::string text = "analysis at level " + std::to_string(*level) + " (" + std::to_string(an.points.size()) +
+                           " points): d(p,Q)/lfs(p) max " + std::to_string(an.maxRatio) + ", q50 " +
+                           std::to_string(an.q50) + ", q99 " + std::to_string(an.q99) + "; violations of eps = " +
+                           std::to_string(a->params.eps) + ": " + std::to_string(an.violations) + "\n";
+        if (*refLevel > 0 && *refLevel != a->params.level) {
+            PipelineParams p = r->params;
+            p.level = *refLevel;
+            p.computeSampling = false;
+            auto ref = runPipeline(p, r, bar.callback(), nullptr);
+            if (!ref->error.empty()) throw InputError(ref->error);
+            const Tessellation probe = tessellate(*r->surface, 4);
+            std::vector<Vec3> q;
+            for (const auto& v : probe.vertices) q.push_back(v.geom.p);
+            const double rmse = lfsRmse(*r->lfs, *ref->lfs, q, r->surface->diameter());
+            j["lfs_rmse_vs_reference"] = {{"reference_level", *refLevel}, {"rmse_over_D", rmse}, {"probes", q.size()}};
+            text += "lfs RMSE at the level-4 vertices, l=" + std::to_string(a->params.level) + " vs l=" +
+                    std::to_string(*refLevel) + ": " + std::to_string(rmse) + " D\n";
+        }
+        bar.done();
+        prepareOutDir(a->outDir);
+        std::ostringstream csv;
+        csv.precision(17);
+        csv << "x,y,z,d,lfs,ratio\n";
+        for (std::size_t i = 0; i < an.points.size(); ++i)
+            csv << an.points[i].x() << ',' << an.points[i].y() << ',' << an.points[i].z() << ',' << an.distance[i]
+                << ',' << an.lfs[i] << ',' << an.ratio[i] << '\n';
+        writeTextFile(join(a->outDir, "analysis.csv"), csv.str());
+        writeTextFile(join(a->outDir, "summary.json"), j.dump(2) + "\n");
+        report(g, text + "wrote " + a->outDir + "/{analysis.csv, summary.json}\n", j);
+    });
+}
+
+}  // namespace medialoop::cli

@@ -1,0 +1,71 @@
+#pragma once
+// Shared set-up for the medial-axis tests: running the stages on a mesh, and brute-force
+// references (dense tessellations, kd-tree nearest neighbours) independent of the search.
+#include "medialoop/MedialAxis.h"
+#include "medialoop/MeshValidation.h"
+#include "medialoop/PatchBvh.h"
+#include "medialoop/Tessellation.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+
+#include <memory>
+#include <string>
+
+namespace axistest {
+using namespace medialoop;
+
+inline std::string asset(const std::string& name) { return std::string(MEDIALOOP_ASSETS_DIR) + "/" + name; }
+
+struct AxisRun {
+    std::unique_ptr<LimitSurface> surface;
+    std::unique_ptr<PatchBvh> bvh;
+    Tessellation foot;
+    MedialSpheres spheres;
+    MedialAxis axis;
+    std::unique_ptr<LfsOracle> lfs;
+};
+
+inline AxisRun runAxis(const TriMesh& mesh, int level, MedialSphereOptions o = {}) {
+    AxisRun r;
+    r.surface = std::make_unique<LimitSurface>(mesh);
+    r.bvh = std::make_unique<PatchBvh>(*r.surface, o.startLevel);
+    r.foot = tessellate(*r.surface, level);
+    r.spheres = computeMedialSpheres(*r.surface, *r.bvh, r.foot, o);
+    r.axis = buildMedialAxis(r.foot, r.spheres);
+    r.lfs = std::make_unique<LfsOracle>(r.axis);
+    return r;
+}
+
+// Nearest-neighbour queries over a point set (CGAL kd-tree).
+class PointIndex {
+    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    using Traits = CGAL::Search_traits_3<K>;
+    using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+public:
+    explicit PointIndex(const std::vector<Vec3>& pts) {
+        for (const Vec3& p : pts) pts_.emplace_back(p.x(), p.y(), p.z());
+        tree_ = std::make_unique<Search::Tree>(pts_.begin(), pts_.end());
+        tree_->build();
+    }
+    double nearestDistance(const Vec3& q) const {
+        Search s(*tree_, K::Point_3(q.x(), q.y(), q.z()), 1);
+        return std::sqrt(s.begin()->second);
+    }
+private:
+    std::vector<K::Point_3> pts_;
+    std::unique_ptr<Search::Tree> tree_;
+};
+
+// Principal curvature bending towards D, from the derivatives (written independently of core).
+inline double maxCurvature(const SurfacePoint& sp, const Vec3& d) {
+    const double E = sp.du.dot(sp.du), F = sp.du.dot(sp.dv), G = sp.dv.dot(sp.dv);
+    const double L = sp.duu.dot(d), M = sp.duv.dot(d), N = sp.dvv.dot(d);
+    // det(II - k I) = 0: (EG - F^2) k^2 - (EN + GL - 2FM) k + (LN - M^2) = 0
+    const double a = E * G - F * F, b = -(E * N + G * L - 2 * F * M), c = L * N - M * M;
+    const double disc = std::max(0.0, b * b - 4 * a * c);
+    return (-b + std::sqrt(disc)) / (2 * a);
+}
+
+}  // namespace axistest

@@ -1,0 +1,124 @@
+// `medialoop axis` end to end: outputs, the on-disk cache (reuse, corruption, misses) and
+// identical files with one or two threads.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+int run(const std::string& args) {
+    const std::string cmd = std::string(MEDIALOOP_CLI) + " -q " + args + " > /dev/null 2>&1";
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        path = fs::temp_directory_path() / ("medialoop-axis-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+};
+
+const std::string kMesh = std::string(MEDIALOOP_ASSETS_DIR) + "/eight400.off";
+
+bool fromCache(const fs::path& summary) { return slurp(summary).find("\"from_cache\": true") != std::string::npos; }
+
+}  // namespace
+
+TEST(AxisCli, WritesAllOutputsWithTheDocumentedHeader) {
+    TempDir t;
+    ASSERT_EQ(run("axis " + kMesh + " -l 2 --cache-dir " + (t.path / "c").string() + " -o " + (t.path / "o").string() +
+                  " --spheres 5"),
+              0);
+    for (const char* f : {"spheres_inner.csv", "spheres_outer.csv", "ma_inner.obj", "ma_outer.obj", "ma_inner.ma",
+                          "ma_outer.ma", "summary.json", "spheres_inner_mesh.obj"})
+        EXPECT_TRUE(fs::exists(t.path / "o" / f)) << f;
+    const std::string csv = slurp(t.path / "o" / "spheres_inner.csv");
+    EXPECT_EQ(csv.substr(0, csv.find('\n')), "patch,u,v,fx,fy,fz,nx,ny,nz,cx,cy,cz,r,tpatch,tu,tv,tx,ty,tz,status");
+    // .ma: "nv ne nf" then that many v, e and f lines.
+    std::istringstream ma(slurp(t.path / "o" / "ma_inner.ma"));
+    long nv, ne, nf;
+    ma >> nv >> ne >> nf;
+    long v = 0, e = 0, f = 0;
+    for (std::string tag; ma >> tag;) {
+        std::string rest;
+        std::getline(ma, rest);
+        v += tag == "v";
+        e += tag == "e";
+        f += tag == "f";
+    }
+    EXPECT_EQ(v, nv);
+    EXPECT_EQ(e, ne);
+    EXPECT_EQ(f, nf);
+    EXPECT_GT(nf, 0);
+}
+
+TEST(AxisCli, CacheIsReusedCheckedAndKeyedByParameters) {
+    TempDir t;
+    const std::string cache = " --cache-dir " + (t.path / "c").string();
+    ASSERT_EQ(run("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "a").string()), 0);
+    EXPECT_FALSE(fromCache(t.path / "a" / "summary.json"));
+    ASSERT_EQ(run("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "b").string()), 0);
+    EXPECT_TRUE(fromCache(t.path / "b" / "summary.json"));
+    EXPECT_EQ(slurp(t.path / "a" / "spheres_outer.csv"), slurp(t.path / "b" / "spheres_outer.csv"));
+
+    // Truncate the entry: detected, recomputed, and the result is the same.
+    ASSERT_EQ(std::distance(fs::directory_iterator(t.path / "c"), fs::directory_iterator()), 1);
+    const fs::path entry = fs::directory_iterator(t.path / "c")->path();
+    fs::resize_file(entry, fs::file_size(entry) / 2);
+    ASSERT_EQ(run("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "c2").string()), 0);
+    EXPECT_FALSE(fromCache(t.path / "c2" / "summary.json"));
+    EXPECT_EQ(slurp(t.path / "a" / "spheres_inner.csv"), slurp(t.path / "c2" / "spheres_inner.csv"));
+
+    // Flip one byte in the middle: the checksum catches it.
+    {
+        std::fstream f(entry, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(std::streamoff(fs::file_size(entry) / 2));
+        char c = 0;
+        f.read(&c, 1);
+        f.seekp(std::streamoff(fs::file_size(entry) / 2));
+        c = char(c ^ 0x5a);
+        f.write(&c, 1);
+    }
+    ASSERT_EQ(run("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "d").string()), 0);
+    EXPECT_FALSE(fromCache(t.path / "d" / "summary.json"));
+
+    // Any parameter that changes the result misses.
+    for (const char* p : {"-l 3", "-l 2 --start-level 8", "-l 2 -m 5", "-l 2 --approx-level 4", "-l 2 --search bisection"}) {
+        ASSERT_EQ(run("axis " + kMesh + " " + p + cache + " -o " + (t.path / "e").string()), 0);
+        EXPECT_FALSE(fromCache(t.path / "e" / "summary.json")) << p;
+    }
+}
+
+TEST(AxisCli, OneAndTwoThreadsWriteIdenticalFiles) {
+    TempDir t;
+    ASSERT_EQ(run("-j 1 axis " + kMesh + " -l 3 --no-cache -o " + (t.path / "one").string()), 0);
+    ASSERT_EQ(run("-j 2 axis " + kMesh + " -l 3 --no-cache -o " + (t.path / "two").string()), 0);
+    for (const char* f : {"spheres_inner.csv", "spheres_outer.csv", "ma_inner.obj", "ma_outer.obj"})
+        EXPECT_EQ(slurp(t.path / "one" / f), slurp(t.path / "two" / f)) << f;
+}
+
+TEST(AxisCli, ImpossibleParametersAreErrors) {
+    TempDir t;
+    for (const char* p : {"-l 0", "-l -3", "--start-level 0", "-m 0", "-m 40", "--approx-level 11"})
+        EXPECT_EQ(run("axis " + kMesh + " " + p + " -o " + (t.path / "x").string()), 2) << p;
+    EXPECT_FALSE(fs::exists(t.path / "x" / "summary.json"));
+    EXPECT_EQ(run("axis /nonexistent.off -o " + (t.path / "x").string()), 2);
+}
