@@ -102,17 +102,32 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto a = std::make_shared<PipelineArgs>();
     auto level = std::make_shared<int>(32);
     auto refLevel = std::make_shared<int>(16);
+    auto uniform = std::make_shared<int>(0);
     auto* sub = app.add_subcommand("analyze", "Check an eps-sampling on a finer tessellation; lfs convergence of the MA");
     addPipelineOptions(sub, *a, true);
     sub->add_option("--analysis-level", *level, "Level of the independent check tessellation")->capture_default_str();
     sub->add_option("--reference-level", *refLevel, "Foot-point level of the reference MA for the lfs RMSE (0: skip)")
         ->capture_default_str();
+    sub->add_option("--uniform-level", *uniform,
+                    "Check the vertices of the uniform tessellation at this level instead of the eps-sampling")
+        ->check(CLI::NonNegativeNumber);
     cmds.add(sub, [=, &g] {
         if (*level < 1 || *level > 256) throw InputError("--analysis-level must be in [1, 256]");
+        if (*uniform > 0) a->params.computeSampling = false;
         if (*refLevel < 0 || *refLevel > 128) throw InputError("--reference-level must be in [0, 128]");
         auto r = runWithProgress(*a, g);
         ProgressBar bar(!g.quiet);
-        const EpsAnalysis an = analyzeEpsSampling(*r->surface, *r->eps, *r->lfs, *level, bar.callback());
+        // The sample set under test: the eps-sampling, or a uniform tessellation's vertices.
+        std::shared_ptr<const EpsSampling> q = r->eps;
+        if (*uniform > 0) {
+            auto u = std::make_shared<EpsSampling>();
+            u->eps = a->params.eps;
+            const Tessellation t = tessellate(*r->surface, *uniform);
+            for (const auto& v : t.vertices) u->samples.push_back({v.patch, v.u, v.v, v.geom.p, 0, 0.0});
+            u->triangles = t.triangles;
+            q = u;
+        }
+        const EpsAnalysis an = analyzeEpsSampling(*r->surface, *q, *r->lfs, *level, bar.callback());
         nlohmann::json j = {{"parameters", paramsJson(r->params)},
                             {"analysis_level", *level},
                             {"analysis_points", an.points.size()},
@@ -122,7 +137,9 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"ratio_q99", an.q99},
                             {"violations", an.violations},
                             {"violation_fraction", an.violationFraction},
-                            {"samples", r->eps->samples.size()}};
+                            {"samples", q->samples.size()},
+                            {"triangles", q->triangles.size()},
+                            {"sample_set", *uniform > 0 ? "uniform level " + std::to_string(*uniform) : "eps-sampling"}};
         std::string text = "analysis at level " + std::to_string(*level) + " (" + std::to_string(an.points.size()) +
                            " points): d(p,Q)/lfs(p) max " + std::to_string(an.maxRatio) + ", q50 " +
                            std::to_string(an.q50) + ", q99 " + std::to_string(an.q99) + "; violations of eps = " +

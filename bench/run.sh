@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Prints the benchmark figures of issues 2-4: evaluation rate and tessellation times, medial
+# axis wall time / foot points per second / peak memory at l = 4, 8, 12 with 1 and 2
+# threads, and eps-sampling time, samples and triangles with the uniform level that would
+# satisfy the same eps-condition.   Usage: bash bench/run.sh [MESH ...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BIN=${BIN:-build/bin/medialoop}
+MESHES=("$@"); [ ${#MESHES[@]} -eq 0 ] && MESHES=(assets/hand480.off assets/eight400.off)
+TMP=$(mktemp -d); trap 'rm -rf "$TMP"' EXIT
+j() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
+
+for mesh in "${MESHES[@]}"; do
+  echo "== $mesh"
+  "$BIN" -q bench "$mesh"
+  for level in 4 8 12; do
+    for threads in 1 2; do
+      out="$TMP/axis-$level-$threads"
+      /usr/bin/time -f "%e %M" -o "$TMP/time" "$BIN" -q -j "$threads" axis "$mesh" -l "$level" --no-cache -o "$out"
+      read -r wall kb < "$TMP/time"
+      n=$(j "$out/summary.json" "d['foot_points']")
+      calls=$(j "$out/summary.json" "round(d['medial_axis']['inner']['closest_point_calls_per_sphere'],1)")
+      steps=$(j "$out/summary.json" "round(d['medial_axis']['inner']['radius_steps_per_sphere'],2)")
+      printf "axis l=%-2d threads=%d: %6.2f s wall, %7d foot points, %8.0f foot points/s, peak %5.0f MiB, %s closest-point calls and %s radius steps per inner sphere\n" \
+        "$level" "$threads" "$wall" "$n" "$(python3 -c "print($n/$wall)")" "$(python3 -c "print($kb/1024)")" "$calls" "$steps"
+    done
+  done
+  for eps in 1 0.5 0.2; do
+    out="$TMP/sample-$eps"
+    /usr/bin/time -f "%e" -o "$TMP/time" "$BIN" -q sample "$mesh" --eps "$eps" --cache-dir "$TMP/cache" -o "$out"
+    s=$(j "$out/summary.json" "d['sampling']['samples']"); t=$(j "$out/summary.json" "d['sampling']['triangles']")
+    st=$(j "$out/summary.json" "round(d['timings_s'].get('eps sampling',0),2)")
+    # Smallest uniform level whose vertices satisfy the same eps-condition (checked at level 32).
+    for L in 2 4 6 8 12 16 24 32 48 64; do
+      "$BIN" -q analyze "$mesh" --eps "$eps" --analysis-level 32 --reference-level 0 --uniform-level "$L" \
+        --cache-dir "$TMP/cache" -o "$TMP/an" || break
+      v=$(j "$TMP/an/summary.json" "d['violations']")
+      if [ "$v" = "0" ]; then ut=$(j "$TMP/an/summary.json" "d['triangles']"); break; fi
+      ut="> level $L"
+    done
+    printf "sample eps=%-4s: %6.2f s sampling, %7d samples, %8d triangles; uniform level %s with %s triangles satisfies it\n" \
+      "$eps" "$st" "$s" "$t" "$L" "$ut"
+  done
+done
