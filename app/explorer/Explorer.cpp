@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -42,7 +43,11 @@ void Explorer::initGl() { renderer.init(opt.shaderDir); }
 void Explorer::runPipeline(bool synchronous) {
     opt.meshPath = meshPathBuf;
     opt.params.meshPath = opt.meshPath;
-    model.setThreads(opt.threads);
+    // In the window the pipeline leaves a core to the renderer (llvmpipe draws on the CPU), so
+    // that frames keep coming while it computes; headless runs use every core.
+    int threads = opt.threads;
+    if (threads == 0 && !synchronous) threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
+    model.setThreads(threads);
     if (synchronous)
         model.runSync(opt.params);
     else

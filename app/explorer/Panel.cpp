@@ -89,7 +89,7 @@ void Explorer::drawPanel(int w, int h) {
         float eps = float(p.eps);
         if (ImGui::SliderFloat("eps", &eps, 0.05f, 1.0f, "%.2f")) p.eps = eps;
         ImGui::SliderInt("approx level", &p.approxLevelSmooth, 1, 10);
-        ImGui::SliderInt("threads (0=all)", &opt.threads, 0, int(std::max(1u, std::thread::hardware_concurrency())));
+        ImGui::SliderInt("threads (0=auto)", &opt.threads, 0, int(std::max(1u, std::thread::hardware_concurrency())));
         ImGui::Checkbox("cache", &p.useCache);
         if (ImGui::Button("Run")) runPipeline(false);
         ImGui::SameLine();

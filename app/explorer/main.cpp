@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
     ExplorerOptions opt;
     std::string meshPos, meshOpt, size = "1280x800", screenshot, layerList, clip;
     bool headless = false, ui = false, vsync = true, noCache = false;
-    int pickVertex = -1, frames = 0, msaa = 4;
+    int pickVertex = -1, frames = 0, msaa = 0;  // MSAA is costly on llvmpipe; --msaa 4 on a GPU
     cli.add_option("mesh", meshPos, "Control mesh (OBJ, OFF, PLY, STL)");
     cli.add_option("--mesh", meshOpt, "Control mesh (same as the positional argument)");
     cli.add_flag("--headless", headless, "Render offscreen through OSMesa, write --screenshot, exit");
