@@ -25,7 +25,10 @@ nlohmann::json epsJson(const EpsSampling& e) {
 }
 
 // The largest eps in (0, 1] whose triangulation has at most TARGET triangles: the count
-// only grows as eps shrinks, so bisect on log eps.
+// only grows as eps shrinks (roughly as eps^-2), so halve eps until the budget is exceeded,
+// then bisect on log eps inside that bracket. Stepping down from eps = 1 keeps every probe
+// within a small factor of TARGET; a first probe in the middle of [1e-3, 1] (eps ~ 0.03)
+// would build hundreds of times the budget.
 std::shared_ptr<const PipelineResult> fitTriangleBudget(PipelineArgs& a, const GlobalOptions& g, long target,
                                                         nlohmann::json& trace) {
     a.params.eps = 1.0;
@@ -33,23 +36,36 @@ std::shared_ptr<const PipelineResult> fitTriangleBudget(PipelineArgs& a, const G
     if (long(best->eps->triangles.size()) > target)
         throw InputError("--triangles " + std::to_string(target) + " is below the " +
                          std::to_string(best->eps->triangles.size()) + " triangles of eps = 1");
-    double lo = std::log(1e-3), hi = 0.0;  // hi satisfies the budget
     auto prev = best;
-    for (int it = 0; it < 14; ++it) {
-        const double mid = 0.5 * (lo + hi);
+    auto probe = [&](double logEps) {
         PipelineParams p = a.params;
-        p.eps = std::exp(mid);
+        p.eps = std::exp(logEps);
         auto r = runPipeline(p, prev, {}, nullptr);  // reuses the medial axis
         if (!r->error.empty()) throw InputError(r->error);
         const long n = long(r->eps->triangles.size());
         trace.push_back({{"eps", p.eps}, {"triangles", n}});
-        if (n <= target) {
+        prev = r;
+        return n <= target ? r : nullptr;
+    };
+    const double logFloor = std::log(1e-3);
+    double hi = 0.0, lo = logFloor;  // hi satisfies the budget, lo does not (or is the floor)
+    for (double x = std::log(0.5); x > logFloor; x += std::log(0.5)) {
+        if (auto r = probe(x)) {
+            hi = x;
+            best = r;
+        } else {
+            lo = x;
+            break;
+        }
+    }
+    for (int it = 0; it < 10 && lo > logFloor; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if (auto r = probe(mid)) {
             hi = mid;
             best = r;
         } else {
             lo = mid;
         }
-        prev = r;
     }
     return best;
 }
