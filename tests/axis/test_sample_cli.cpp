@@ -1,0 +1,229 @@
+// `medialoop sample` and `medialoop analyze` end to end: the files and their formats, the
+// triangle budget (met from below, or a one-line error when eps = 1 already exceeds it), the
+// independent analysis with its lfs convergence entry, and rejected parameters.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+}
+
+std::vector<double> numbers(const std::string& line, char sep) {
+    std::vector<double> out;
+    std::istringstream in(line);
+    for (std::string f; std::getline(in, f, sep);)
+        if (!f.empty()) out.push_back(std::stod(f));
+    return out;
+}
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        path = fs::temp_directory_path() / ("medialoop-sample-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+    std::string cache() const { return " --cache-dir " + (path / "cache").string(); }
+    std::string str(const char* name) const { return (path / name).string(); }
+};
+
+// Runs the CLI quietly; stderr goes to ERR (if given).
+int run(const std::string& args, const fs::path& err = "/dev/null") {
+    const std::string cmd = std::string(MEDIALOOP_CLI) + " -q " + args + " > /dev/null 2> " + err.string();
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+const std::string kEight = std::string(MEDIALOOP_ASSETS_DIR) + "/eight400.off";
+const std::string kHand = std::string(MEDIALOOP_ASSETS_DIR) + "/hand480.off";
+
+nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
+
+}  // namespace
+
+TEST(SampleCli, WritesColouredMeshPointsDepthsAndSummary) {
+    TempDir t;
+    ASSERT_EQ(run("sample " + kEight + " -l 3 --eps 0.5" + t.cache() + " -o " + t.str("o")), 0);
+    for (const char* f : {"eps_mesh.obj", "eps_points.csv", "eps_depth.csv", "summary.json"})
+        ASSERT_TRUE(fs::exists(t.path / "o" / f)) << f;
+    const nlohmann::json j = readJson(t.path / "o" / "summary.json");
+    const long samples = j.at("sampling").at("samples"), triangles = j.at("sampling").at("triangles");
+    const int maxDepth = j.at("sampling").at("max_depth");
+    EXPECT_EQ(j.at("sampling").at("eps").get<double>(), 0.5);
+    EXPECT_EQ(j.at("parameters").at("level").get<int>(), 3);
+    EXPECT_GT(samples, 400);
+
+    // OBJ: 'v x y z r g b' per sample, colours in [0, 1]; 'f' triangles forming a closed,
+    // consistently oriented surface (each directed edge once, its reverse once).
+    std::vector<std::vector<double>> verts;
+    std::map<std::pair<long, long>, int> directed;
+    long faces = 0;
+    for (const std::string& l : lines(slurp(t.path / "o" / "eps_mesh.obj"))) {
+        if (l.rfind("v ", 0) == 0) {
+            const std::vector<double> x = numbers(l.substr(2), ' ');
+            ASSERT_EQ(x.size(), 6u) << l;  // x y z r g b
+            for (int c = 3; c < 6; ++c) EXPECT_TRUE(x[c] >= 0 && x[c] <= 1) << l;
+            verts.push_back(x);
+        } else if (l.rfind("f ", 0) == 0) {
+            const std::vector<double> f = numbers(l.substr(2), ' ');
+            ASSERT_EQ(f.size(), 3u) << l;
+            ++faces;
+            for (int i = 0; i < 3; ++i) ++directed[{long(f[i]), long(f[(i + 1) % 3])}];
+        }
+    }
+    EXPECT_EQ(long(verts.size()), samples);
+    EXPECT_EQ(faces, triangles);
+    long badEdges = 0;
+    for (const auto& [e, n] : directed) {
+        auto rev = directed.find({e.second, e.first});
+        badEdges += n != 1 || rev == directed.end() || rev->second != 1 || e.first < 1 || e.first > samples;
+    }
+    EXPECT_EQ(badEdges, 0);
+    // Not all one colour: the depth varies on this mesh.
+    bool colourVaries = false;
+    for (const auto& v : verts) colourVaries |= v[3] != verts[0][3] || v[4] != verts[0][4] || v[5] != verts[0][5];
+    EXPECT_TRUE(colourVaries);
+
+    // Points: the documented header, one row per OBJ vertex at the same position.
+    const std::vector<std::string> pts = lines(slurp(t.path / "o" / "eps_points.csv"));
+    ASSERT_FALSE(pts.empty());
+    EXPECT_EQ(pts[0], "patch,u,v,x,y,z,depth,lfs");
+    ASSERT_EQ(long(pts.size()) - 1, samples);
+    const std::vector<std::string> depth = lines(slurp(t.path / "o" / "eps_depth.csv"));
+    ASSERT_FALSE(depth.empty());
+    EXPECT_EQ(depth[0], "vertex,depth");
+    ASSERT_EQ(long(depth.size()) - 1, samples);
+    long bad = 0;
+    for (long i = 0; i < samples; ++i) {
+        const std::vector<double> r = numbers(pts[i + 1], ',');
+        const std::vector<double> d = numbers(depth[i + 1], ',');
+        if (r.size() != 8 || d.size() != 2) {
+            ++bad;
+            continue;
+        }
+        const bool ok = r[0] >= 0 && r[0] < 398 && r[1] >= 0 && r[2] >= 0 && r[1] + r[2] <= 1 &&
+                        std::abs(r[3] - verts[i][0]) < 1e-9 && std::abs(r[4] - verts[i][1]) < 1e-9 &&
+                        std::abs(r[5] - verts[i][2]) < 1e-9 && r[6] >= 0 && r[6] <= maxDepth && r[7] > 0 &&
+                        d[0] == double(i) && d[1] == r[6];
+        bad += !ok;
+    }
+    EXPECT_EQ(bad, 0);
+}
+
+TEST(SampleCli, TriangleBudgetIsMetFromBelow) {
+    TempDir t;
+    // The cuboid needs 1648 triangles at eps = 1 (at l = 3), so 3500 is reachable.
+    ASSERT_EQ(run("generate cuboid -o " + t.str("cuboid.off")), 0);
+    ASSERT_EQ(run("sample " + t.str("cuboid.off") + " -l 3 --triangles 3500" + t.cache() + " -o " + t.str("o")), 0);
+    const nlohmann::json j = readJson(t.path / "o" / "summary.json");
+    const long n = j.at("sampling").at("triangles");
+    const double eps = j.at("sampling").at("eps");
+    std::printf("cuboid --triangles 3500: eps = %.4f, %ld triangles, %zu bisection steps\n", eps, n,
+                j.at("triangle_budget").at("bisection").size());
+    EXPECT_LE(n, 3500);
+    EXPECT_GE(n, 3000);
+    EXPECT_GT(eps, 0);
+    EXPECT_LE(eps, 1);
+    EXPECT_EQ(j.at("triangle_budget").at("target").get<long>(), 3500);
+    // No probe of the search builds a mesh far beyond the budget.
+    for (const auto& step : j.at("triangle_budget").at("bisection")) EXPECT_LT(step.at("triangles").get<long>(), 8 * 3500);
+    EXPECT_TRUE(fs::exists(t.path / "o" / "uniform_mesh.obj"));
+    long faces = 0;
+    for (const std::string& l : lines(slurp(t.path / "o" / "eps_mesh.obj"))) faces += l.rfind("f ", 0) == 0;
+    EXPECT_EQ(faces, n);
+}
+
+TEST(SampleCli, BudgetBelowEpsOneIsAOneLineError) {
+    TempDir t;
+    // hand480 needs ~28,000 triangles at eps = 1: 3500 cannot be met with eps in (0, 1].
+    const fs::path err = t.path / "err.txt";
+    EXPECT_EQ(run("sample " + kHand + " -l 3 --triangles 3500" + t.cache() + " -o " + t.str("o"), err), 2);
+    const std::vector<std::string> e = lines(slurp(err));
+    ASSERT_EQ(e.size(), 1u) << slurp(err);
+    EXPECT_EQ(e[0].rfind("medialoop: error: ", 0), 0u) << e[0];
+    EXPECT_NE(e[0].find("--triangles 3500"), std::string::npos) << e[0];
+    EXPECT_NE(e[0].find("eps = 1"), std::string::npos) << e[0];
+    EXPECT_FALSE(fs::exists(t.path / "o" / "summary.json"));
+}
+
+TEST(AnalyzeCli, WritesAnalysisWithoutViolationsAndLfsRmse) {
+    TempDir t;
+    ASSERT_EQ(run("analyze " + kEight + " -l 3 --eps 0.5 --analysis-level 16 --reference-level 8" + t.cache() +
+                  " -o " + t.str("o")),
+              0);
+    ASSERT_TRUE(fs::exists(t.path / "o" / "analysis.csv"));
+    const nlohmann::json j = readJson(t.path / "o" / "summary.json");
+    EXPECT_EQ(j.at("violations").get<long>(), 0);
+    EXPECT_LT(j.at("ratio_max").get<double>(), 0.5);
+    EXPECT_EQ(j.at("analysis_level").get<int>(), 16);
+    ASSERT_TRUE(j.contains("lfs_rmse_vs_reference"));
+    const double rmse = j.at("lfs_rmse_vs_reference").at("rmse_over_D");
+    EXPECT_EQ(j.at("lfs_rmse_vs_reference").at("reference_level").get<int>(), 8);
+    EXPECT_TRUE(std::isfinite(rmse) && rmse >= 0 && rmse < 0.02) << rmse;
+    std::printf("analyze eight400 eps 0.5: ratio max %.4f, lfs RMSE l=3 vs l=8 %.3g D\n",
+                j.at("ratio_max").get<double>(), rmse);
+
+    // Level 16 on eight400 (V 197, E 597, F 398): V + 15 E + F 15 14 / 2 points, each with
+    // ratio = d / lfs < eps.
+    const std::vector<std::string> csv = lines(slurp(t.path / "o" / "analysis.csv"));
+    ASSERT_FALSE(csv.empty());
+    EXPECT_EQ(csv[0], "x,y,z,d,lfs,ratio");
+    EXPECT_EQ(long(csv.size()) - 1, j.at("analysis_points").get<long>());
+    EXPECT_EQ(long(csv.size()) - 1, 197 + 597 * 15 + 398 * 15 * 14 / 2);
+    long bad = 0;
+    double worst = 0;
+    for (std::size_t i = 1; i < csv.size(); ++i) {
+        const std::vector<double> r = numbers(csv[i], ',');
+        if (r.size() != 6 || !(r[4] > 0) || !(r[3] >= 0)) {
+            ++bad;
+            continue;
+        }
+        bad += !(std::abs(r[5] - r[3] / r[4]) <= 1e-12 * (1 + r[5])) || !(r[5] < 0.5);
+        worst = std::max(worst, r[5]);
+    }
+    EXPECT_EQ(bad, 0);
+    EXPECT_NEAR(worst, j.at("ratio_max").get<double>(), 1e-12);
+}
+
+TEST(SampleCli, EpsOutsideZeroOneAndBadBudgetsAreErrors) {
+    TempDir t;
+    const fs::path err = t.path / "err.txt";
+    for (const char* cmd : {"sample", "analyze"})
+        for (const char* e : {"0", "1.5", "-1"}) {
+            EXPECT_EQ(run(std::string(cmd) + " " + kEight + " -l 3 --eps " + e + t.cache() + " -o " + t.str("o"), err),
+                      2)
+                << cmd << " --eps " << e;
+            const std::vector<std::string> msg = lines(slurp(err));
+            ASSERT_EQ(msg.size(), 1u) << slurp(err);
+            EXPECT_NE(msg[0].find("eps"), std::string::npos) << msg[0];
+        }
+    for (const char* n : {"0", "-5"})
+        EXPECT_EQ(run("sample " + kEight + " -l 3 --triangles " + std::string(n) + t.cache() + " -o " + t.str("o")), 2)
+            << "--triangles " << n;
+    EXPECT_FALSE(fs::exists(t.path / "o" / "summary.json"));
+}
