@@ -6,6 +6,7 @@ add_library(medialoop_core STATIC
   src/ShapeGenerators.cpp
   src/LoopRefinement.cpp
   src/Decimation.cpp
+  src/LoopTopology.cpp
   src/LimitSurface.cpp
   src/Tessellation.cpp
   src/PatchSampleGrid.cpp

@@ -1,5 +1,6 @@
 #include "medialoop/LimitSurface.h"
 #include "medialoop/Errors.h"
+#include "LoopTopology.h"
 
 #include <opensubdiv/bfr/refinerSurfaceFactory.h>
 #include <opensubdiv/bfr/surface.h>
@@ -26,26 +27,6 @@ using ThreadedCache = Bfr::SurfaceFactoryCacheThreaded<std::mutex, std::lock_gua
                                                        std::lock_guard<std::mutex>>;
 using ThreadedFactory = Bfr::RefinerSurfaceFactory<ThreadedCache>;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-std::unique_ptr<Far::TopologyRefiner> makeRefiner(const TriMesh& m) {
-    std::vector<int> vertsPerFace(m.faces.size(), 3);
-    std::vector<int> indices;
-    indices.reserve(m.faces.size() * 3);
-    for (const Tri& f : m.faces) indices.insert(indices.end(), f.begin(), f.end());
-    Far::TopologyDescriptor desc;
-    desc.numVertices = int(m.points.size());
-    desc.numFaces = int(m.faces.size());
-    desc.numVertsPerFace = vertsPerFace.data();
-    desc.vertIndicesPerFace = indices.data();
-    Sdc::Options sdc;
-    sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
-    sdc.SetCreasingMethod(Sdc::Options::CREASE_UNIFORM);
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    std::unique_ptr<Far::TopologyRefiner> r(
-        Factory::Create(desc, Factory::Options(Sdc::SCHEME_LOOP, sdc)));
-    if (!r) throw InputError("OpenSubdiv rejected the control mesh topology");
-    return r;
-}
 
 std::vector<Tri> convexHullTriangles(const std::vector<Vec3>& pts) {
     std::vector<Kernel::Point_3> cp;
@@ -122,7 +103,7 @@ LimitSurface::LimitSurface(const TriMesh& control, const Options& options, const
     if (options.approxLevelSmooth < 1 || options.approxLevelSmooth > 10)
         throw InputError("approximation level must be in [1, 10], got " + std::to_string(options.approxLevelSmooth));
     diameter_ = boundingBoxDiameter(control.points);
-    impl_->refiner = makeRefiner(control);
+    impl_->refiner = makeLoopRefiner(control);
     Bfr::SurfaceFactory::Options fopts;
     fopts.SetApproxLevelSmooth(options.approxLevelSmooth);
     // Bfr caps the smooth level at the sharp one (Far's secondary adaptive level cannot exceed

@@ -1,5 +1,6 @@
 #include "medialoop/ControlMeshOps.h"
 #include "medialoop/Errors.h"
+#include "LoopTopology.h"
 
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
@@ -25,18 +26,7 @@ struct Point3 {
 TriMesh loopRefine(const TriMesh& control, int times) {
     if (times < 0 || times > 6) throw InputError("refine --times must be in [0, 6], got " + std::to_string(times));
     if (times == 0) return control;
-    std::vector<int> vertsPerFace(control.faces.size(), 3), indices;
-    for (const Tri& f : control.faces) indices.insert(indices.end(), f.begin(), f.end());
-    Far::TopologyDescriptor desc;
-    desc.numVertices = int(control.points.size());
-    desc.numFaces = int(control.faces.size());
-    desc.numVertsPerFace = vertsPerFace.data();
-    desc.vertIndicesPerFace = indices.data();
-    Sdc::Options sdc;
-    sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(desc, Factory::Options(Sdc::SCHEME_LOOP, sdc)));
-    if (!refiner) throw InputError("OpenSubdiv rejected the control mesh topology");
+    std::unique_ptr<Far::TopologyRefiner> refiner = makeLoopRefiner(control);
     refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(times));
 
     std::vector<Point3> buffer(refiner->GetNumVerticesTotal());

@@ -34,7 +34,7 @@ class LimitSurface {
 public:
     struct Options {
         int approxLevelSmooth = 6;  // Bfr refinement depth before a Gregory end cap (seed ch. 4.2.2)
-        int approxLevelSharp = 4;   // unused by closed, crease-free input; kept for completeness
+        int approxLevelSharp = 4;   // Bfr caps the smooth level at this one, so max(sharp, smooth) is passed
         bool computeHulls = true;
     };
 
