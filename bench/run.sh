@@ -12,8 +12,8 @@ j() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sy
 
 for mesh in "${MESHES[@]}"; do
   echo "== $mesh"
-  "$BIN" -q bench "$mesh"
-  for level in 4 8 12; do
+  [ -n "${SKIP_AXIS:-}" ] || "$BIN" -q bench "$mesh"
+  [ -n "${SKIP_AXIS:-}" ] || for level in 4 8 12; do
     for threads in 1 2; do
       out="$TMP/axis-$level-$threads"
       /usr/bin/time -f "%e %M" -o "$TMP/time" "$BIN" -q -j "$threads" axis "$mesh" -l "$level" --no-cache -o "$out"
@@ -30,9 +30,10 @@ for mesh in "${MESHES[@]}"; do
     /usr/bin/time -f "%e" -o "$TMP/time" "$BIN" -q sample "$mesh" --eps "$eps" --cache-dir "$TMP/cache" -o "$out"
     s=$(j "$out/summary.json" "d['sampling']['samples']"); t=$(j "$out/summary.json" "d['sampling']['triangles']")
     st=$(j "$out/summary.json" "round(d['timings_s'].get('eps sampling',0),2)")
-    # Smallest uniform level whose vertices satisfy the same eps-condition (checked at level 32).
+    # Smallest uniform level whose vertices satisfy the same eps-condition, checked at level 33:
+    # an odd level, so that the check points do not coincide with the candidates' vertices.
     for L in 2 4 6 8 12 16 24 32 48 64; do
-      "$BIN" -q analyze "$mesh" --eps "$eps" --analysis-level 32 --reference-level 0 --uniform-level "$L" \
+      "$BIN" -q analyze "$mesh" --eps "$eps" --analysis-level 33 --reference-level 0 --uniform-level "$L" \
         --cache-dir "$TMP/cache" -o "$TMP/an" || break
       v=$(j "$TMP/an/summary.json" "d['violations']")
       if [ "$v" = "0" ]; then ut=$(j "$TMP/an/summary.json" "d['triangles']"); break; fi

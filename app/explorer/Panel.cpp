@@ -40,6 +40,26 @@ void lfsLegend(Layers& L) {
     ImGui::Text("%.3g", double(value(1.0f)));
 }
 
+// One swatch per recursion depth, in the eps layer's colours, labelled with the depth.
+void depthLegend(int maxDepth) {
+    if (maxDepth < 0) return;
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float w = ImGui::GetContentRegionAvail().x, h = 14.0f;
+    const int n = maxDepth + 1;
+    for (int d = 0; d < n; ++d) {
+        const glm::vec3 c = depthColor(d, maxDepth);
+        const float x0 = p.x + w * float(d) / float(n), x1 = p.x + w * float(d + 1) / float(n);
+        dl->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 - 1.0f, p.y + h),
+                          ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)));
+        char label[16];
+        std::snprintf(label, sizeof label, "%d", d);
+        const ImVec4 ink = (c.r + c.g + c.b) > 1.5f ? ImVec4(0, 0, 0, 1) : ImVec4(1, 1, 1, 1);
+        dl->AddText(ImVec2(x0 + 2.0f, p.y), ImGui::ColorConvertFloat4ToU32(ink), label);
+    }
+    ImGui::Dummy(ImVec2(w, h));
+}
+
 const char* statusName(SphereStatus s) {
     switch (s) {
         case SphereStatus::Converged: return "converged";
@@ -132,6 +152,7 @@ void Explorer::drawPanel(int w, int h) {
                 ImGui::SliderFloat("##o", &l.opacity, 0.05f, 1.0f, "%.2f");
             }
             if (!l.available) ImGui::PopStyleVar();
+            if (i == int(LayerId::Eps) && l.visible && layers.epsSamples > 0) depthLegend(layers.epsMaxDepth);
             ImGui::PopID();
         }
         int c = int(layers.coloring());
