@@ -1,0 +1,103 @@
+// The pipeline in core: stages in order with progress, cooperative cancellation, reuse of
+// unchanged stages across runs, and a bad mesh reported as an error, not a crash.
+#include "medialoop/EpsSampling.h"
+#include "medialoop/Pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+using namespace medialoop;
+
+namespace {
+PipelineParams params(const std::string& mesh, int level) {
+    PipelineParams p;
+    p.meshPath = std::string(MEDIALOOP_ASSETS_DIR) + "/" + mesh;
+    p.level = level;
+    p.useCache = false;
+    return p;
+}
+}  // namespace
+
+TEST(Pipeline, StagesReportProgressInOrder) {
+    std::mutex m;
+    std::vector<std::string> stages;
+    double lastFraction = -1;
+    bool monotone = true;
+    auto progress = [&](const std::string& s, double f) {
+        std::lock_guard<std::mutex> lock(m);
+        if (stages.empty() || stages.back() != s) {
+            stages.push_back(s);
+            lastFraction = -1;
+        }
+        monotone = monotone && f >= lastFraction && f <= 1.0;
+        lastFraction = f;
+    };
+    auto r = runPipeline(params("eight400.off", 2), nullptr, progress, nullptr);
+    ASSERT_TRUE(r->error.empty()) << r->error;
+    ASSERT_TRUE(r->finished && r->spheres && r->axis && r->lfs && r->eps);
+    const std::vector<std::string> expected = {"limit surface", "tessellation", "start values",
+                                               "medial spheres", "eps sampling", "triangulation"};
+    EXPECT_EQ(stages, expected);
+    EXPECT_TRUE(monotone);
+    EXPECT_EQ(r->foot->vertices.size(), r->spheres->inner.size());
+}
+
+TEST(Pipeline, CancellationStopsTheSphereStage) {
+    CancelToken cancel;
+    std::atomic<bool> sawSpheres{false};
+    auto progress = [&](const std::string& s, double f) {
+        if (s == "medial spheres" && f > 0) {
+            sawSpheres = true;
+            cancel.cancel();
+        }
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = runPipeline(params("hand480.off", 12), nullptr, progress, &cancel);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_TRUE(sawSpheres);
+    EXPECT_EQ(r->error, "cancelled");
+    EXPECT_FALSE(r->spheres);  // a cancelled stage publishes nothing half-done
+    EXPECT_TRUE(r->surface && r->foot);
+    EXPECT_LT(seconds, 5.0);  // the full l = 12 sphere stage takes about 9 s on two cores
+}
+
+TEST(Pipeline, WorkerReusesTheMedialAxisWhenOnlyEpsChanges) {
+    PipelineWorker worker;
+    auto waitIdle = [&] {
+        for (int i = 0; i < 600 && worker.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        ASSERT_FALSE(worker.busy());
+    };
+    PipelineParams p = params("eight400.off", 2);
+    p.eps = 1.0;
+    worker.run(p);
+    waitIdle();
+    auto first = worker.result();
+    ASSERT_TRUE(first && first->finished && first->error.empty() && first->eps);
+    p.eps = 0.5;
+    worker.run(p);
+    waitIdle();
+    auto second = worker.result();
+    ASSERT_TRUE(second && second->finished && second->eps);
+    EXPECT_GT(worker.generation(), 1u);
+    EXPECT_EQ(first->spheres.get(), second->spheres.get());  // same object: not recomputed
+    EXPECT_EQ(first->surface.get(), second->surface.get());
+    EXPECT_NE(first->eps.get(), second->eps.get());
+    EXPECT_GE(second->eps->samples.size(), first->eps->samples.size());
+}
+
+TEST(Pipeline, BadMeshIsAnErrorMessage) {
+    PipelineWorker worker;
+    PipelineParams p;
+    p.meshPath = "/nonexistent/mesh.off";
+    worker.run(p);
+    for (int i = 0; i < 200 && worker.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    auto r = worker.result();
+    ASSERT_TRUE(r);
+    EXPECT_NE(r->error.find("missing file"), std::string::npos) << r->error;
+    EXPECT_FALSE(r->surface);
+}
