@@ -113,11 +113,10 @@ TriMesh EpsSampling::mesh() const {
     return m;
 }
 
-EpsSampling computeEpsSampling(const LimitSurface& s, const PatchSampleGrid& grid, const LfsOracle& lfs,
+EpsSampling computeEpsSampling(const LimitSurface& s, const LfsOracle& lfs,
                                const EpsSamplingOptions& o, const ProgressCallback& progress,
                                const CancelToken* cancel) {
     if (!(o.eps > 0 && o.eps <= 1)) throw InputError("--eps must be in (0, 1], got " + std::to_string(o.eps));
-    (void)grid;
     const TriMesh& ctrl = s.controlMesh();
     const int K = s.numPatches();
     const double tau = s.diameter() * std::pow(10.0, -o.tolExp);

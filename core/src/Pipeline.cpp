@@ -99,14 +99,12 @@ std::shared_ptr<const PipelineResult> runPipeline(
             const bool sameEps = sameAxis && prev->eps && pp->eps == params.eps;
             if (sameEps) res->eps = prev->eps;
             else {
-                if (!res->bvh)
-                    timed("patch bvh", [&] { res->bvh = std::make_shared<PatchBvh>(*res->surface, params.startLevel, progress, cancel); });
                 timed("eps sampling", [&] {
                     EpsSamplingOptions o;
                     o.eps = params.eps;
                     o.tolExp = params.tolExp;
                     res->eps = std::make_shared<EpsSampling>(
-                        computeEpsSampling(*res->surface, res->bvh->grid(), *res->lfs, o, progress, cancel));
+                        computeEpsSampling(*res->surface, *res->lfs, o, progress, cancel));
                 });
             }
         }

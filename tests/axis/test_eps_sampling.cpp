@@ -52,7 +52,7 @@ const AxisRun& axisOf(const std::string& name) {
 EpsSampling sample(const AxisRun& run, double eps) {
     EpsSamplingOptions o;
     o.eps = eps;
-    return computeEpsSampling(*run.surface, run.bvh->grid(), *run.lfs, o);
+    return computeEpsSampling(*run.surface, *run.lfs, o);
 }
 
 double signedVolume(const TriMesh& m) {

@@ -34,7 +34,7 @@ struct EpsSampling {
     TriMesh mesh() const;
 };
 
-EpsSampling computeEpsSampling(const LimitSurface& surface, const PatchSampleGrid& grid, const LfsOracle& lfs,
+EpsSampling computeEpsSampling(const LimitSurface& surface, const LfsOracle& lfs,
                                const EpsSamplingOptions& options, const ProgressCallback& progress = {},
                                const CancelToken* cancel = nullptr);
 
