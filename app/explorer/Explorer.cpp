@@ -43,6 +43,7 @@ void Explorer::initGl() { renderer.init(opt.shaderDir); }
 void Explorer::runPipeline(bool synchronous) {
     opt.meshPath = meshPathBuf;
     opt.params.meshPath = opt.meshPath;
+    opt.params.displayLevel = opt.displayLevel;
     // In the window the pipeline leaves a core to the renderer (llvmpipe draws on the CPU), so
     // that frames keep coming while it computes; headless runs use every core.
     int threads = opt.threads;

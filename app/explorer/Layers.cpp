@@ -201,7 +201,10 @@ void Layers::rebuild(const PipelineResult& r, int level) {
 
     // Limit surface at the display level.
     if (geomChanged && r.surface) {
-        display_ = std::make_unique<Tessellation>(tessellate(*r.surface, level));
+        // The worker tessellates at the display level already; only a level changed in the
+        // panel since the run is tessellated here.
+        display_ = r.display && r.display->level == level ? std::make_unique<Tessellation>(*r.display)
+                                                           : std::make_unique<Tessellation>(tessellate(*r.surface, level));
         const Tessellation& t = *display_;
         glm::vec3 blo(std::numeric_limits<float>::max()), bhi(-std::numeric_limits<float>::max());
         for (const auto& s : t.vertices) {
@@ -266,12 +269,15 @@ void Layers::rebuild(const PipelineResult& r, int level) {
 
     }
 #if MEDIALOOP_HAVE_PIPELINE
-        if (lfsChanged && r.lfs && display_) {
+        const bool ready = r.displayLfs && r.display && r.display->level == level;
+        const bool workerWillProvide = !ready && !r.finished && r.params.displayLevel == level;
+        if (lfsChanged && r.lfs && display_ && workerWillProvide) lastLfs_ = nullptr;  // next snapshot has it
+        if (lfsChanged && r.lfs && display_ && !workerWillProvide) {
             const Tessellation& t = *display_;
             std::vector<Vec3> qs;
             qs.reserve(t.vertices.size());
             for (const auto& s : t.vertices) qs.push_back(s.geom.p);
-            const std::vector<double> l = r.lfs->lfs(qs);
+            const std::vector<double> l = ready ? *r.displayLfs : r.lfs->lfs(qs);
             displayLfsPerVertex_.assign(l.begin(), l.end());
             std::vector<float> sorted;
             for (float x : displayLfsPerVertex_)

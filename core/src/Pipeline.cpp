@@ -53,6 +53,10 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 res->surface = std::make_shared<LimitSurface>(res->mesh->mesh, o, progress, cancel);
             });
         }
+        if (params.displayLevel > 0) {
+            if (sameSurface && prev->display && pp->displayLevel == params.displayLevel) res->display = prev->display;
+            else res->display = std::make_shared<Tessellation>(tessellate(*res->surface, params.displayLevel, {}, cancel));
+        }
         if (sameSurface && prev->foot && pp->level == params.level) res->foot = prev->foot;
         else timed("tessellation", [&] { res->foot = std::make_shared<Tessellation>(tessellate(*res->surface, params.level, progress, cancel)); });
         if (!params.computeAxis) {
@@ -94,6 +98,17 @@ std::shared_ptr<const PipelineResult> runPipeline(
             }
             timed("ma soups", [&] { res->axis = std::make_shared<MedialAxis>(buildMedialAxis(*res->foot, *res->spheres)); });
             timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis); });
+        }
+        if (res->display) {
+            if (prev && prev->displayLfs && prev->display == res->display && prev->lfs == res->lfs) {
+                res->displayLfs = prev->displayLfs;
+            } else {
+                std::vector<Vec3> q;
+                q.reserve(res->display->vertices.size());
+                for (const auto& v : res->display->vertices) q.push_back(v.geom.p);
+                res->displayLfs = std::make_shared<const std::vector<double>>(res->lfs->lfs(q));
+                publish();
+            }
         }
         if (params.computeSampling) {
             const bool sameEps = sameAxis && prev->eps && pp->eps == params.eps;

@@ -28,6 +28,7 @@ struct PipelineParams {
     bool useCache = true;
     std::string cacheDir;     // empty: default cache folder
     RadiusSearch search = RadiusSearch::ShrinkingBall;
+    int displayLevel = 0;     // > 0: also a tessellation at this level and lfs at its vertices
 };
 
 // Immutable snapshot: fields are filled stage by stage; a null field is not (yet) computed.
@@ -41,6 +42,9 @@ struct PipelineResult {
     std::shared_ptr<const MedialAxis> axis;
     std::shared_ptr<const LfsOracle> lfs;
     std::shared_ptr<const EpsSampling> eps;
+    // For viewers (PipelineParams::displayLevel): computed here so that no UI thread waits.
+    std::shared_ptr<const Tessellation> display;
+    std::shared_ptr<const std::vector<double>> displayLfs;  // per display vertex, with lfs
     bool axisFromCache = false;
     std::vector<std::pair<std::string, double>> timings;  // stage -> seconds, in order
     std::string error;        // set when a stage failed (e.g. the mesh's validation message)
