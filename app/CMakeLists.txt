@@ -1,3 +1,9 @@
+# Pieces both programs share (option validators over core's parameter ranges).
+add_library(medialoop_app_common STATIC common/ParameterValidators.cpp)
+target_include_directories(medialoop_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(medialoop_app_common PUBLIC medialoop_core CLI11::CLI11)
+target_compile_options(medialoop_app_common PRIVATE ${MEDIALOOP_WARNINGS})
+
 add_subdirectory(cli)
 if(MEDIALOOP_BUILD_EXPLORER)
   add_subdirectory(explorer)

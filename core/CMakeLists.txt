@@ -1,34 +1,55 @@
-add_library(medialoop_core STATIC
-  src/TriMesh.cpp
-  src/Progress.cpp
-  src/MeshIO.cpp
-  src/MeshValidation.cpp
-  src/ShapeGenerators.cpp
-  src/LoopRefinement.cpp
-  src/Decimation.cpp
-  src/LoopTopology.cpp
-  src/LimitSurface.cpp
-  src/Tessellation.cpp
-  src/PatchSampleGrid.cpp
-  src/PatchClosestPoint.cpp
-  src/PatchBvh.cpp
-  src/MedialSpheres.cpp
-  src/MedialAxis.cpp
-  src/MedialAxisCache.cpp
-  src/EnclosingSphere.cpp
-  src/EpsSampling.cpp
-  src/EpsTriangulation.cpp
-  src/Pipeline.cpp
-  src/ResultIO.cpp
-  src/EpsAnalysis.cpp
-)
-target_include_directories(medialoop_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(medialoop_core
-  PUBLIC Eigen3::Eigen TBB::tbb Threads::Threads Boost::boost
-  PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
-target_compile_options(medialoop_core PRIVATE ${MEDIALOOP_WARNINGS})
+# core/ in layers, each a static library that links only the layers below it
+# (core/README.md):  base -> mesh -> surface -> medial -> sampling -> {pipeline, io}.
+# tests/layers checks that no file includes a layer above its own.
+function(medialoop_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(medialoop_${name} STATIC ${ARG_SOURCES})
+  # Public headers as "medialoop/<layer>/X.h"; internal headers as "<layer>/X.h".
+  target_include_directories(medialoop_${name}
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(medialoop_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  target_compile_options(medialoop_${name} PRIVATE ${MEDIALOOP_WARNINGS})
+endfunction()
+
+medialoop_layer(base
+  SOURCES src/base/TriMesh.cpp src/base/Progress.cpp src/base/Colormap.cpp src/base/AtomicFile.cpp
+          src/base/Parameters.cpp
+  PUBLIC Eigen3::Eigen TBB::tbb Threads::Threads Boost::boost)
 # CGAL checks the FPU rounding mode at start-up, which valgrind does not emulate.
-target_compile_definitions(medialoop_core PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK)
+target_compile_definitions(medialoop_base PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK)
+
+medialoop_layer(mesh
+  SOURCES src/mesh/MeshIO.cpp src/mesh/MeshValidation.cpp src/mesh/ShapeGenerators.cpp
+          src/mesh/LoopTopology.cpp src/mesh/LoopRefinement.cpp src/mesh/Decimation.cpp
+  PUBLIC medialoop_base PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 # Eigen's fixed-size quadrics trip GCC 12's -Wmaybe-uninitialized inside CGAL's
 # Garland-Heckbert policies (a false positive in library templates instantiated here).
-set_source_files_properties(src/Decimation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(src/mesh/Decimation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
+medialoop_layer(surface
+  SOURCES src/surface/LimitSurface.cpp src/surface/BfrEvaluator.cpp src/surface/Tessellation.cpp
+          src/surface/PatchSampleGrid.cpp src/surface/PatchClosestPoint.cpp src/surface/PatchBvh.cpp
+  PUBLIC medialoop_mesh PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
+
+medialoop_layer(medial
+  SOURCES src/medial/MedialSpheres.cpp src/medial/MedialAxis.cpp src/medial/LfsOracle.cpp
+          src/medial/MedialAxisCache.cpp
+  PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
+
+medialoop_layer(sampling
+  SOURCES src/sampling/EnclosingSphere.cpp src/sampling/EpsSampling.cpp src/sampling/EpsTriangulation.cpp
+          src/sampling/EpsAnalysis.cpp src/sampling/TriangleBudget.cpp
+  PUBLIC medialoop_medial PRIVATE CGAL::CGAL)
+
+medialoop_layer(pipeline
+  SOURCES src/pipeline/Pipeline.cpp src/pipeline/PipelineWorker.cpp
+  PUBLIC medialoop_sampling)
+
+medialoop_layer(io
+  SOURCES src/io/ResultIO.cpp
+  PUBLIC medialoop_sampling)
+
+# What the apps and tests link: every layer.
+add_library(medialoop_core INTERFACE)
+target_link_libraries(medialoop_core INTERFACE medialoop_pipeline medialoop_io)

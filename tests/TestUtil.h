@@ -2,7 +2,7 @@
 // Helpers shared by the tests: data paths, small closed meshes built in code, and an
 // implementation of Loop subdivision and of the Loop limit-point mask that is independent
 // of OpenSubdiv (the code under test evaluates the limit surface through OpenSubdiv's Bfr).
-#include "medialoop/TriMesh.h"
+#include "medialoop/base/TriMesh.h"
 
 #include <algorithm>
 #include <array>

@@ -2,11 +2,11 @@
 // surface, 4^k faces) and quadric decimation of CGAL meshes.
 #include "TestUtil.h"
 
-#include "medialoop/ControlMeshOps.h"
-#include "medialoop/Errors.h"
-#include "medialoop/LimitSurface.h"
-#include "medialoop/MeshValidation.h"
-#include "medialoop/ShapeGenerators.h"
+#include "medialoop/mesh/ControlMeshOps.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/surface/LimitSurface.h"
+#include "medialoop/mesh/MeshValidation.h"
+#include "medialoop/mesh/ShapeGenerators.h"
 
 #include <gtest/gtest.h>
 

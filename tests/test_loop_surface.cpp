@@ -3,9 +3,9 @@
 // step, finite differences of the evaluated positions, and continuity across patch edges.
 #include "TestUtil.h"
 
-#include "medialoop/LimitSurface.h"
-#include "medialoop/MeshValidation.h"
-#include "medialoop/ShapeGenerators.h"
+#include "medialoop/surface/LimitSurface.h"
+#include "medialoop/mesh/MeshValidation.h"
+#include "medialoop/mesh/ShapeGenerators.h"
 
 #include <gtest/gtest.h>
 

@@ -5,11 +5,11 @@
 // self-intersect.
 #include "TestUtil.h"
 
-#include "medialoop/Errors.h"
-#include "medialoop/LimitSurface.h"
-#include "medialoop/MeshValidation.h"
-#include "medialoop/ShapeGenerators.h"
-#include "medialoop/Tessellation.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/surface/LimitSurface.h"
+#include "medialoop/mesh/MeshValidation.h"
+#include "medialoop/mesh/ShapeGenerators.h"
+#include "medialoop/surface/Tessellation.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>

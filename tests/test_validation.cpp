@@ -4,9 +4,9 @@
 // one mesh read as OBJ, OFF, PLY (ASCII, binary) and STL gives the same statistics.
 #include "TestUtil.h"
 
-#include "medialoop/Errors.h"
-#include "medialoop/MeshIO.h"
-#include "medialoop/MeshValidation.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/mesh/MeshValidation.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OBJ.h>

@@ -10,6 +10,6 @@ add_executable(medialoop
   CommandAxis.cpp
   CommandSample.cpp
 )
-target_link_libraries(medialoop PRIVATE medialoop_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(medialoop PRIVATE medialoop_core medialoop_app_common CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(medialoop PRIVATE ${MEDIALOOP_WARNINGS})
 set_target_properties(medialoop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,7 +1,8 @@
 #pragma once
 // What every subcommand shares: global options, progress bar, JSON summary, mesh loading.
-#include "medialoop/MeshValidation.h"
-#include "medialoop/Progress.h"
+#include "medialoop/mesh/MeshValidation.h"
+#include "ParameterValidators.h"
+#include "medialoop/base/Progress.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

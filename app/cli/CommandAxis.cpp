@@ -1,6 +1,6 @@
 #include "PipelineOptions.h"
-#include "medialoop/MeshIO.h"
-#include "medialoop/ResultIO.h"
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/io/ResultIO.h"
 
 #include <filesystem>
 

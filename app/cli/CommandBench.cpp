@@ -1,5 +1,5 @@
 #include "CliCommon.h"
-#include "medialoop/Tessellation.h"
+#include "medialoop/surface/Tessellation.h"
 
 #include <chrono>
 #include <cstdio>

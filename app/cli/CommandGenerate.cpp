@@ -1,6 +1,6 @@
 #include "CliCommon.h"
-#include "medialoop/MeshIO.h"
-#include "medialoop/ShapeGenerators.h"
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/mesh/ShapeGenerators.h"
 
 namespace medialoop::cli {
 

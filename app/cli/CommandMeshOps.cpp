@@ -1,6 +1,6 @@
 #include "CliCommon.h"
-#include "medialoop/ControlMeshOps.h"
-#include "medialoop/MeshIO.h"
+#include "medialoop/mesh/ControlMeshOps.h"
+#include "medialoop/mesh/MeshIO.h"
 
 namespace medialoop::cli {
 
@@ -9,7 +9,7 @@ void registerMeshOps(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto ra = std::make_shared<Args>();
     auto* refine = app.add_subcommand("refine", "Apply Loop subdivision steps to the control mesh (same limit surface)");
     refine->add_option("mesh", ra->mesh, "Control mesh")->required();
-    refine->add_option("--times", ra->times, "Number of Loop steps")->capture_default_str();
+    refine->add_option("--times", ra->times, "Number of Loop steps")->check(rangeOf(kRefineTimes))->capture_default_str();
     refine->add_option("-o,--output", ra->out, "Output mesh")->required();
     cmds.add(refine, [=, &g] {
         ValidatedMesh vm = loadMeshOrThrow(ra->mesh, g);
@@ -24,7 +24,7 @@ void registerMeshOps(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto da = std::make_shared<Args>();
     auto* dec = app.add_subcommand("decimate", "Garland-Heckbert edge-collapse simplification to a control mesh");
     dec->add_option("mesh", da->mesh, "Dense closed manifold mesh")->required();
-    dec->add_option("--faces", da->faces, "Target face count")->capture_default_str();
+    dec->add_option("--faces", da->faces, "Target face count")->check(rangeOf(kDecimateFaces))->capture_default_str();
     dec->add_option("-o,--output", da->out, "Output mesh")->required();
     cmds.add(dec, [=, &g] {
         ValidatedMesh vm = loadMeshOrThrow(da->mesh, g);

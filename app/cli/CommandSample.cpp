@@ -1,11 +1,13 @@
 #include "PipelineOptions.h"
-#include "medialoop/EpsAnalysis.h"
-#include "medialoop/Errors.h"
-#include "medialoop/MeshIO.h"
-#include "medialoop/ResultIO.h"
+#include "medialoop/sampling/EpsAnalysis.h"
+#include "medialoop/sampling/TriangleBudget.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/io/ResultIO.h"
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 namespace medialoop::cli {
@@ -24,52 +26,6 @@ nlohmann::json epsJson(const EpsSampling& e) {
             {"sub_triangles_at_depth_cap", e.depthCapped}};
 }
 
-// The largest eps in (0, 1] whose triangulation has at most TARGET triangles: the count
-// only grows as eps shrinks (roughly as eps^-2), so halve eps until the budget is exceeded,
-// then bisect on log eps inside that bracket. Stepping down from eps = 1 keeps every probe
-// within a small factor of TARGET; a first probe in the middle of [1e-3, 1] (eps ~ 0.03)
-// would build hundreds of times the budget.
-std::shared_ptr<const PipelineResult> fitTriangleBudget(PipelineArgs& a, const GlobalOptions& g, long target,
-                                                        nlohmann::json& trace) {
-    a.params.eps = 1.0;
-    auto best = runWithProgress(a, g);
-    if (long(best->eps->triangles.size()) > target)
-        throw InputError("--triangles " + std::to_string(target) + " is below the " +
-                         std::to_string(best->eps->triangles.size()) + " triangles of eps = 1");
-    auto prev = best;
-    auto probe = [&](double logEps) {
-        PipelineParams p = a.params;
-        p.eps = std::exp(logEps);
-        auto r = runPipeline(p, prev, {}, nullptr);  // reuses the medial axis
-        if (!r->error.empty()) throw InputError(r->error);
-        const long n = long(r->eps->triangles.size());
-        trace.push_back({{"eps", p.eps}, {"triangles", n}});
-        prev = r;
-        return n <= target ? r : nullptr;
-    };
-    const double logFloor = std::log(1e-3);
-    double hi = 0.0, lo = logFloor;  // hi satisfies the budget, lo does not (or is the floor)
-    for (double x = std::log(0.5); x > logFloor; x += std::log(0.5)) {
-        if (auto r = probe(x)) {
-            hi = x;
-            best = r;
-        } else {
-            lo = x;
-            break;
-        }
-    }
-    for (int it = 0; it < 10 && lo > logFloor; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        if (auto r = probe(mid)) {
-            hi = mid;
-            best = r;
-        } else {
-            lo = mid;
-        }
-    }
-    return best;
-}
-
 }  // namespace
 
 void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
@@ -81,15 +37,28 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         ->check(CLI::PositiveNumber);
     cmds.add(sub, [=, &g] {
         nlohmann::json trace = nlohmann::json::array();
-        std::shared_ptr<const PipelineResult> r;
-        if (*triangles > 0) r = fitTriangleBudget(*a, g, *triangles, trace);
-        else r = runWithProgress(*a, g);
+        if (*triangles > 0) a->params.computeSampling = false;
+        auto r = runWithProgress(*a, g);
+        std::optional<TriangleBudgetFit> fit;
+        PipelineParams params = r->params;
+        if (*triangles > 0) {
+            ProgressBar bar(!g.quiet);
+            EpsSamplingOptions o;
+            o.tolExp = params.tolExp;
+            try {
+                fit = fitTriangleBudget(*r->surface, *r->lfs, *triangles, o, bar.callback());
+            } catch (const InputError& e) {
+                throw InputError(std::string("--triangles: ") + e.what());
+            }
+            params.eps = fit->sampling.eps;
+            for (const auto& [eps, n] : fit->probes) trace.push_back({{"eps", eps}, {"triangles", n}});
+        }
         prepareOutDir(a->outDir);
-        const EpsSampling& e = *r->eps;
+        const EpsSampling& e = fit ? fit->sampling : *r->eps;
         writeEpsMesh(join(a->outDir, "eps_mesh.obj"), e);
         writeEpsDepthCsv(join(a->outDir, "eps_depth.csv"), e);
         writeEpsPoints(join(a->outDir, "eps_points.csv"), e);
-        nlohmann::json j = {{"parameters", paramsJson(r->params)}, {"sampling", epsJson(e)},
+        nlohmann::json j = {{"parameters", paramsJson(params)}, {"sampling", epsJson(e)},
                             {"from_cache", r->axisFromCache},     {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
         std::string text = "eps = " + std::to_string(e.eps) + ": " + std::to_string(e.samples.size()) + " samples, " +
@@ -97,8 +66,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                            "\n";
         if (*triangles > 0) {
             // For comparison, the uniform tessellation nearest in triangle count (F l^2 triangles).
-            const int F = int(r->mesh->mesh.faces.size());
-            const int level = std::max(1, int(std::lround(std::sqrt(double(*triangles) / F))));
+            const int level = uniformLevelForTriangles(int(r->mesh->mesh.faces.size()), *triangles);
             Tessellation t = tessellate(*r->surface, level);
             std::vector<Vec3> normals = t.normals();
             ObjWriteOptions w;
@@ -121,16 +89,17 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto uniform = std::make_shared<int>(0);
     auto* sub = app.add_subcommand("analyze", "Check an eps-sampling on a finer tessellation; lfs convergence of the MA");
     addPipelineOptions(sub, *a, true);
-    sub->add_option("--analysis-level", *level, "Level of the independent check tessellation")->capture_default_str();
+    sub->add_option("--analysis-level", *level, "Level of the independent check tessellation")
+        ->check(rangeOf(kTessellationLevel))
+        ->capture_default_str();
     sub->add_option("--reference-level", *refLevel, "Foot-point level of the reference MA for the lfs RMSE (0: skip)")
+        ->check(CLI::Range(0, kFootLevel.hi))
         ->capture_default_str();
     sub->add_option("--uniform-level", *uniform,
                     "Check the vertices of the uniform tessellation at this level instead of the eps-sampling")
         ->check(CLI::NonNegativeNumber);
     cmds.add(sub, [=, &g] {
-        if (*level < 1 || *level > 256) throw InputError("--analysis-level must be in [1, 256]");
         if (*uniform > 0) a->params.computeSampling = false;
-        if (*refLevel < 0 || *refLevel > 128) throw InputError("--reference-level must be in [0, 128]");
         auto r = runWithProgress(*a, g);
         ProgressBar bar(!g.quiet);
         // The sample set under test: the eps-sampling, or a uniform tessellation's vertices.

@@ -1,7 +1,7 @@
 #include "CliCommon.h"
-#include "medialoop/Errors.h"
-#include "medialoop/MeshIO.h"
-#include "medialoop/Tessellation.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/surface/Tessellation.h"
 
 namespace medialoop::cli {
 
@@ -10,8 +10,12 @@ void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto a = std::make_shared<Args>();
     auto* sub = app.add_subcommand("tessellate", "Uniformly tessellate the Loop limit surface at level l");
     sub->add_option("mesh", a->mesh, "Control mesh")->required();
-    sub->add_option("-l,--level", a->level, "Tessellation level l (segments per control edge)")->capture_default_str();
-    sub->add_option("--approx-level", a->approx, "Bfr smooth approximation level (Gregory end-cap depth)")->capture_default_str();
+    sub->add_option("-l,--level", a->level, "Tessellation level l (segments per control edge)")
+        ->check(rangeOf(kTessellationLevel))
+        ->capture_default_str();
+    sub->add_option("--approx-level", a->approx, "Bfr smooth approximation level (Gregory end-cap depth)")
+        ->check(rangeOf(kApproxLevel))
+        ->capture_default_str();
     sub->add_option("-o,--output", a->out, "Output OBJ with normals")->required();
     cmds.add(sub, [=, &g] {
         if (a->level < 1) throw InputError("--level must be at least 1, got " + std::to_string(a->level));

@@ -1,5 +1,5 @@
 #include "PipelineOptions.h"
-#include "medialoop/Errors.h"
+#include "medialoop/base/Errors.h"
 
 #include <sys/resource.h>
 
@@ -10,10 +10,17 @@ namespace medialoop::cli {
 void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
     PipelineParams& p = a.params;
     sub->add_option("mesh", p.meshPath, "Control mesh (.obj, .off, .ply, .stl)")->required();
-    sub->add_option("-l,--level", p.level, "Foot-point tessellation level l")->capture_default_str();
-    sub->add_option("--start-level", p.startLevel, "Newton start-value tessellation level l'")->capture_default_str();
-    sub->add_option("-m,--tol-exp", p.tolExp, "Tolerance exponent m: tau_mesh = D 10^-m")->capture_default_str();
+    sub->add_option("-l,--level", p.level, "Foot-point tessellation level l")
+        ->check(rangeOf(kFootLevel))
+        ->capture_default_str();
+    sub->add_option("--start-level", p.startLevel, "Newton start-value tessellation level l'")
+        ->check(rangeOf(kStartLevel))
+        ->capture_default_str();
+    sub->add_option("-m,--tol-exp", p.tolExp, "Tolerance exponent m: tau_mesh = D 10^-m")
+        ->check(rangeOf(kTolExp))
+        ->capture_default_str();
     sub->add_option("--approx-level", p.approxLevelSmooth, "Bfr smooth approximation level (Gregory end-cap depth)")
+        ->check(rangeOf(kApproxLevel))
         ->capture_default_str();
     sub->add_option("--search", a.search, "Radius search: shrinking (fast) or bisection (the seed's)")
         ->check(CLI::IsMember({"shrinking", "bisection"}))
@@ -21,7 +28,7 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
     sub->add_flag("--no-cache", a.noCache, "Recompute the medial axis even if cached");
     sub->add_option("--cache-dir", p.cacheDir, "Medial-axis cache folder (default: ~/.cache/medialoop)");
     sub->add_option("-o,--out", a.outDir, "Output folder")->required();
-    if (withEps) sub->add_option("-e,--eps", p.eps, "eps in (0, 1]")->capture_default_str();
+    if (withEps) sub->add_option("-e,--eps", p.eps, "eps in (0, 1]")->check(epsRange())->capture_default_str();
 }
 
 std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g) {

@@ -1,7 +1,7 @@
 #pragma once
 // Options shared by the commands that run the pipeline, named as in the seed.
 #include "CliCommon.h"
-#include "medialoop/Pipeline.h"
+#include "medialoop/pipeline/Pipeline.h"
 
 namespace medialoop::cli {
 

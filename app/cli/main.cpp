@@ -1,6 +1,6 @@
 // medialoop: medial axis, lfs and eps-sampling of Loop limit surfaces from the command line.
 #include "CliCommon.h"
-#include "medialoop/Errors.h"
+#include "medialoop/base/Errors.h"
 
 #include <tbb/global_control.h>
 

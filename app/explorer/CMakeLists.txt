@@ -62,7 +62,7 @@ set_source_files_properties(ImGuiOpenGL3Backend.cpp PROPERTIES
 target_include_directories(medialoop_explorer_lib SYSTEM PUBLIC ${IMGUI_BACKENDS_DIR})
 target_include_directories(medialoop_explorer_lib SYSTEM PUBLIC ${GLM_INCLUDE_DIR} ${STB_INCLUDE_DIR})
 target_link_libraries(medialoop_explorer_lib PUBLIC
-  medialoop_core medialoop_glad PkgConfig::IMGUI PkgConfig::GLFW3 PkgConfig::OSMESA
+  medialoop_core medialoop_app_common medialoop_glad PkgConfig::IMGUI PkgConfig::GLFW3 PkgConfig::OSMESA
   ${STB_LIBRARY} nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_options(medialoop_explorer_lib PRIVATE ${MEDIALOOP_WARNINGS})
 # Shaders are read at run time from the source tree (edit, press Reload in the panel);
@@ -71,17 +71,6 @@ target_compile_definitions(medialoop_explorer_lib PUBLIC
   MEDIALOOP_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
   MEDIALOOP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   GLM_FORCE_RADIANS)
-
-# The pipeline (medial spheres, MA soups, lfs) is used as soon as core builds Pipeline.cpp;
-# until then the explorer shows the mesh and limit surface only.
-get_target_property(_core_sources medialoop_core SOURCES)
-list(FILTER _core_sources INCLUDE REGEX "Pipeline\\.cpp$")
-if(_core_sources)
-  target_compile_definitions(medialoop_explorer_lib PUBLIC MEDIALOOP_HAVE_PIPELINE=1)
-else()
-  message(STATUS "medialoop-explorer: core has no Pipeline.cpp yet; MA/lfs layers disabled")
-  target_compile_definitions(medialoop_explorer_lib PUBLIC MEDIALOOP_HAVE_PIPELINE=0)
-endif()
 
 add_executable(medialoop-explorer main.cpp)
 target_link_libraries(medialoop-explorer PRIVATE medialoop_explorer_lib)

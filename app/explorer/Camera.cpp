@@ -1,7 +1,7 @@
 #include "Camera.h"
 
-#include "medialoop/Errors.h"
-#include "medialoop/MeshIO.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/mesh/MeshIO.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>

@@ -5,8 +5,7 @@
 
 namespace explorer {
 
-// Viridis (matplotlib), t in [0, 1] (clamped). Degree-6 polynomial fit of the matplotlib
-// table (max error < 1/255 per channel).
+// core's viridis (base/Colormap.h) in GPU floats, t in [0, 1] (clamped).
 glm::vec3 viridis(float t);
 const std::array<glm::vec3, 256>& viridisLut();
 

@@ -3,7 +3,7 @@
 #include "Colormap.h"
 #include "Screenshot.h"
 
-#include "medialoop/MeshIO.h"
+#include "medialoop/mesh/MeshIO.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>

@@ -2,9 +2,9 @@
 
 #include "Colormap.h"
 
-#include "medialoop/EpsSampling.h"
-#include "medialoop/Errors.h"
-#include "medialoop/MedialAxis.h"
+#include "medialoop/sampling/EpsSampling.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/medial/MedialAxis.h"
 
 #include <algorithm>
 #include <chrono>
@@ -268,7 +268,6 @@ void Layers::rebuild(const PipelineResult& r, int level) {
         hasGeometry = true;
 
     }
-#if MEDIALOOP_HAVE_PIPELINE
         const bool ready = r.displayLfs && r.display && r.display->level == level;
         const bool workerWillProvide = !ready && !r.finished && r.params.displayLevel == level;
         if (lfsChanged && r.lfs && display_ && workerWillProvide) lastLfs_ = nullptr;  // next snapshot has it
@@ -292,7 +291,6 @@ void Layers::rebuild(const PipelineResult& r, int level) {
                 hasLfs = true;
             }
         }
-#endif
     if (lfsChanged) uploadSurfaceColors();
     maScale = glm::length(hi - lo);
 
@@ -330,7 +328,6 @@ void Layers::rebuild(const PipelineResult& r, int level) {
 
     // eps-sampled mesh: flat triangles coloured by the recursion depth of their deepest
     // corner (depth 0 = control vertex), plus its edges.
-#if MEDIALOOP_HAVE_PIPELINE
     if (epsChanged && r.eps) {
         const EpsSampling& e = *r.eps;
         std::vector<Vertex> v, wire;
@@ -361,7 +358,6 @@ void Layers::rebuild(const PipelineResult& r, int level) {
         epsTriangles = int(e.triangles.size());
         (*this)[LayerId::Eps].available = epsTriangles > 0;
     }
-#endif
 
     if (pickInfo.vertex >= 0) pick(r, pickInfo.vertex);
     rebuildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -462,12 +458,10 @@ void Layers::pick(const PipelineResult& r, int v) {
     }
     line(pickInfo.foot, innerEnd, ci);
     line(pickInfo.foot, outerEnd, co);
-#if MEDIALOOP_HAVE_PIPELINE
     if (r.lfs) {
         pickInfo.hasLfs = true;
         pickInfo.lfs = r.lfs->lfs(s.geom.p);
     }
-#endif
     pickPoints.upload(pts, GL_POINTS);
     pickLines.upload(lines, GL_LINES);
 }

@@ -3,7 +3,7 @@
 // tessellation), MA soups, eps-sampled mesh (hook), picked medial spheres.
 #include "Gl.h"
 
-#include "medialoop/Pipeline.h"
+#include "medialoop/pipeline/Pipeline.h"
 
 #include <glm/glm.hpp>
 #include <array>

@@ -1,9 +1,7 @@
 #pragma once
 // The explorer's view of the pipeline: core's PipelineWorker (background thread) in the
-// window, runPipeline() synchronously for --headless. Built without core's Pipeline.cpp
-// (MEDIALOOP_HAVE_PIPELINE=0), a small local worker runs the mesh and limit-surface stages
-// only, publishing the same PipelineResult snapshots.
-#include "medialoop/Pipeline.h"
+// window, runPipeline() synchronously for --headless; both publish PipelineResult snapshots.
+#include "medialoop/pipeline/PipelineWorker.h"
 
 #include <cstdint>
 #include <memory>

@@ -60,16 +60,6 @@ void depthLegend(int maxDepth) {
     ImGui::Dummy(ImVec2(w, h));
 }
 
-const char* statusName(SphereStatus s) {
-    switch (s) {
-        case SphereStatus::Converged: return "converged";
-        case SphereStatus::Unbounded: return "unbounded";
-        case SphereStatus::Focal: return "focal";
-        case SphereStatus::IterationCap: return "iteration cap";
-    }
-    return "?";
-}
-
 }  // namespace
 
 void Explorer::drawPanel(int w, int h) {
@@ -131,9 +121,6 @@ void Explorer::drawPanel(int w, int h) {
             ImGui::TextWrapped("error: %s", shown->error.c_str());
             ImGui::PopStyleColor();
         }
-#if !MEDIALOOP_HAVE_PIPELINE
-        ImGui::TextDisabled("core has no Pipeline yet: mesh + surface only");
-#endif
     }
 
     // --- layers -------------------------------------------------------------------------
@@ -211,7 +198,7 @@ void Explorer::drawPanel(int w, int h) {
                         continue;
                     }
                     ImGui::Text("%s: r = %.5g  (%s, %d it)", side == 0 ? "inner" : "outer", s.radius,
-                                statusName(s.status), s.iterations);
+                                toString(s.status), s.iterations);
                     ImGui::Text("   touch (%.4g, %.4g, %.4g) patch %d", s.touch.x(), s.touch.y(), s.touch.z(),
                                 s.touchPatch);
                 }

@@ -2,7 +2,7 @@
 
 #include "Colormap.h"
 
-#include "medialoop/ShapeGenerators.h"
+#include "medialoop/mesh/ShapeGenerators.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -1,12 +1,13 @@
 // medialoop-explorer [MESH]: interactive viewer (GLFW + OpenGL 3.3 core + Dear ImGui) and
 // --headless renderer (OSMesa) sharing one renderer, one set of shaders and one panel.
+#include "ParameterValidators.h"
 #include "Contexts.h"
 #include "Explorer.h"
 #include "Gl.h"
 #include "ImGuiGlue.h"
 #include "Screenshot.h"
 
-#include "medialoop/Errors.h"
+#include "medialoop/base/Errors.h"
 
 #include <CLI/CLI.hpp>
 #define GLFW_INCLUDE_NONE
@@ -199,11 +200,18 @@ int main(int argc, char** argv) {
     cli.add_option("--size", size, "Framebuffer size WIDTHxHEIGHT")->capture_default_str();
     cli.add_option("--screenshot", screenshot, "PNG to write (headless: after the pipeline; window: after --frames)");
     cli.add_flag("--ui", ui, "Headless: draw the ImGui panel into the image too");
-    cli.add_option("--level", opt.params.level, "l: foot-point tessellation level")->capture_default_str();
-    cli.add_option("--start-level", opt.params.startLevel, "l': Newton start values")->capture_default_str();
-    cli.add_option("--tol-exp", opt.params.tolExp, "m: tau_mesh = D 10^-m")->capture_default_str();
-    cli.add_option("--eps", opt.params.eps, "eps in (0, 1]")->capture_default_str();
-    cli.add_option("--approx-level", opt.params.approxLevelSmooth, "Bfr approximation level")->capture_default_str();
+    using medialoop::cli::rangeOf;
+    cli.add_option("--level", opt.params.level, "l: foot-point tessellation level")
+        ->check(rangeOf(medialoop::kFootLevel))
+        ->capture_default_str();
+    cli.add_option("--start-level", opt.params.startLevel, "l': Newton start values")
+        ->check(rangeOf(medialoop::kStartLevel))
+        ->capture_default_str();
+    cli.add_option("--tol-exp", opt.params.tolExp, "m: tau_mesh = D 10^-m")->check(rangeOf(medialoop::kTolExp))->capture_default_str();
+    cli.add_option("--eps", opt.params.eps, "eps in (0, 1]")->check(medialoop::cli::epsRange())->capture_default_str();
+    cli.add_option("--approx-level", opt.params.approxLevelSmooth, "Bfr approximation level")
+        ->check(rangeOf(medialoop::kApproxLevel))
+        ->capture_default_str();
     cli.add_option("--display-level", opt.displayLevel, "Tessellation level of the displayed surface")
         ->capture_default_str();
     cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")->capture_default_str();
@@ -238,8 +246,6 @@ int main(int argc, char** argv) {
         int w = 0, h = 0;
         parseSize(size, w, h);
         if (opt.displayLevel < 1 || opt.displayLevel > 64) throw InputError("--display-level must be in [1, 64]");
-        if (opt.params.level < 1) throw InputError("--level must be >= 1");
-        if (!(opt.params.eps > 0 && opt.params.eps <= 1)) throw InputError("--eps must be in (0, 1]");
         Explorer app(opt);
         if (!clip.empty()) parseClip(clip, app.settings.clip);
         if (!(outerBox >= 1.0f)) throw InputError("--outer-box must be >= 1");

@@ -1,10 +1,10 @@
 #pragma once
 // Shared set-up for the medial-axis tests: running the stages on a mesh, and brute-force
 // references (dense tessellations, kd-tree nearest neighbours) independent of the search.
-#include "medialoop/MedialAxis.h"
-#include "medialoop/MeshValidation.h"
-#include "medialoop/PatchBvh.h"
-#include "medialoop/Tessellation.h"
+#include "medialoop/medial/LfsOracle.h"
+#include "medialoop/mesh/MeshValidation.h"
+#include "medialoop/surface/PatchBvh.h"
+#include "medialoop/surface/Tessellation.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>

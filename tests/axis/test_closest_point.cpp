@@ -1,7 +1,7 @@
 // Newton closest point on a patch and the global nearest-point query, against brute force
 // over a level-256 tessellation of the patch.
 #include "AxisTestUtil.h"
-#include "medialoop/ShapeGenerators.h"
+#include "medialoop/mesh/ShapeGenerators.h"
 
 #include <gtest/gtest.h>
 

@@ -3,11 +3,11 @@
 // self-intersection-free triangulation, nested samplings for decreasing eps, density
 // following lfs, enclosing spheres that really enclose, and samples that are what they say.
 #include "AxisTestUtil.h"
-#include "medialoop/EnclosingSphere.h"
-#include "medialoop/EpsAnalysis.h"
-#include "medialoop/EpsSampling.h"
-#include "medialoop/Errors.h"
-#include "medialoop/ShapeGenerators.h"
+#include "medialoop/sampling/EnclosingSphere.h"
+#include "medialoop/sampling/EpsAnalysis.h"
+#include "medialoop/sampling/EpsSampling.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/mesh/ShapeGenerators.h"
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>

@@ -1,7 +1,7 @@
 // Medial spheres checked against the definition (empty, tangent twice or focal), against
 // analytic shapes, and for invariance, determinism and agreement of the two radius searches.
 #include "AxisTestUtil.h"
-#include "medialoop/ShapeGenerators.h"
+#include "medialoop/mesh/ShapeGenerators.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>

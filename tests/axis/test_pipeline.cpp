@@ -1,7 +1,7 @@
 // The pipeline in core: stages in order with progress, cooperative cancellation, reuse of
 // unchanged stages across runs, and a bad mesh reported as an error, not a crash.
-#include "medialoop/EpsSampling.h"
-#include "medialoop/Pipeline.h"
+#include "medialoop/sampling/EpsSampling.h"
+#include "medialoop/pipeline/PipelineWorker.h"
 
 #include <gtest/gtest.h>
 
@@ -60,7 +60,7 @@ TEST(Pipeline, CancellationStopsTheSphereStage) {
     auto r = runPipeline(params("hand480.off", 12), nullptr, progress, &cancel);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_TRUE(sawSpheres);
-    EXPECT_EQ(r->error, "cancelled");
+    EXPECT_TRUE(r->cancelled) << r->error;
     EXPECT_FALSE(r->spheres);  // a cancelled stage publishes nothing half-done
     EXPECT_TRUE(r->surface && r->foot);
     EXPECT_LT(seconds, 5.0);  // the full l = 12 sphere stage takes about 9 s on two cores

@@ -166,7 +166,8 @@ TEST(SampleCli, BudgetBelowEpsOneIsAOneLineError) {
     const std::vector<std::string> e = lines(slurp(err));
     ASSERT_EQ(e.size(), 1u) << slurp(err);
     EXPECT_EQ(e[0].rfind("medialoop: error: ", 0), 0u) << e[0];
-    EXPECT_NE(e[0].find("--triangles 3500"), std::string::npos) << e[0];
+    EXPECT_NE(e[0].find("--triangles"), std::string::npos) << e[0];
+    EXPECT_NE(e[0].find("3500"), std::string::npos) << e[0];
     EXPECT_NE(e[0].find("eps = 1"), std::string::npos) << e[0];
     EXPECT_FALSE(fs::exists(t.path / "o" / "summary.json"));
 }

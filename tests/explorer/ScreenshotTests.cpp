@@ -10,8 +10,8 @@
 //
 // MEDIALOOP_UPDATE_SCREENSHOTS=1 rewrites the references instead of comparing
 // (cmake --build build --target update-screenshots, or scripts/update-screenshots.sh).
-#include "medialoop/MeshIO.h"
-#include "medialoop/ShapeGenerators.h"
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/mesh/ShapeGenerators.h"
 
 #include <gtest/gtest.h>
 #include <stb_image.h>

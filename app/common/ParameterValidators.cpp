@@ -1,0 +1,29 @@
+#include "ParameterValidators.h"
+
+#include <string>
+
+namespace medialoop::cli {
+
+CLI::Validator rangeOf(const IntRange& r) {
+    return CLI::Validator(
+        [r](std::string& in) -> std::string {
+            int x = 0;
+            if (!CLI::detail::lexical_cast(in, x) || !r.contains(x))
+                return std::string(r.what) + " must be in [" + std::to_string(r.lo) + ", " + std::to_string(r.hi) +
+                       "], got " + in;
+            return {};
+        },
+        "INT in [" + std::to_string(r.lo) + ", " + std::to_string(r.hi) + "]");
+}
+
+CLI::Validator epsRange() {
+    return CLI::Validator(
+        [](std::string& in) -> std::string {
+            double x = 0;
+            if (!CLI::detail::lexical_cast(in, x) || !validEps(x)) return "eps must be in (0, 1], got " + in;
+            return {};
+        },
+        "in (0, 1]");
+}
+
+}  // namespace medialoop::cli

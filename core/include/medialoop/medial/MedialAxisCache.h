@@ -1,0 +1,30 @@
+#pragma once
+// On-disk cache of medial spheres, keyed by the control mesh's content and every parameter
+// that changes them. Entries carry a checksum: a stale, truncated or corrupt file is a miss.
+#include "medialoop/medial/MedialSpheres.h"
+
+#include <optional>
+#include <string>
+
+namespace medialoop {
+
+struct MedialAxisKey {
+    std::uint64_t meshHash = 0;
+    int level = 0, startLevel = 0, tolExp = 0, approxLevelSmooth = 0;
+    RadiusSearch search = RadiusSearch::ShrinkingBall;
+    std::uint64_t hash() const;
+};
+
+std::uint64_t hashMesh(const TriMesh& mesh);
+
+// $MEDIALOOP_CACHE_DIR, else $XDG_CACHE_HOME/medialoop, else ~/.cache/medialoop.
+std::string defaultCacheDir();
+
+std::string cacheEntryPath(const std::string& dir, const MedialAxisKey& key);
+
+// Nullopt on a miss (absent, wrong size, wrong key, bad checksum).
+std::optional<MedialSpheres> loadCachedSpheres(const std::string& dir, const MedialAxisKey& key,
+                                               std::size_t expectedFootPoints);
+void storeCachedSpheres(const std::string& dir, const MedialAxisKey& key, const MedialSpheres& spheres);
+
+}  // namespace medialoop

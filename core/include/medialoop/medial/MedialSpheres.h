@@ -1,0 +1,56 @@
+#pragma once
+// Maximal empty tangent spheres at the foot points of a uniform tessellation (seed ch. 3.2).
+#include "medialoop/surface/Tessellation.h"
+
+#include <cstdint>
+
+namespace medialoop {
+
+class PatchBvh;
+
+enum class SphereStatus : std::uint8_t {
+    Converged = 0,     // touches the surface a second time, away from the foot point
+    Unbounded = 1,     // outer sphere of a convex region: grows to a half-space
+    Focal = 2,         // limited by curvature: second touch point merges with the foot point
+    IterationCap = 3,  // search stopped at its iteration budget
+};
+const char* toString(SphereStatus s);
+
+struct MedialSphere {
+    Vec3 centre = Vec3::Zero();
+    double radius = 0;
+    int touchPatch = -1;  // second touch point
+    double touchU = 0, touchV = 0;
+    Vec3 touch = Vec3::Zero();
+    SphereStatus status = SphereStatus::Converged;
+    int iterations = 0;       // radius updates (shrinking) or bisection steps
+    int closestPointCalls = 0;
+};
+
+enum class RadiusSearch { ShrinkingBall, Bisection };
+
+struct MedialSphereOptions {
+    int startLevel = 16;     // l': Newton start values and tessellation pre-check
+    int tolExp = 6;          // m: tau_mesh = D * 10^-m
+    RadiusSearch search = RadiusSearch::ShrinkingBall;
+};
+
+// Sentinel for unbounded outer spheres: radius = factor * D, finite by construction.
+constexpr double kUnboundedRadiusFactor = 1e6;
+
+struct MedialSpheres {
+    double tauMesh = 0;
+    // One entry per tessellation vertex (foot point); inner along -n, outer along +n.
+    std::vector<MedialSphere> inner, outer;
+};
+
+// Grows both spheres at every foot point; parallel over foot points, deterministic.
+MedialSpheres computeMedialSpheres(const LimitSurface& surface, const PatchBvh& bvh, const Tessellation& foot,
+                                   const MedialSphereOptions& options, const ProgressCallback& progress = {},
+                                   const CancelToken* cancel = nullptr);
+
+// One sphere, for tests and the explorer's readout. SIDE = -1 inner, +1 outer.
+MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot, int side,
+                              const MedialSphereOptions& options);
+
+}  // namespace medialoop

@@ -1,0 +1,60 @@
+#pragma once
+// The whole pipeline (mesh -> surface -> foot points -> spheres -> MA soups -> lfs ->
+// eps-samples -> triangulation) with per-stage progress, cancellation and reuse of every
+// stage whose inputs did not change. PipelineWorker.h runs it in a background thread.
+#include "medialoop/medial/LfsOracle.h"
+#include "medialoop/mesh/MeshValidation.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace medialoop {
+
+class PatchBvh;
+struct EpsSampling;
+
+struct PipelineParams {
+    std::string meshPath;
+    int level = 4;            // l: foot-point tessellation level
+    int startLevel = 16;      // l': Newton start values
+    int tolExp = 6;           // m: tau_mesh = D 10^-m
+    double eps = 0.5;         // eps in (0, 1]
+    int approxLevelSmooth = 6;
+    bool computeAxis = true;
+    bool computeSampling = true;
+    bool useCache = true;
+    std::string cacheDir;     // empty: default cache folder
+    RadiusSearch search = RadiusSearch::ShrinkingBall;
+    int displayLevel = 0;     // > 0: also a tessellation at this level and lfs at its vertices
+};
+
+// Immutable snapshot: fields are filled stage by stage; a null field is not (yet) computed.
+struct PipelineResult {
+    PipelineParams params;
+    std::shared_ptr<const ValidatedMesh> mesh;
+    std::shared_ptr<const LimitSurface> surface;
+    std::shared_ptr<const PatchBvh> bvh;
+    std::shared_ptr<const Tessellation> foot;
+    std::shared_ptr<const MedialSpheres> spheres;
+    std::shared_ptr<const MedialAxis> axis;
+    std::shared_ptr<const LfsOracle> lfs;
+    std::shared_ptr<const EpsSampling> eps;
+    // For viewers (PipelineParams::displayLevel): computed here so that no UI thread waits.
+    std::shared_ptr<const Tessellation> display;
+    std::shared_ptr<const std::vector<double>> displayLfs;  // per display vertex, with lfs
+    bool axisFromCache = false;
+    std::vector<std::pair<std::string, double>> timings;  // stage -> seconds, in order
+    std::string error;        // set when a stage failed (e.g. the mesh's validation message)
+    bool cancelled = false;   // stopped by its CancelToken (error then says so too)
+    bool finished = false;    // all requested stages done (or failed)
+};
+
+// Runs the pipeline synchronously, reusing the stages of PREVIOUS whose inputs match.
+// Each completed stage is published through ON_STAGE (may be empty).
+std::shared_ptr<const PipelineResult> runPipeline(
+    const PipelineParams& params, std::shared_ptr<const PipelineResult> previous, const ProgressCallback& progress,
+    const CancelToken* cancel,
+    const std::function<void(std::shared_ptr<const PipelineResult>)>& onStage = {});
+
+}  // namespace medialoop

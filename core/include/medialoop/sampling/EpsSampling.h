@@ -1,0 +1,41 @@
+#pragma once
+// eps-sampling of the limit surface (seed ch. 3.4) and its triangulation (ch. 3.5): each
+// patch's (u, v) domain is split 1-to-4 until an enclosing ball B(c, r) of every
+// sub-patch satisfies lfs(c) > 3 r / eps; the samples are triangulated per patch by a
+// constrained Delaunay triangulation with the shared control edges as constraints.
+#include "medialoop/medial/LfsOracle.h"
+#include "medialoop/surface/PatchSampleGrid.h"
+
+namespace medialoop {
+
+struct EpsSamplingOptions {
+    double eps = 0.5;
+    int tolExp = 6;        // tau_mesh = D 10^-m for discarding degenerate sub-triangles
+    int centreLevel = 8;   // sampling of a sub-patch for its enclosing-ball centre
+    int maxDepth = 20;     // hard stop against sharp features (counted, not silent)
+};
+
+struct EpsSample {
+    int patch = 0;  // the patch that evaluates it (lowest index containing it)
+    double u = 0, v = 0;
+    Vec3 p = Vec3::Zero();
+    int depth = 0;  // recursion depth at which it was introduced (control vertices: 0)
+    double lfs = 0;
+};
+
+struct EpsSampling {
+    double eps = 0;
+    std::vector<EpsSample> samples;  // each surface point once (shared edges and corners too)
+    std::vector<Tri> triangles;      // closed, oriented like the control mesh
+    int maxDepth = 0;
+    long subTriangles = 0;           // enclosing-ball tests made
+    long discarded = 0;              // sub-triangles thinner than tau_mesh
+    long depthCapped = 0;            // sub-triangles still failing at maxDepth
+    TriMesh mesh() const;
+};
+
+EpsSampling computeEpsSampling(const LimitSurface& surface, const LfsOracle& lfs,
+                               const EpsSamplingOptions& options, const ProgressCallback& progress = {},
+                               const CancelToken* cancel = nullptr);
+
+}  // namespace medialoop

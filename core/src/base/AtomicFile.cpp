@@ -1,0 +1,37 @@
+#include "medialoop/base/AtomicFile.h"
+#include "medialoop/base/Errors.h"
+
+#include <filesystem>
+#include <fstream>
+
+namespace medialoop {
+namespace fs = std::filesystem;
+
+std::string temporaryPathFor(const std::string& path) {
+    const fs::path p(path);
+    return (p.parent_path() / ("." + p.filename().string() + ".tmp" + p.extension().string())).string();
+}
+
+void writeFileAtomically(const std::string& path, const std::function<bool(const std::string& tmp)>& write) {
+    const std::string tmp = temporaryPathFor(path);
+    std::error_code ec;
+    if (!write(tmp)) {
+        fs::remove(tmp, ec);
+        throw InputError("cannot write " + path);
+    }
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw InputError("cannot write " + path + ": " + ec.message());
+    }
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+    writeFileAtomically(path, [&](const std::string& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        return bool(out.flush());
+    });
+}
+
+}  // namespace medialoop

@@ -1,0 +1,66 @@
+#include "medialoop/medial/LfsOracle.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+
+namespace medialoop {
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Triangle = Kernel::Triangle_3;
+using TriangleIt = std::vector<Triangle>::const_iterator;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIt>>>;
+
+Kernel::Point_3 toPoint(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+// One soup's distance oracle; empty soups answer +inf.
+struct SoupTree {
+    std::vector<Triangle> triangles;
+    Tree tree;
+    explicit SoupTree(const MedialSoup& soup) {
+        for (const Tri& t : soup.triangles) {
+            Triangle tri(toPoint(soup.points[t[0]]), toPoint(soup.points[t[1]]), toPoint(soup.points[t[2]]));
+            // Zero-area soup triangles (collapsed medial points) still matter as segments or
+            // points, but CGAL's primitive needs a proper triangle for closest points.
+            triangles.push_back(tri);
+        }
+        if (!triangles.empty()) {
+            tree.insert(triangles.cbegin(), triangles.cend());
+            tree.build();
+            tree.accelerate_distance_queries();  // built here, so concurrent queries only read
+        }
+    }
+    double distance2(const Kernel::Point_3& q) const {
+        if (triangles.empty()) return std::numeric_limits<double>::infinity();
+        return tree.squared_distance(q);
+    }
+};
+
+}  // namespace
+
+struct LfsOracle::Impl {
+    SoupTree inner, outer;
+    explicit Impl(const MedialAxis& a) : inner(a.inner), outer(a.outer) {}
+};
+
+LfsOracle::LfsOracle(const MedialAxis& axis) : impl_(std::make_unique<Impl>(axis)) {}
+LfsOracle::~LfsOracle() = default;
+
+double LfsOracle::lfs(const Vec3& q) const {
+    const auto p = toPoint(q);
+    return std::sqrt(std::min(impl_->inner.distance2(p), impl_->outer.distance2(p)));
+}
+
+std::vector<double> LfsOracle::lfs(const std::vector<Vec3>& qs) const {
+    std::vector<double> out(qs.size());
+    tbb::parallel_for(std::size_t(0), qs.size(), [&](std::size_t i) { out[i] = lfs(qs[i]); });
+    return out;
+}
+
+}  // namespace medialoop

@@ -1,0 +1,145 @@
+#include "medialoop/medial/MedialAxisCache.h"
+#include "medialoop/base/AtomicFile.h"
+#include "medialoop/base/Errors.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace medialoop {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr char kMagic[8] = {'M', 'L', 'A', 'X', 'I', 'S', '0', '2'};
+
+struct Fnv1a {
+    std::uint64_t h = 1469598103934665603ull;
+    void add(const void* data, std::size_t n) {
+        const auto* b = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    }
+    template <class T> void add(const T& v) { add(&v, sizeof v); }
+};
+
+// Field-by-field record so that padding never enters the file or the checksum.
+constexpr std::size_t kRecordBytes = 9 * 8 + 3 * 4 + 1;
+
+void pack(const MedialSphere& m, unsigned char* out) {
+    const double d[9] = {m.centre.x(), m.centre.y(), m.centre.z(), m.radius, m.touchU, m.touchV,
+                         m.touch.x(),  m.touch.y(),  m.touch.z()};
+    const std::int32_t i[3] = {m.touchPatch, m.iterations, m.closestPointCalls};
+    std::memcpy(out, d, sizeof d);
+    std::memcpy(out + sizeof d, i, sizeof i);
+    out[sizeof d + sizeof i] = std::uint8_t(m.status);
+}
+
+MedialSphere unpack(const unsigned char* in) {
+    double d[9];
+    std::int32_t i[3];
+    std::memcpy(d, in, sizeof d);
+    std::memcpy(i, in + sizeof d, sizeof i);
+    MedialSphere m;
+    m.centre = Vec3(d[0], d[1], d[2]);
+    m.radius = d[3];
+    m.touchU = d[4];
+    m.touchV = d[5];
+    m.touch = Vec3(d[6], d[7], d[8]);
+    m.touchPatch = i[0];
+    m.iterations = i[1];
+    m.closestPointCalls = i[2];
+    m.status = SphereStatus(in[sizeof d + sizeof i]);
+    return m;
+}
+
+}  // namespace
+
+std::uint64_t hashMesh(const TriMesh& mesh) {
+    Fnv1a f;
+    f.add(std::uint64_t(mesh.points.size()));
+    for (const Vec3& p : mesh.points) f.add(p.data(), 3 * sizeof(double));
+    f.add(std::uint64_t(mesh.faces.size()));
+    for (const Tri& t : mesh.faces) f.add(t.data(), 3 * sizeof(int));
+    return f.h;
+}
+
+std::uint64_t MedialAxisKey::hash() const {
+    Fnv1a f;
+    f.add(kMagic, sizeof kMagic);
+    f.add(meshHash);
+    const std::int32_t v[5] = {level, startLevel, tolExp, approxLevelSmooth, std::int32_t(search)};
+    f.add(v, sizeof v);
+    return f.h;
+}
+
+std::string defaultCacheDir() {
+    if (const char* d = std::getenv("MEDIALOOP_CACHE_DIR"); d && *d) return d;
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return (fs::path(x) / "medialoop").string();
+    if (const char* h = std::getenv("HOME"); h && *h) return (fs::path(h) / ".cache" / "medialoop").string();
+    return (fs::temp_directory_path() / "medialoop-cache").string();
+}
+
+std::string cacheEntryPath(const std::string& dir, const MedialAxisKey& key) {
+    std::ostringstream name;
+    name << "axis-" << std::hex << std::setw(16) << std::setfill('0') << key.hash() << ".bin";
+    return (fs::path(dir) / name.str()).string();
+}
+
+std::optional<MedialSpheres> loadCachedSpheres(const std::string& dir, const MedialAxisKey& key,
+                                               std::size_t expectedFootPoints) {
+    std::ifstream in(cacheEntryPath(dir, key), std::ios::binary);
+    if (!in) return std::nullopt;
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t header = sizeof kMagic + 8 + 8 + 8;
+    const std::size_t payload = 2 * expectedFootPoints * kRecordBytes;
+    if (bytes.size() != header + payload + 8) return std::nullopt;
+    if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) return std::nullopt;
+    std::uint64_t storedKey, n, checksum;
+    double tau;
+    std::memcpy(&storedKey, bytes.data() + 8, 8);
+    std::memcpy(&n, bytes.data() + 16, 8);
+    std::memcpy(&tau, bytes.data() + 24, 8);
+    std::memcpy(&checksum, bytes.data() + header + payload, 8);
+    if (storedKey != key.hash() || n != expectedFootPoints) return std::nullopt;
+    Fnv1a f;
+    f.add(bytes.data(), header + payload);
+    if (f.h != checksum) return std::nullopt;
+    MedialSpheres s;
+    s.tauMesh = tau;
+    s.inner.resize(n);
+    s.outer.resize(n);
+    const unsigned char* p = bytes.data() + header;
+    for (std::size_t i = 0; i < n; ++i, p += kRecordBytes) s.inner[i] = unpack(p);
+    for (std::size_t i = 0; i < n; ++i, p += kRecordBytes) s.outer[i] = unpack(p);
+    return s;
+}
+
+void storeCachedSpheres(const std::string& dir, const MedialAxisKey& key, const MedialSpheres& s) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const std::uint64_t k = key.hash(), n = s.inner.size();
+    std::vector<unsigned char> bytes(sizeof kMagic + 24 + 2 * n * kRecordBytes + 8);
+    std::memcpy(bytes.data(), kMagic, sizeof kMagic);
+    std::memcpy(bytes.data() + 8, &k, 8);
+    std::memcpy(bytes.data() + 16, &n, 8);
+    std::memcpy(bytes.data() + 24, &s.tauMesh, 8);
+    unsigned char* p = bytes.data() + 32;
+    for (const auto& m : s.inner) pack(m, p), p += kRecordBytes;
+    for (const auto& m : s.outer) pack(m, p), p += kRecordBytes;
+    Fnv1a f;
+    f.add(bytes.data(), bytes.size() - 8);
+    std::memcpy(p, &f.h, 8);
+    // The cache is an optimisation: failing to write it is not an error.
+    try {
+        writeFileAtomically(cacheEntryPath(dir, key), [&](const std::string& tmp) {
+            std::ofstream out(tmp, std::ios::binary);
+            out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+            return bool(out.flush());
+        });
+    } catch (const InputError&) {
+    }
+}
+
+}  // namespace medialoop

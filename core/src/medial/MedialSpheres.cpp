@@ -1,0 +1,235 @@
+#include "medialoop/medial/MedialSpheres.h"
+#include "medialoop/base/Geometry.h"
+#include "medialoop/base/Parameters.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/surface/PatchBvh.h"
+
+#include <Eigen/Eigenvalues>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+
+namespace medialoop {
+
+const char* toString(SphereStatus s) {
+    switch (s) {
+        case SphereStatus::Converged: return "converged";
+        case SphereStatus::Unbounded: return "unbounded";
+        case SphereStatus::Focal: return "focal";
+        case SphereStatus::IterationCap: return "iteration-cap";
+    }
+    return "?";
+}
+
+namespace {
+
+constexpr int kMaxSphereSteps = 100;  // N_max^sphere (seed ch. 3.1)
+
+// Largest normal curvature of the surface bending towards D (principal curvatures from the
+// first and second fundamental forms); a tangent ball on that side cannot be larger than 1/k.
+double maxCurvatureTowards(const SurfacePoint& sp, const Vec3& d) {
+    Eigen::Matrix2d I, II;
+    I << sp.du.dot(sp.du), sp.du.dot(sp.dv), sp.du.dot(sp.dv), sp.dv.dot(sp.dv);
+    II << sp.duu.dot(d), sp.duv.dot(d), sp.duv.dot(d), sp.dvv.dot(d);
+    if (!(I.determinant() > 0)) return 0;
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(II, I);
+    if (es.info() != Eigen::Success) return 0;
+    return es.eigenvalues().maxCoeff();
+}
+
+// Eq. (3.11): a patch whose control points all lie on the D side of the tangent plane at F
+// fits in the tangent ball of radius max_j |F - p_j|^2 / (2 <d, p_j - F>), so that ball
+// is not empty and bounds the medial radius from above.
+double patchRadiusBound(const PatchInfo& info, const Vec3& F, const Vec3& d) {
+    double r = 0;
+    for (const Vec3& pj : info.patchPoints) {
+        const Vec3 w = pj - F;
+        const double h = d.dot(w);
+        if (!(h > 0)) return std::numeric_limits<double>::infinity();
+        r = std::max(r, w.squaredNorm() / (2 * h));
+    }
+    return r;
+}
+
+struct SearchContext {
+    const LimitSurface& surface;
+    const PatchBvh& bvh;
+    const SurfaceSample& foot;
+    Vec3 p, d;
+    double tau, D;
+    double rho;      // curvature limit 1/k (inf if none)
+    double r0;       // initial upper bound (Eq. 3.11 or fallback)
+    bool fallback;   // r0 is the D / 10D fallback
+    ClosestPointOptions cp;
+};
+
+SearchContext makeContext(const LimitSurface& s, const PatchBvh& bvh, const SurfaceSample& foot, int side,
+                          const MedialSphereOptions& o) {
+    SearchContext c{s, bvh, foot, foot.geom.p, Vec3::Zero(), 0, s.diameter(), 0, 0, false, {}};
+    const Vec3 n = foot.geom.normal();
+    c.d = side > 0 ? n : Vec3(-n);
+    c.tau = tauMesh(c.D, o.tolExp);
+    c.cp.tauMesh = c.tau;
+    const double k = maxCurvatureTowards(foot.geom, c.d);
+    c.rho = k > 0 ? 1.0 / k : std::numeric_limits<double>::infinity();
+    // S_F: the patches whose hull holds the foot point (its own patch and the ones sharing it).
+    c.r0 = std::numeric_limits<double>::infinity();
+    for (const auto& [lb, kk] : bvh.candidates(c.p, 1e-9 * c.D)) c.r0 = std::min(c.r0, patchRadiusBound(s.patch(kk), c.p, c.d));
+    c.fallback = !std::isfinite(c.r0);
+    if (c.fallback) c.r0 = side > 0 ? 10 * c.D : c.D;
+    return c;
+}
+
+void setTouch(MedialSphere& m, const SurfaceHit& h) {
+    m.touchPatch = h.patch;
+    m.touchU = h.u;
+    m.touchV = h.v;
+    m.touch = h.p;
+}
+
+// Sentinel for a sphere that never closes: finite, far away along the normal.
+void makeUnbounded(MedialSphere& m, const SearchContext& c) {
+    m.status = SphereStatus::Unbounded;
+    m.radius = kUnboundedRadiusFactor * c.D;
+    m.centre = c.p + m.radius * c.d;
+    m.touchPatch = -1;
+    m.touch = m.centre;
+}
+
+// Shrinking ball: the tangent ball through the nearest surface point q of the current
+// centre, r <- |q - p|^2 / (2 <d, q - p>), until no surface point is closer than r - tau.
+// Every tangent ball through a surface point contains the medial ball, so r never drops
+// below the medial radius; it stops only at a certified empty ball.
+MedialSphere shrinkingBall(const SearchContext& c) {
+    MedialSphere m;
+    const bool curvatureLimited = c.rho < c.r0;
+    double r = std::min(c.r0, c.rho);
+    bool touched = false, empty = false;
+    int it = 0;
+    for (; it < kMaxSphereSteps; ++it) {
+        const Vec3 centre = c.p + r * c.d;
+        SurfaceHit hit = c.bvh.pointInside(centre, r - c.tau, c.cp);
+        m.closestPointCalls += hit.closestPointCalls;
+        if (hit.patch < 0) {
+            empty = true;
+            break;
+        }
+        const Vec3 w = hit.p - c.p;
+        const double h = 2 * c.d.dot(w);
+        if (!(h > 0)) break;
+        setTouch(m, hit);
+        touched = true;
+        r = std::min(r - c.tau, w.squaredNorm() / h);  // strictly decreasing: no stall on round-off
+        if (!(r > 0)) break;
+    }
+    m.iterations = it;
+    m.radius = std::max(r, 0.0);
+    m.centre = c.p + m.radius * c.d;
+    if (!empty) m.status = SphereStatus::IterationCap;
+    else if (touched) m.status = SphereStatus::Converged;
+    else if (curvatureLimited) m.status = SphereStatus::Focal;
+    else if (c.fallback) makeUnbounded(m, c);
+    else m.status = SphereStatus::IterationCap;
+    if (m.status == SphereStatus::Focal) m.touch = c.p, m.touchPatch = c.foot.patch, m.touchU = c.foot.u, m.touchV = c.foot.v;
+    return m;
+}
+
+// Any level-l' sample of a candidate patch strictly inside B(centre, r - tau)?
+bool tessellationPreCheck(const SearchContext& c, const Vec3& centre, double r, SurfaceHit& hit) {
+    const double lim2 = (r - c.tau) * (r - c.tau);
+    const PatchSampleGrid& g = c.bvh.grid();
+    for (const auto& [lb, k] : c.bvh.candidates(centre, r)) {
+        const auto& pos = g.positions[k];
+        for (std::size_t i = 0; i < pos.size(); ++i)
+            if ((pos[i] - centre).squaredNorm() < lim2) {
+                hit.patch = int(k);
+                hit.u = g.uv[i].x();
+                hit.v = g.uv[i].y();
+                hit.p = pos[i];
+                hit.distance = (pos[i] - centre).norm();
+                return true;
+            }
+    }
+    return false;
+}
+
+// The seed's radius bisection with the tessellation pre-check (ch. 3.2).
+MedialSphere bisection(const SearchContext& c) {
+    MedialSphere m;
+    const bool curvatureLimited = c.rho < c.r0;
+    double rmin = 0, rmax = std::min(c.r0, c.rho) + c.tau, rold = -1;
+    bool touched = false;
+    int it = 0;
+    for (; it < kMaxSphereSteps; ++it) {
+        const double r = 0.5 * (rmin + rmax);
+        const Vec3 centre = c.p + r * c.d;
+        SurfaceHit hit;
+        bool intersects = tessellationPreCheck(c, centre, r, hit);
+        if (!intersects) {
+            ClosestPointOptions cp = c.cp;
+            cp.stopBelow = r - c.tau;
+            hit = c.bvh.pointInside(centre, r - c.tau, cp);
+            m.closestPointCalls += hit.closestPointCalls;
+            intersects = hit.patch >= 0;
+        }
+        if (intersects) {
+            rmax = r;
+            setTouch(m, hit);
+            touched = true;
+        } else {
+            rmin = r;
+        }
+        if (std::abs(r - rold) < c.tau) break;
+        rold = r;
+    }
+    m.iterations = it;
+    m.radius = rmin;
+    m.centre = c.p + rmin * c.d;
+    const double top = std::min(c.r0, c.rho);
+    if (it >= kMaxSphereSteps) m.status = SphereStatus::IterationCap;
+    else if (touched && rmin < top - 2 * c.tau) m.status = SphereStatus::Converged;
+    else if (curvatureLimited) m.status = SphereStatus::Focal;
+    else if (c.fallback) makeUnbounded(m, c);
+    else m.status = touched ? SphereStatus::Converged : SphereStatus::IterationCap;
+    if (m.status == SphereStatus::Converged) {
+        // The last intersecting probe's point is inside B(rmax); report the sphere's own
+        // nearest point apart from the foot point instead.
+        SurfaceHit h = c.bvh.nearest(m.centre, rmax - c.tau + 2 * c.tau, c.cp);
+        if (h.patch >= 0 && (h.p - c.p).norm() > std::sqrt(c.tau * m.radius)) setTouch(m, h);
+    }
+    if (m.status == SphereStatus::Focal) m.touch = c.p, m.touchPatch = c.foot.patch, m.touchU = c.foot.u, m.touchV = c.foot.v;
+    return m;
+}
+
+}  // namespace
+
+MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot, int side,
+                              const MedialSphereOptions& options) {
+    const SearchContext c = makeContext(surface, bvh, foot, side, options);
+    return options.search == RadiusSearch::Bisection ? bisection(c) : shrinkingBall(c);
+}
+
+MedialSpheres computeMedialSpheres(const LimitSurface& surface, const PatchBvh& bvh, const Tessellation& foot,
+                                   const MedialSphereOptions& options, const ProgressCallback& progress,
+                                   const CancelToken* cancel) {
+    checkRange(kTolExp, options.tolExp);
+    MedialSpheres out;
+    out.tauMesh = tauMesh(surface.diameter(), options.tolExp);
+    const int n = int(foot.vertices.size());
+    out.inner.resize(n);
+    out.outer.resize(n);
+    StageProgress stage("medial spheres", n, progress, cancel);
+    // Gather/scatter: every foot point writes only its own two slots.
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 16), [&](const tbb::blocked_range<int>& range) {
+        for (int i = range.begin(); i != range.end(); ++i) {
+            out.inner[i] = growMedialSphere(surface, bvh, foot.vertices[i], -1, options);
+            out.outer[i] = growMedialSphere(surface, bvh, foot.vertices[i], +1, options);
+        }
+        stage.step(range.size());
+    });
+    stage.finish();
+    return out;
+}
+
+}  // namespace medialoop

@@ -1,0 +1,138 @@
+#include "medialoop/pipeline/Pipeline.h"
+#include "medialoop/base/Parameters.h"
+#include "medialoop/sampling/EpsSampling.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/medial/MedialAxisCache.h"
+#include "medialoop/surface/PatchBvh.h"
+
+#include <chrono>
+
+namespace medialoop {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void checkParams(const PipelineParams& p) {
+    checkRange(kFootLevel, p.level);
+    checkRange(kStartLevel, p.startLevel);
+    checkRange(kTolExp, p.tolExp);
+    checkEps(p.eps);
+    checkRange(kApproxLevel, p.approxLevelSmooth);
+}
+
+}  // namespace
+
+std::shared_ptr<const PipelineResult> runPipeline(
+    const PipelineParams& params, std::shared_ptr<const PipelineResult> prev, const ProgressCallback& progress,
+    const CancelToken* cancel, const std::function<void(std::shared_ptr<const PipelineResult>)>& onStage) {
+    auto res = std::make_shared<PipelineResult>();
+    res->params = params;
+    auto publish = [&] {
+        if (onStage) onStage(std::make_shared<const PipelineResult>(*res));
+    };
+    auto timed = [&](const std::string& name, auto&& fn) {
+        auto t0 = Clock::now();
+        fn();
+        res->timings.emplace_back(name, std::chrono::duration<double>(Clock::now() - t0).count());
+        publish();
+    };
+    try {
+        checkParams(params);
+        const PipelineParams* pp = prev ? &prev->params : nullptr;
+        const bool sameSurface = pp && prev->surface && pp->meshPath == params.meshPath &&
+                                 pp->approxLevelSmooth == params.approxLevelSmooth;
+        if (sameSurface) {
+            res->mesh = prev->mesh;
+            res->surface = prev->surface;
+        } else {
+            timed("load", [&] { res->mesh = std::make_shared<ValidatedMesh>(loadControlMesh(params.meshPath)); });
+            timed("limit surface", [&] {
+                LimitSurface::Options o;
+                o.approxLevelSmooth = params.approxLevelSmooth;
+                res->surface = std::make_shared<LimitSurface>(res->mesh->mesh, o, progress, cancel);
+            });
+        }
+        if (params.displayLevel > 0) {
+            if (sameSurface && prev->display && pp->displayLevel == params.displayLevel) res->display = prev->display;
+            else res->display = std::make_shared<Tessellation>(tessellate(*res->surface, params.displayLevel, {}, cancel));
+        }
+        if (sameSurface && prev->foot && pp->level == params.level) res->foot = prev->foot;
+        else timed("tessellation", [&] { res->foot = std::make_shared<Tessellation>(tessellate(*res->surface, params.level, progress, cancel)); });
+        if (!params.computeAxis) {
+            res->finished = true;
+            publish();
+            return res;
+        }
+        const bool sameAxis = sameSurface && prev->spheres && pp->level == params.level &&
+                              pp->startLevel == params.startLevel && pp->tolExp == params.tolExp &&
+                              pp->search == params.search;
+        if (sameSurface && prev->bvh && pp->startLevel == params.startLevel) res->bvh = prev->bvh;
+        if (sameAxis) {
+            res->spheres = prev->spheres;
+            res->axis = prev->axis;
+            res->lfs = prev->lfs;
+            res->axisFromCache = prev->axisFromCache;
+        } else {
+            MedialAxisKey key{hashMesh(res->mesh->mesh), params.level, params.startLevel, params.tolExp,
+                              params.approxLevelSmooth, params.search};
+            const std::string dir = params.cacheDir.empty() ? defaultCacheDir() : params.cacheDir;
+            if (params.useCache) {
+                if (auto cached = loadCachedSpheres(dir, key, res->foot->vertices.size())) {
+                    res->spheres = std::make_shared<MedialSpheres>(std::move(*cached));
+                    res->axisFromCache = true;
+                }
+            }
+            if (!res->spheres) {
+                if (!res->bvh)
+                    timed("patch bvh", [&] { res->bvh = std::make_shared<PatchBvh>(*res->surface, params.startLevel, progress, cancel); });
+                timed("medial spheres", [&] {
+                    MedialSphereOptions o;
+                    o.startLevel = params.startLevel;
+                    o.tolExp = params.tolExp;
+                    o.search = params.search;
+                    res->spheres = std::make_shared<MedialSpheres>(
+                        computeMedialSpheres(*res->surface, *res->bvh, *res->foot, o, progress, cancel));
+                });
+                if (params.useCache) storeCachedSpheres(dir, key, *res->spheres);
+            }
+            timed("ma soups", [&] { res->axis = std::make_shared<MedialAxis>(buildMedialAxis(*res->foot, *res->spheres)); });
+            timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis); });
+        }
+        if (res->display) {
+            if (prev && prev->displayLfs && prev->display == res->display && prev->lfs == res->lfs) {
+                res->displayLfs = prev->displayLfs;
+            } else {
+                std::vector<Vec3> q;
+                q.reserve(res->display->vertices.size());
+                for (const auto& v : res->display->vertices) q.push_back(v.geom.p);
+                res->displayLfs = std::make_shared<const std::vector<double>>(res->lfs->lfs(q));
+                publish();
+            }
+        }
+        if (params.computeSampling) {
+            const bool sameEps = sameAxis && prev->eps && pp->eps == params.eps;
+            if (sameEps) res->eps = prev->eps;
+            else {
+                timed("eps sampling", [&] {
+                    EpsSamplingOptions o;
+                    o.eps = params.eps;
+                    o.tolExp = params.tolExp;
+                    res->eps = std::make_shared<EpsSampling>(
+                        computeEpsSampling(*res->surface, *res->lfs, o, progress, cancel));
+                });
+            }
+        }
+    } catch (const Cancelled& e) {
+        res->cancelled = true;
+        res->error = e.what();
+    } catch (const InputError& e) {
+        res->error = e.what();
+    } catch (const std::exception& e) {
+        res->error = std::string("internal error: ") + e.what();
+    }
+    res->finished = true;
+    publish();
+    return res;
+}
+
+}  // namespace medialoop
