@@ -28,7 +28,7 @@ medialoop_layer(mesh
 set_source_files_properties(src/mesh/Decimation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 medialoop_layer(surface
-  SOURCES src/surface/LimitSurface.cpp src/surface/BfrEvaluator.cpp src/surface/Tessellation.cpp
+  SOURCES src/surface/LimitSurface.cpp src/surface/BfrEvaluator.cpp src/surface/ExactLoopEvaluator.cpp src/surface/Tessellation.cpp
           src/surface/PatchSampleGrid.cpp src/surface/PatchClosestPoint.cpp src/surface/PatchBvh.cpp
   PUBLIC medialoop_mesh PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 

@@ -18,6 +18,7 @@ function(medialoop_add_test name)
 endfunction()
 
 medialoop_add_test(test_loop_surface)
+medialoop_add_test(test_exact_evaluator)
 medialoop_add_test(test_tessellation LIBS CGAL::CGAL)
 medialoop_add_test(test_validation LIBS CGAL::CGAL)
 target_compile_definitions(test_validation PRIVATE MEDIALOOP_CLI="$<TARGET_FILE:medialoop>")

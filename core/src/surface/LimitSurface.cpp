@@ -1,6 +1,7 @@
 #include "medialoop/surface/LimitSurface.h"
 #include "medialoop/base/Parameters.h"
 #include "surface/BfrEvaluator.h"
+#include "surface/ExactLoopEvaluator.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -52,7 +53,9 @@ LimitSurface::LimitSurface(const TriMesh& control, const Options& options, const
     : control_(control), options_(options) {
     checkRange(kApproxLevel, options.approxLevelSmooth);
     diameter_ = boundingBoxDiameter(control.points);
-    evaluator_ = makeBfrEvaluator(control, options.approxLevelSmooth, options.approxLevelSharp);
+    evaluator_ = options.evaluator == Evaluator::Exact
+                     ? makeExactLoopEvaluator(control)
+                     : makeBfrEvaluator(control, options.approxLevelSmooth, options.approxLevelSharp);
 
     const int K = int(control.faces.size());
     std::vector<int> valence(control.points.size(), 0);

@@ -13,7 +13,11 @@ namespace medialoop {
 
 class LimitSurface {
 public:
+    // Bfr: OpenSubdiv (Gregory end caps within 2^-approxLevelSmooth of an extraordinary
+    // vertex). Exact: Stam's exact evaluation there (ExactLoopEvaluator.h); ignores the levels.
+    enum class Evaluator { Bfr, Exact };
     struct Options {
+        Evaluator evaluator = Evaluator::Bfr;
         int approxLevelSmooth = 6;  // Bfr refinement depth before a Gregory end cap (seed ch. 4.2.2)
         int approxLevelSharp = 4;   // Bfr caps the smooth level at this one, so max(sharp, smooth) is passed
         bool computeHulls = true;
