@@ -14,4 +14,11 @@ double boundingBoxDiameter(const std::vector<Vec3>& points) {
     return (hi - lo).norm();
 }
 
+std::vector<int> vertexValences(const TriMesh& mesh) {
+    std::vector<int> valence(mesh.points.size(), 0);
+    for (const Tri& f : mesh.faces)
+        for (int v : f) ++valence[std::size_t(v)];
+    return valence;
+}
+
 }  // namespace medialoop

@@ -58,9 +58,7 @@ LimitSurface::LimitSurface(const TriMesh& control, const Options& options, const
                      : makeBfrEvaluator(control, options.approxLevelSmooth, options.approxLevelSharp);
 
     const int K = int(control.faces.size());
-    std::vector<int> valence(control.points.size(), 0);
-    for (const Tri& f : control.faces)
-        for (int v : f) ++valence[v];
+    const std::vector<int> valence = vertexValences(control);
     patches_.resize(K);
     StageProgress stage("limit surface", K, progress, cancel);
     tbb::parallel_for(0, K, [&](int k) {

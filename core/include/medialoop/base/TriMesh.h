@@ -19,4 +19,8 @@ struct TriMesh {
 // Diameter of the axis-aligned bounding box: the unit all tolerances are relative to.
 double boundingBoxDiameter(const std::vector<Vec3>& points);
 
+// Number of faces incident to each vertex (on a closed manifold: its valence, the number of
+// edges at it). Face indices must be in [0, points.size()).
+std::vector<int> vertexValences(const TriMesh& mesh);
+
 }  // namespace medialoop
