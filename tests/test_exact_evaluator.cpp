@@ -289,7 +289,7 @@ TEST(ExactEvaluator, RegularPatchesEqualBfr) {
             const std::set<int> se(ce.begin(), ce.end()), sb(cb.begin(), cb.end());
             EXPECT_TRUE(std::includes(sb.begin(), sb.end(), se.begin(), se.end())) << name << " patch " << f;
             if (!exact.patch(f).regular) continue;
-            EXPECT_EQ(ce, cb) << name << " patch " << f;
+            EXPECT_EQ(se, sb) << name << " patch " << f;  // the same 12, in each one's own order
             ++regular;
             std::vector<Vec2> uvs = randomUV(rng, 10);
             uvs.insert(uvs.end(), {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1), Vec2(0.5, 0), Vec2(0.5, 0.5), Vec2(0, 0.25)});

@@ -114,8 +114,18 @@ struct LocalDerivatives {
     Vec3 p, ds, dt, dss, dst, dtt;
 };
 
-template <bool kDerivatives, class PointAt>
-LocalDerivatives evalBoxSpline(const PointAt& point, double s, double t) {
+// The patch as a polynomial: coefficient of each monomial s^i t^j, from the 12 points.
+// Done once per regular patch, this leaves 15 terms per evaluation instead of 12 x 15.
+void toMonomials(const Vec3* points, Vec3* monomials) {
+    const BoxBasis& B = boxBasis();
+    for (int m = 0; m < kNumMonomials; ++m) {
+        monomials[m].setZero();
+        for (int b = 0; b < 12; ++b) monomials[m] += B.coeff[b][m] * points[b];
+    }
+}
+
+template <bool kDerivatives>
+LocalDerivatives evalPolynomial(const Vec3* monomial, double s, double t) {
     const BoxBasis& B = boxBasis();
     double sp[5] = {1, s, s * s, s * s * s, s * s * s * s}, tp[5] = {1, t, t * t, t * t * t, t * t * t * t};
     constexpr int kOrders = kDerivatives ? 6 : 1;
@@ -132,14 +142,9 @@ LocalDerivatives evalBoxSpline(const PointAt& point, double s, double t) {
         }
     }
     Vec3 out[kOrders];
-    for (int o = 0; o < kOrders; ++o) out[o].setZero();
-    for (int b = 0; b < 12; ++b) {
-        const Vec3& x = point(b);
-        for (int o = 0; o < kOrders; ++o) {
-            double w = 0;
-            for (int m = 0; m < kNumMonomials; ++m) w += B.coeff[b][m] * mono[o][m];
-            out[o] += w * x;
-        }
+    for (int o = 0; o < kOrders; ++o) {
+        out[o].setZero();
+        for (int m = 0; m < kNumMonomials; ++m) out[o] += mono[o][m] * monomial[m];
     }
     LocalDerivatives r;
     r.p = out[0];
@@ -440,11 +445,13 @@ public:
             // controlVertices holds every local vertex, in local order: reorder to the stencil's.
             const std::vector<int> global = info.controlVertices;
             info.controlVertices.clear();
+            info.patchPoints.clear();
             for (int i : boxStencil(L, 0, 1, 2)) {
-                patch.points.push_back(L.points[i]);
+                info.patchPoints.push_back(L.points[i]);
                 info.controlVertices.push_back(global[i]);
             }
-            info.patchPoints = patch.points;
+            patch.points.resize(kNumMonomials);
+            toMonomials(info.patchPoints.data(), patch.points.data());
             return;
         }
 
@@ -456,6 +463,12 @@ public:
             for (int i : labels) {
                 patch.points.push_back(L1.points[i]);
                 used.push_back(i);
+            }
+            if (sub.valence == 6) {  // replaced by its polynomial, see toMonomials
+                Vec3 monomials[kNumMonomials];
+                toMonomials(patch.points.data() + sub.offset, monomials);
+                patch.points.resize(sub.offset);
+                patch.points.insert(patch.points.end(), monomials, monomials + kNumMonomials);
             }
         };
         for (int i = 0; i < 3; ++i) {
@@ -484,13 +497,13 @@ public:
 
 private:
     struct SubPatch {
-        int valence = 6;  // 6: 12 box-spline points; else the (valence + 6)-point neighbourhood
+        int valence = 6;  // 6: the box spline's 15 monomial coefficients; else the (valence + 6)-point neighbourhood
         int offset = 0;   // into Patch::points
     };
     struct Patch {
         bool regular = true;
         std::array<SubPatch, 4> sub{};
-        std::vector<Vec3> points;
+        std::vector<Vec3> points;  // per sub-patch, at its offset (the whole patch if regular)
     };
 
     template <bool kDerivatives>
@@ -507,8 +520,8 @@ private:
     }
 
     template <bool kDerivatives>
-    static SurfacePoint finish(const Vec3* pts, double s, double t, const Eigen::Matrix2d& J, const Vec3& origin) {
-        const LocalDerivatives d = evalBoxSpline<kDerivatives>([pts](int i) -> const Vec3& { return pts[i]; }, s, t);
+    static SurfacePoint finish(const Vec3* monomials, double s, double t, const Eigen::Matrix2d& J, const Vec3& origin) {
+        const LocalDerivatives d = evalPolynomial<kDerivatives>(monomials, s, t);
         SurfacePoint r;
         if constexpr (kDerivatives) r = toPatchDerivatives(d, J);
         r.p = d.p + origin;
@@ -570,9 +583,10 @@ private:
         Eigen::Matrix2d Jc;
         toChild(child, s, t, Jc);
         const SparseRows& rows = T.childBox[child - 1];
-        Vec3 box[12];
+        Vec3 box[12], monomials[kNumMonomials];
         for (int i = 0; i < 12; ++i) box[i] = rows.apply(i, cur);
-        return finish<kDerivatives>(box, s, t, Jc * J, origin);
+        toMonomials(box, monomials);
+        return finish<kDerivatives>(monomials, s, t, Jc * J, origin);
     }
 
     TriMesh control_;
