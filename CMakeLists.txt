@@ -24,7 +24,6 @@ endif()
 
 option(MEDIALOOP_BUILD_EXPLORER "Build the GLFW/OSMesa explorer" ON)
 option(MEDIALOOP_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(MEDIALOOP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 
 # Warnings apply to our targets only; third-party headers are included as SYSTEM.
 set(MEDIALOOP_WARNINGS -Wall -Wextra)
@@ -51,7 +50,4 @@ add_subdirectory(app)
 if(MEDIALOOP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(MEDIALOOP_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
 endif()

@@ -9,7 +9,8 @@ function(medialoop_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE medialoop_core GTest::gtest_main ${ARG_LIBS})
   target_compile_options(${name} PRIVATE ${MEDIALOOP_WARNINGS})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # "support/X.h": the shared test support module (tests/support).
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     MEDIALOOP_CGAL_DATA_DIR="${CMAKE_BINARY_DIR}/cgal-data/meshes"
     MEDIALOOP_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"

@@ -3,6 +3,7 @@
 // implementation of Loop subdivision and of the Loop limit-point mask that is independent
 // of OpenSubdiv (the code under test evaluates the limit surface through OpenSubdiv's Bfr).
 #include "medialoop/base/TriMesh.h"
+#include "support/TestFiles.h"
 
 #include <algorithm>
 #include <array>
@@ -23,8 +24,6 @@ using medialoop::TriMesh;
 using medialoop::Vec2;
 using medialoop::Vec3;
 
-inline std::string cgalMesh(const std::string& name) { return std::string(MEDIALOOP_CGAL_DATA_DIR) + "/" + name; }
-inline std::string asset(const std::string& name) { return std::string(MEDIALOOP_ASSETS_DIR) + "/" + name; }
 
 // Loop's original vertex weight (also OpenSubdiv's Sdc::Scheme<SCHEME_LOOP>):
 // beta(n) = (1/n) (5/8 - (3/8 + 1/4 cos(2 pi / n))^2).
@@ -185,6 +184,12 @@ inline std::vector<int> valences(const TriMesh& m) {
         for (int v : f) ++val[v];
     return val;
 }
+
+// A test mesh with the name its failures report.
+struct NamedMesh {
+    std::string name;
+    TriMesh mesh;
+};
 
 // Independent closed-manifold check: every undirected edge is used by exactly two
 // triangles, once in each direction. Returns the number of offending edges.

@@ -16,11 +16,6 @@ using namespace mltest;
 
 namespace {
 
-struct NamedMesh {
-    std::string name;
-    TriMesh mesh;
-};
-
 LimitSurface::Options surfaceOptions(int approxLevel = 6) {
     LimitSurface::Options o;
     o.approxLevelSmooth = approxLevel;

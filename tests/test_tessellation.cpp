@@ -26,11 +26,6 @@ using namespace mltest;
 
 namespace {
 
-struct NamedMesh {
-    std::string name;
-    TriMesh mesh;
-};
-
 std::vector<NamedMesh> tessellationMeshes() {
     return {{"torus", makeTorus(3, 1, 8, 6)},
             {"cuboid", makeCuboid(2, 1, 1)},

@@ -3,6 +3,7 @@
 // "medialoop: error:" line and no output file. Inward meshes are flipped with a warning;
 // one mesh read as OBJ, OFF, PLY (ASCII, binary) and STL gives the same statistics.
 #include "TestUtil.h"
+#include "support/Cli.h"
 
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshIO.h"
@@ -32,57 +33,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string bad(const std::string& name) { return std::string(MEDIALOOP_TEST_DATA_DIR) + "/bad/" + name; }
-std::string good(const std::string& name) { return std::string(MEDIALOOP_TEST_DATA_DIR) + "/good/" + name; }
+std::string bad(const std::string& name) { return testData("bad/" + name); }
+std::string good(const std::string& name) { return testData("good/" + name); }
 
-// A fresh scratch directory per test process.
+// One scratch folder for the process's outputs.
 fs::path scratchDir() {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / ("medialoop-test-validation-" + std::to_string(getpid()));
-        fs::remove_all(d);
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
-}
-
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);) out.push_back(l);
-    return out;
-}
-
-std::string shellQuote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-struct CliResult {
-    int exitCode = -1;
-    std::string out, err;
-};
-
-CliResult runCli(const std::string& args) {
-    static int counter = 0;
-    const fs::path out = scratchDir() / ("stdout" + std::to_string(counter)), err = scratchDir() / ("stderr" + std::to_string(counter));
-    ++counter;
-    const std::string cmd = shellQuote(MEDIALOOP_CLI) + " " + args + " >" + shellQuote(out.string()) + " 2>" +
-                            shellQuote(err.string()) + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    CliResult r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readFile(out);
-    r.err = readFile(err);
-    return r;
+    static const TempDir dir("validation");
+    return dir.path;
 }
 
 std::string loadError(const std::string& path) {
@@ -145,7 +102,7 @@ TEST_P(BadInput, CliExitsTwoWithOneErrorLineAndWritesNothing) {
     EXPECT_EQ(t.exitCode, 2);
     EXPECT_EQ(lines(t.err).size(), 1u) << t.err;
     EXPECT_FALSE(fs::exists(out));
-    EXPECT_FALSE(fs::exists(out.string() + ".tmp"));
+    EXPECT_FALSE(fs::exists(temporaryPathFor(out.string())));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBadFiles, BadInput, ::testing::ValuesIn(kBadCases),
@@ -312,7 +269,7 @@ TEST(MeshFormats, SameStatisticsFromEveryFormat) {
     ASSERT_TRUE(CGAL::IO::write_STL(files[4].path, pts, polys, prec.use_binary_mode(false)));
     ASSERT_TRUE(CGAL::IO::write_STL(files[5].path, pts, polys, CGAL::parameters::use_binary_mode(true)));
     // The binary files really are binary.
-    EXPECT_NE(readFile(files[3].path).find("format binary"), std::string::npos);
+    EXPECT_NE(slurp(files[3].path).find("format binary"), std::string::npos);
 
     // And the library's own writers round-trip too.
     for (const char* ext : {".off", ".ply", ".stl", ".obj"}) {
@@ -347,8 +304,8 @@ TEST(MeshFormats, WriteObjIsAtomicAndCarriesNormals) {
     o.normals = &normals;
     o.header = "line one\nline two";
     writeObj(p.string(), ref.mesh, o);
-    EXPECT_FALSE(fs::exists(p.string() + ".tmp"));
-    const std::string text = readFile(p);
+    EXPECT_FALSE(fs::exists(temporaryPathFor(p.string())));
+    const std::string text = slurp(p);
     EXPECT_EQ(text.rfind("# line one\n# line two\n", 0), 0u);
     EXPECT_NE(text.find("f 1//1"), std::string::npos);
     const ValidatedMesh back = loadControlMesh(p.string());

@@ -5,6 +5,7 @@
 #include "medialoop/mesh/MeshValidation.h"
 #include "medialoop/surface/PatchBvh.h"
 #include "medialoop/surface/Tessellation.h"
+#include "support/TestFiles.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -16,7 +17,7 @@
 namespace axistest {
 using namespace medialoop;
 
-inline std::string asset(const std::string& name) { return std::string(MEDIALOOP_ASSETS_DIR) + "/" + name; }
+using mltest::asset;
 
 struct AxisRun {
     std::unique_ptr<LimitSurface> surface;

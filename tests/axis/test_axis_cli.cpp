@@ -1,5 +1,7 @@
 // `medialoop axis` end to end: outputs, the on-disk cache (reuse, corruption, misses) and
 // identical files with one or two threads.
+#include "support/Cli.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,32 +11,9 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using namespace mltest;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-int run(const std::string& args) {
-    const std::string cmd = std::string(MEDIALOOP_CLI) + " -q " + args + " > /dev/null 2>&1";
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("medialoop-axis-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
 
 const std::string kMesh = std::string(MEDIALOOP_ASSETS_DIR) + "/eight400.off";
 
@@ -44,7 +23,7 @@ bool fromCache(const fs::path& summary) { return slurp(summary).find("\"from_cac
 
 TEST(AxisCli, WritesAllOutputsWithTheDocumentedHeader) {
     TempDir t;
-    ASSERT_EQ(run("axis " + kMesh + " -l 2 --cache-dir " + (t.path / "c").string() + " -o " + (t.path / "o").string() +
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2 --cache-dir " + (t.path / "c").string() + " -o " + (t.path / "o").string() +
                   " --spheres 5"),
               0);
     for (const char* f : {"spheres_inner.csv", "spheres_outer.csv", "ma_inner.obj", "ma_outer.obj", "ma_inner.ma",
@@ -73,9 +52,9 @@ TEST(AxisCli, WritesAllOutputsWithTheDocumentedHeader) {
 TEST(AxisCli, CacheIsReusedCheckedAndKeyedByParameters) {
     TempDir t;
     const std::string cache = " --cache-dir " + (t.path / "c").string();
-    ASSERT_EQ(run("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "a").string()), 0);
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "a").string()), 0);
     EXPECT_FALSE(fromCache(t.path / "a" / "summary.json"));
-    ASSERT_EQ(run("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "b").string()), 0);
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "b").string()), 0);
     EXPECT_TRUE(fromCache(t.path / "b" / "summary.json"));
     EXPECT_EQ(slurp(t.path / "a" / "spheres_outer.csv"), slurp(t.path / "b" / "spheres_outer.csv"));
 
@@ -83,7 +62,7 @@ TEST(AxisCli, CacheIsReusedCheckedAndKeyedByParameters) {
     ASSERT_EQ(std::distance(fs::directory_iterator(t.path / "c"), fs::directory_iterator()), 1);
     const fs::path entry = fs::directory_iterator(t.path / "c")->path();
     fs::resize_file(entry, fs::file_size(entry) / 2);
-    ASSERT_EQ(run("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "c2").string()), 0);
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "c2").string()), 0);
     EXPECT_FALSE(fromCache(t.path / "c2" / "summary.json"));
     EXPECT_EQ(slurp(t.path / "a" / "spheres_inner.csv"), slurp(t.path / "c2" / "spheres_inner.csv"));
 
@@ -97,20 +76,20 @@ TEST(AxisCli, CacheIsReusedCheckedAndKeyedByParameters) {
         c = char(c ^ 0x5a);
         f.write(&c, 1);
     }
-    ASSERT_EQ(run("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "d").string()), 0);
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "d").string()), 0);
     EXPECT_FALSE(fromCache(t.path / "d" / "summary.json"));
 
     // Any parameter that changes the result misses.
     for (const char* p : {"-l 3", "-l 2 --start-level 8", "-l 2 -m 5", "-l 2 --approx-level 4", "-l 2 --search bisection"}) {
-        ASSERT_EQ(run("axis " + kMesh + " " + p + cache + " -o " + (t.path / "e").string()), 0);
+        ASSERT_EQ(runQuiet("axis " + kMesh + " " + p + cache + " -o " + (t.path / "e").string()), 0);
         EXPECT_FALSE(fromCache(t.path / "e" / "summary.json")) << p;
     }
 }
 
 TEST(AxisCli, OneAndTwoThreadsWriteIdenticalFiles) {
     TempDir t;
-    ASSERT_EQ(run("-j 1 axis " + kMesh + " -l 3 --no-cache -o " + (t.path / "one").string()), 0);
-    ASSERT_EQ(run("-j 2 axis " + kMesh + " -l 3 --no-cache -o " + (t.path / "two").string()), 0);
+    ASSERT_EQ(runQuiet("-j 1 axis " + kMesh + " -l 3 --no-cache -o " + (t.path / "one").string()), 0);
+    ASSERT_EQ(runQuiet("-j 2 axis " + kMesh + " -l 3 --no-cache -o " + (t.path / "two").string()), 0);
     for (const char* f : {"spheres_inner.csv", "spheres_outer.csv", "ma_inner.obj", "ma_outer.obj"})
         EXPECT_EQ(slurp(t.path / "one" / f), slurp(t.path / "two" / f)) << f;
 }
@@ -118,7 +97,7 @@ TEST(AxisCli, OneAndTwoThreadsWriteIdenticalFiles) {
 TEST(AxisCli, ImpossibleParametersAreErrors) {
     TempDir t;
     for (const char* p : {"-l 0", "-l -3", "--start-level 0", "-m 0", "-m 40", "--approx-level 11"})
-        EXPECT_EQ(run("axis " + kMesh + " " + p + " -o " + (t.path / "x").string()), 2) << p;
+        EXPECT_EQ(runQuiet("axis " + kMesh + " " + p + " -o " + (t.path / "x").string()), 2) << p;
     EXPECT_FALSE(fs::exists(t.path / "x" / "summary.json"));
-    EXPECT_EQ(run("axis /nonexistent.off -o " + (t.path / "x").string()), 2);
+    EXPECT_EQ(runQuiet("axis /nonexistent.off -o " + (t.path / "x").string()), 2);
 }

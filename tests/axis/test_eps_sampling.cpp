@@ -3,6 +3,7 @@
 // self-intersection-free triangulation, nested samplings for decreasing eps, density
 // following lfs, enclosing spheres that really enclose, and samples that are what they say.
 #include "AxisTestUtil.h"
+#include "TestUtil.h"
 #include "medialoop/sampling/EnclosingSphere.h"
 #include "medialoop/sampling/EpsAnalysis.h"
 #include "medialoop/sampling/EpsSampling.h"
@@ -59,20 +60,6 @@ double signedVolume(const TriMesh& m) {
     double v = 0;
     for (const Tri& t : m.faces) v += m.points[t[0]].dot(m.points[t[1]].cross(m.points[t[2]]));
     return v / 6;
-}
-
-// Every undirected edge used by exactly two triangles, once in each direction: closed,
-// edge-manifold and consistently oriented. Returns the number of offending edges.
-long badEdges(const TriMesh& m) {
-    std::map<std::pair<int, int>, int> directed;
-    for (const Tri& t : m.faces)
-        for (int i = 0; i < 3; ++i) ++directed[{t[i], t[(i + 1) % 3]}];
-    long bad = 0;
-    for (const auto& [e, n] : directed) {
-        auto rev = directed.find({e.second, e.first});
-        if (n != 1 || rev == directed.end() || rev->second != 1) ++bad;
-    }
-    return bad;
 }
 
 // Vertices at the same position, by exact sort and by a rounded hash (cells of TOL).
@@ -170,7 +157,7 @@ TEST_P(EpsSamplingCase, IsEpsSamplingAndTriangulationIsClosedOutwardAndEmbedded)
     ASSERT_EQ(m.points.size(), eps.samples.size());
     ASSERT_FALSE(m.faces.empty());
     EXPECT_EQ(checkClosedManifold(m), "");
-    EXPECT_EQ(badEdges(m), 0);
+    EXPECT_EQ(mltest::badEdgeCount(m.faces), 0);
     // Closed and without duplicated seam vertices: Euler characteristic of the control mesh.
     const MeshStatistics ctrl = computeStatistics(run.surface->controlMesh());
     EXPECT_EQ(long(m.points.size()) - long(m.faces.size()) / 2, 2 - 2 * ctrl.genus);

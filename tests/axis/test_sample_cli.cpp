@@ -1,6 +1,8 @@
 // `medialoop sample` and `medialoop analyze` end to end: the files and their formats, the
 // triangle budget (met from below, or a one-line error when eps = 1 already exceeds it), the
 // independent analysis with its lfs convergence entry, and rejected parameters.
+#include "support/Cli.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -14,50 +16,9 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using namespace mltest;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);) out.push_back(l);
-    return out;
-}
-
-std::vector<double> numbers(const std::string& line, char sep) {
-    std::vector<double> out;
-    std::istringstream in(line);
-    for (std::string f; std::getline(in, f, sep);)
-        if (!f.empty()) out.push_back(std::stod(f));
-    return out;
-}
-
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("medialoop-sample-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-    std::string cache() const { return " --cache-dir " + (path / "cache").string(); }
-    std::string str(const char* name) const { return (path / name).string(); }
-};
-
-// Runs the CLI quietly; stderr goes to ERR (if given).
-int run(const std::string& args, const fs::path& err = "/dev/null") {
-    const std::string cmd = std::string(MEDIALOOP_CLI) + " -q " + args + " > /dev/null 2> " + err.string();
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
 
 const std::string kEight = std::string(MEDIALOOP_ASSETS_DIR) + "/eight400.off";
 const std::string kHand = std::string(MEDIALOOP_ASSETS_DIR) + "/hand480.off";
@@ -68,7 +29,7 @@ nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(slurp(
 
 TEST(SampleCli, WritesColouredMeshPointsDepthsAndSummary) {
     TempDir t;
-    ASSERT_EQ(run("sample " + kEight + " -l 3 --eps 0.5" + t.cache() + " -o " + t.str("o")), 0);
+    ASSERT_EQ(runQuiet("sample " + kEight + " -l 3 --eps 0.5" + t.cache() + " -o " + t.str("o")), 0);
     for (const char* f : {"eps_mesh.obj", "eps_points.csv", "eps_depth.csv", "summary.json"})
         ASSERT_TRUE(fs::exists(t.path / "o" / f)) << f;
     const nlohmann::json j = readJson(t.path / "o" / "summary.json");
@@ -138,8 +99,8 @@ TEST(SampleCli, WritesColouredMeshPointsDepthsAndSummary) {
 TEST(SampleCli, TriangleBudgetIsMetFromBelow) {
     TempDir t;
     // The cuboid needs 1648 triangles at eps = 1 (at l = 3), so 3500 is reachable.
-    ASSERT_EQ(run("generate cuboid -o " + t.str("cuboid.off")), 0);
-    ASSERT_EQ(run("sample " + t.str("cuboid.off") + " -l 3 --triangles 3500" + t.cache() + " -o " + t.str("o")), 0);
+    ASSERT_EQ(runQuiet("generate cuboid -o " + t.str("cuboid.off")), 0);
+    ASSERT_EQ(runQuiet("sample " + t.str("cuboid.off") + " -l 3 --triangles 3500" + t.cache() + " -o " + t.str("o")), 0);
     const nlohmann::json j = readJson(t.path / "o" / "summary.json");
     const long n = j.at("sampling").at("triangles");
     const double eps = j.at("sampling").at("eps");
@@ -162,7 +123,7 @@ TEST(SampleCli, BudgetBelowEpsOneIsAOneLineError) {
     TempDir t;
     // hand480 needs ~28,000 triangles at eps = 1: 3500 cannot be met with eps in (0, 1].
     const fs::path err = t.path / "err.txt";
-    EXPECT_EQ(run("sample " + kHand + " -l 3 --triangles 3500" + t.cache() + " -o " + t.str("o"), err), 2);
+    EXPECT_EQ(runQuiet("sample " + kHand + " -l 3 --triangles 3500" + t.cache() + " -o " + t.str("o"), err), 2);
     const std::vector<std::string> e = lines(slurp(err));
     ASSERT_EQ(e.size(), 1u) << slurp(err);
     EXPECT_EQ(e[0].rfind("medialoop: error: ", 0), 0u) << e[0];
@@ -174,7 +135,7 @@ TEST(SampleCli, BudgetBelowEpsOneIsAOneLineError) {
 
 TEST(AnalyzeCli, WritesAnalysisWithoutViolationsAndLfsRmse) {
     TempDir t;
-    ASSERT_EQ(run("analyze " + kEight + " -l 3 --eps 0.5 --analysis-level 16 --reference-level 8" + t.cache() +
+    ASSERT_EQ(runQuiet("analyze " + kEight + " -l 3 --eps 0.5 --analysis-level 16 --reference-level 8" + t.cache() +
                   " -o " + t.str("o")),
               0);
     ASSERT_TRUE(fs::exists(t.path / "o" / "analysis.csv"));
@@ -216,7 +177,7 @@ TEST(SampleCli, EpsOutsideZeroOneAndBadBudgetsAreErrors) {
     const fs::path err = t.path / "err.txt";
     for (const char* cmd : {"sample", "analyze"})
         for (const char* e : {"0", "1.5", "-1"}) {
-            EXPECT_EQ(run(std::string(cmd) + " " + kEight + " -l 3 --eps " + e + t.cache() + " -o " + t.str("o"), err),
+            EXPECT_EQ(runQuiet(std::string(cmd) + " " + kEight + " -l 3 --eps " + e + t.cache() + " -o " + t.str("o"), err),
                       2)
                 << cmd << " --eps " << e;
             const std::vector<std::string> msg = lines(slurp(err));
@@ -224,7 +185,7 @@ TEST(SampleCli, EpsOutsideZeroOneAndBadBudgetsAreErrors) {
             EXPECT_NE(msg[0].find("eps"), std::string::npos) << msg[0];
         }
     for (const char* n : {"0", "-5"})
-        EXPECT_EQ(run("sample " + kEight + " -l 3 --triangles " + std::string(n) + t.cache() + " -o " + t.str("o")), 2)
+        EXPECT_EQ(runQuiet("sample " + kEight + " -l 3 --triangles " + std::string(n) + t.cache() + " -o " + t.str("o")), 2)
             << "--triangles " << n;
     EXPECT_FALSE(fs::exists(t.path / "o" / "summary.json"));
 }
