@@ -6,9 +6,9 @@
 # glad resolves every GL entry point through the current context's proc-address function
 # (glfwGetProcAddress or OSMesaGetProcAddress). Dear ImGui's OpenGL3 backend in Debian's
 # libimgui.a carries its own gl3w-style loader (imgl3w, dlopen("libGL.so.1")); under OSMesa
-# those pointers are GLVND dispatch stubs with no current context, so after
-# ImGui_ImplOpenGL3_Init the explorer re-points the imgl3w table with imgl3wInit2() and the
-# context's proc-address function (see ImGuiGlue.cpp).
+# those pointers are GLVND dispatch stubs with no current context, so the backend is compiled
+# here from the Debian-shipped source against glad (IMGUI_IMPL_OPENGL_LOADER_CUSTOM, see
+# ImGuiOpenGL3Backend.cpp) and the archive's copy is never linked.
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -38,7 +38,17 @@ add_library(medialoop_explorer_lib STATIC
   Camera.cpp
   Colormap.cpp
   ShaderProgram.cpp
-  Layers.cpp
+  GpuMesh.cpp
+  # The layers: Layer.h is the interface, Registry.cpp the table, one file per layer.
+  layers/Registry.cpp
+  layers/Scene.cpp
+  layers/ControlLayer.cpp
+  layers/ExtraordinaryLayer.cpp
+  layers/SurfaceLayer.cpp
+  layers/TessWireLayer.cpp
+  layers/MedialAxisLayer.cpp
+  layers/EpsLayer.cpp
+  layers/SpheresLayer.cpp
   Renderer.cpp
   Panel.cpp
   ImGuiGlue.cpp

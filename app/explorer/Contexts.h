@@ -15,13 +15,10 @@ public:
     ~HeadlessContext();
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
-    int width() const { return width_; }
-    int height() const { return height_; }
     std::string glInfo() const;
 
 private:
     void* ctx_ = nullptr;  // OSMesaContext
-    int width_, height_;
     std::vector<unsigned char> buffer_;
 };
 

@@ -1,9 +1,6 @@
 #include "Explorer.h"
 
-#include "Colormap.h"
 #include "Screenshot.h"
-
-#include "medialoop/mesh/MeshIO.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -55,6 +52,14 @@ void Explorer::runPipeline(bool synchronous) {
         model.run(opt.params);
 }
 
+void Explorer::setDisplayLevel(int level) {
+    opt.displayLevel = level;
+    if (!shown) return;
+    PipelineParams p = shown->params;  // not the panel's edited, not yet run parameters
+    p.displayLevel = level;
+    model.run(p);
+}
+
 bool Explorer::syncWithModel() {
     const std::uint64_t g = model.generation();
     if (g == shownGeneration) return false;
@@ -64,17 +69,10 @@ bool Explorer::syncWithModel() {
     // Layers rebuild only the parts whose inputs changed (each stage publishes a snapshot).
     const bool newMesh = !shown || shown->mesh != r->mesh;
     shown = r;
-    if (newMesh) layers.pickInfo = PickInfo{};
-    const bool keepLfsRange = !newMesh && layers.hasLfs;
-    const float lmin = layers.lfsMin, lmax = layers.lfsMax;
-    layers.rebuild(*r, opt.displayLevel);
-    if (keepLfsRange && layers.hasLfs) {
-        layers.lfsMin = lmin;
-        layers.lfsMax = lmax;
-    }
-    if (layers.hasGeometry && (newMesh || !framedOnce)) {
-        if (!opt.cameraFromFile || framedOnce) camera.frame(layers.lo, layers.hi);
-        else camera.sceneRadius = 0.5f * glm::length(layers.hi - layers.lo);
+    scene.rebuild(*r);
+    if (scene.hasGeometry && (newMesh || !framedOnce)) {
+        if (!opt.cameraFromFile || framedOnce) camera.frame(scene.lo, scene.hi);
+        else camera.sceneRadius = 0.5f * scene.size();
         framedOnce = true;
     }
     return true;
@@ -82,29 +80,30 @@ bool Explorer::syncWithModel() {
 
 void Explorer::renderScene(int w, int h) {
     const auto t0 = std::chrono::steady_clock::now();
-    renderer.render(layers, camera, sceneX(w), w, h, settings);
+    renderer.render(scene, camera, sceneX(w), w, h, settings);
     lastRenderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Explorer::pickAt(float px, float py, int w, int h) {
     if (!shown) return;
-    glm::vec3 o, d, hit;
+    glm::vec3 o, d;
     const int x0 = sceneX(w);
     if (px < float(x0)) return;
     camera.ray(px - float(x0), py, w - x0, h, o, d);
-    if (!layers.raycast(o, d, hit)) {
-        layers.pick(*shown, -1);
+    const auto hit = scene.raycast(*shown, o, d);
+    if (!hit) {
+        scene.pick(*shown, -1);
         return;
     }
     if (settings.clip.enabled) {
-        const glm::vec4 pl = Renderer::clipPlane(layers, settings.clip);
-        if (glm::dot(glm::vec3(pl), hit) + pl.w < 0) return;  // hit a clipped-away part
+        const glm::vec4 pl = Renderer::clipPlane(scene, settings.clip);
+        if (glm::dot(glm::vec3(pl), *hit) + pl.w < 0) return;  // hit a clipped-away part
     }
-    layers.pick(*shown, layers.nearestFootVertex(*shown, hit));
+    scene.pick(*shown, scene.nearestFootVertex(*shown, *hit));
 }
 
 void Explorer::pickVertex(int v) {
-    if (shown) layers.pick(*shown, v);
+    if (shown) scene.pick(*shown, v);
 }
 
 void Explorer::notify(const std::string& msg) {
@@ -125,39 +124,7 @@ void Explorer::saveScreenshot(const std::string& path, int w, int h) {
 void Explorer::exportObj() {
     if (!shown) return;
     try {
-        int n = 0;
-        if (const Tessellation* t = layers.displayTessellation()) {
-            ObjWriteOptions o;
-            const std::vector<Vec3> normals = t->normals();
-            o.normals = &normals;
-            std::vector<Vec3> colors;
-            if (layers.hasLfs) {
-                const auto& l = layers.displayLfs();
-                for (std::size_t i = 0; i < t->vertices.size(); ++i) {
-                    float x = i < l.size() ? l[i] : 0.0f;
-                    float s = layers.lfsLog ? (std::log(std::max(x, 1e-30f)) - std::log(layers.lfsMin)) /
-                                                  (std::log(layers.lfsMax) - std::log(layers.lfsMin))
-                                            : (x - layers.lfsMin) / (layers.lfsMax - layers.lfsMin);
-                    const glm::vec3 c = viridis(s);
-                    colors.emplace_back(c.r, c.g, c.b);
-                }
-                o.colors = &colors;
-            }
-            o.header = "medialoop-explorer: limit surface, display level " + std::to_string(layers.displayLevel) +
-                       (layers.hasLfs ? ", vertex colours = lfs (viridis)" : "");
-            writeObj(opt.exportPrefix + "-surface.obj", t->mesh(), o);
-            ++n;
-        }
-        if (shown->axis) {
-            for (int side = 0; side < 2; ++side) {
-                const MedialSoup& s = side == 0 ? shown->axis->inner : shown->axis->outer;
-                TriMesh m{s.points, s.triangles};
-                ObjWriteOptions o;
-                o.header = std::string("medialoop-explorer: ") + (side == 0 ? "inner" : "outer") + " medial axis soup";
-                writeObj(opt.exportPrefix + (side == 0 ? "-ma-inner.obj" : "-ma-outer.obj"), m, o);
-                ++n;
-            }
-        }
+        const int n = scene.exportObj(opt.exportPrefix, *shown);
         notify("exported " + std::to_string(n) + " OBJ file(s) to " + opt.exportPrefix + "-*.obj");
     } catch (const std::exception& e) {
         notify(std::string("export failed: ") + e.what());
@@ -168,10 +135,6 @@ void Explorer::onMouseButton(int button, bool down, float x, float y, bool shift
     if (button < 0 || button > 2) return;
     if (shift && button == 0) button = 1;  // shift + left drag pans
     dragging_[button] = down;
-    if (down) {
-        downX_ = x;
-        downY_ = y;
-    }
     lastX_ = x;
     lastY_ = y;
 }
@@ -189,9 +152,9 @@ void Explorer::onScroll(float dy) { camera.zoom(dy); }
 void Explorer::onKey(int key, bool ctrl) {
     switch (key) {
         case GLFW_KEY_F:
-            if (layers.hasGeometry) {
+            if (scene.hasGeometry) {
                 const float yaw = camera.yaw, pitch = camera.pitch;
-                camera.frame(layers.lo, layers.hi);
+                camera.frame(scene.lo, scene.hi);
                 camera.yaw = yaw;
                 camera.pitch = pitch;
             }

@@ -1,10 +1,10 @@
 #pragma once
-// Application state shared by the window and headless modes: pipeline model, layers,
-// renderer, camera, panel state, input handling.
+// Application state shared by the window and headless modes: pipeline model, scene
+// (layers), renderer, camera, panel state, input handling.
 #include "Camera.h"
-#include "Layers.h"
 #include "Model.h"
 #include "Renderer.h"
+#include "layers/Scene.h"
 
 #include <chrono>
 #include <deque>
@@ -38,6 +38,9 @@ public:
     void initGl();
     // Starts the pipeline on the current options (background in the window).
     void runPipeline(bool synchronous);
+    // Display tessellation level: recomputed (with its lfs) by the worker from the shown
+    // result's parameters.
+    void setDisplayLevel(int level);
     // Re-uploads layers when the model's generation changed; true if it did.
     bool syncWithModel();
     // Renders the scene (and the panel when UI is on: the caller wraps the ImGui frame).
@@ -67,7 +70,7 @@ public:
 
     ExplorerOptions opt;
     Model model;
-    Layers layers;
+    Scene scene;
     Renderer renderer;
     Camera camera;
     RenderSettings settings;
@@ -83,7 +86,6 @@ public:
 private:
     bool dragging_[3] = {false, false, false};
     float lastX_ = 0, lastY_ = 0;
-    float downX_ = 0, downY_ = 0;
     std::deque<std::pair<double, double>> frames_;
 };
 

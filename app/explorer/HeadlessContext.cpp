@@ -17,7 +17,7 @@ int loadGl(GlProcLoader loader) {
     return major * 10 + minor;
 }
 
-HeadlessContext::HeadlessContext(int width, int height) : width_(width), height_(height) {
+HeadlessContext::HeadlessContext(int width, int height) {
     const int attribs[] = {OSMESA_FORMAT,
                            OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,

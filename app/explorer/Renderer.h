@@ -1,9 +1,10 @@
 #pragma once
-// One renderer for both back ends: draws the layers into the current context's default
-// framebuffer. Knows nothing about GLFW or OSMesa.
+// One renderer for both back ends: draws the scene's layers into the current context's
+// default framebuffer, pass by pass (layers/Layer.h: DrawPass), each pass in registry order.
+// Knows nothing about GLFW or OSMesa, nor about any particular layer.
 #include "Camera.h"
-#include "Layers.h"
 #include "ShaderProgram.h"
+#include "layers/Scene.h"
 
 #include <string>
 
@@ -34,18 +35,16 @@ public:
     void init(const std::string& shaderDir);
     void reloadShaders();  // throws; keeps the old programs on failure
     // Clears the whole WIDTH x HEIGHT framebuffer, draws the scene in the part right of X0.
-    void render(const Layers& layers, const Camera& camera, int x0, int width, int height, const RenderSettings& s);
+    void render(const Scene& scene, const Camera& camera, int x0, int width, int height, const RenderSettings& s);
     const std::string& shaderDir() const { return shaderDir_; }
-    GLuint colormapTexture() const { return colormap_; }
 
     // World-space plane (n, d) with dot(n, x) + d >= 0 kept.
-    static glm::vec4 clipPlane(const Layers& layers, const ClipPlaneSettings& c);
+    static glm::vec4 clipPlane(const Scene& scene, const ClipPlaneSettings& c);
 
 private:
     std::string shaderDir_;
     ShaderProgram mesh_, line_;
     GLuint colormap_ = 0;
-    GpuMesh sphere_;
 };
 
 }  // namespace explorer

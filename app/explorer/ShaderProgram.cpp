@@ -95,8 +95,5 @@ void ShaderProgram::set(const char* name, const glm::vec4& v) { glUniform4fv(loc
 void ShaderProgram::set(const char* name, const glm::mat4& v) {
     glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(v));
 }
-void ShaderProgram::set(const char* name, const glm::mat3& v) {
-    glUniformMatrix3fv(location(name), 1, GL_FALSE, glm::value_ptr(v));
-}
 
 }  // namespace explorer

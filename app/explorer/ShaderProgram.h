@@ -18,14 +18,12 @@ public:
     // Throws std::runtime_error with the compiler/linker log and the file name.
     void load(const std::string& dir, const std::string& name);
     void use() const;
-    GLuint id() const { return program_; }
 
     void set(const char* name, int v);
     void set(const char* name, float v);
     void set(const char* name, const glm::vec3& v);
     void set(const char* name, const glm::vec4& v);
     void set(const char* name, const glm::mat4& v);
-    void set(const char* name, const glm::mat3& v);
 
 private:
     GLint location(const char* name);

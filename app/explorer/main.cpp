@@ -83,7 +83,7 @@ void cbKey(GLFWwindow*, int key, int, int action, int mods) {
 int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex,
                 const std::string& layerList) {
     HeadlessContext ctx(w, h);
-    if (!layerList.empty()) app.layers.applyLayerList(layerList);
+    if (!layerList.empty()) app.scene.applyLayerList(layerList);
     app.initGl();
     const auto t0 = std::chrono::steady_clock::now();
     app.runPipeline(true);
@@ -115,7 +115,7 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
     }
     if (app.opt.printFrameTimes)
         std::printf("medialoop-explorer: %s; pipeline %.2f s, layers %.1f ms, frame %.1f ms\n", ctx.glInfo().c_str(),
-                    pipelineSec, app.layers.rebuildSeconds * 1000.0, app.avgFrameMs());
+                    pipelineSec, app.scene.rebuildSeconds * 1000.0, app.avgFrameMs());
     if (!screenshot.empty()) {
         try {
             writePng(screenshot, w, h, readFramebuffer(w, h));
@@ -193,9 +193,7 @@ int main(int argc, char** argv) {
     cli.add_option("mesh", meshPos, "Control mesh (OBJ, OFF, PLY, STL)");
     cli.add_option("--mesh", meshOpt, "Control mesh (same as the positional argument)");
     cli.add_flag("--headless", headless, "Render offscreen through OSMesa, write --screenshot, exit");
-    cli.add_option("--layers", layerList,
-                   "Comma-separated visible layers: control, extraordinary, surface, patches, ev-patches, lfs, "
-                   "tess-wire, ma-inner, ma-outer, eps, spheres");
+    cli.add_option("--layers", layerList, "Comma-separated visible layers: " + Scene::knownLayerNames());
     auto* camOpt = cli.add_option("--camera", opt.cameraPath, "Camera JSON (loaded at start if given; Save/Load in the panel)");
     cli.add_option("--size", size, "Framebuffer size WIDTHxHEIGHT")->capture_default_str();
     cli.add_option("--screenshot", screenshot, "PNG to write (headless: after the pipeline; window: after --frames)");
@@ -257,8 +255,7 @@ int main(int argc, char** argv) {
                 const std::string name = o.substr(0, eq);
                 char* end = nullptr;
                 const float f = std::strtof(o.c_str() + eq + 1, &end);
-                for (auto& l : app.layers.layers)
-                    if (name == l.key && end && *end == 0 && f > 0 && f <= 1) l.opacity = f, ok = true;
+                if (Layer* l = app.scene.find(name); l && end && *end == 0 && f > 0 && f <= 1) l->opacity = f, ok = true;
             }
             if (!ok) throw InputError("--opacity must be LAYER=F with F in (0, 1], got '" + o + "'");
         }
@@ -272,7 +269,7 @@ int main(int argc, char** argv) {
             if (screenshot.empty()) throw InputError("--headless needs --screenshot out.png");
             return runHeadless(app, w, h, screenshot, ui, pickVertex, layerList);
         }
-        if (!layerList.empty()) app.layers.applyLayerList(layerList);
+        if (!layerList.empty()) app.scene.applyLayerList(layerList);
         return runWindow(app, w, h, vsync, msaa, frames, screenshot);
     } catch (const InputError& e) {
         fail(e.what());

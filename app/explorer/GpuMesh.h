@@ -1,0 +1,41 @@
+#pragma once
+// The explorer's one vertex format and its GL buffer: a VAO + VBO drawn with glDrawArrays.
+// Layers fill std::vector<Vertex> on the CPU and upload it; nothing here knows about layers.
+#include "Gl.h"
+
+#include "medialoop/base/TriMesh.h"
+
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace explorer {
+
+// Attribute locations 0..3 of shaders/mesh.vert and shaders/line.vert.
+struct Vertex {
+    glm::vec3 pos{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec4 color{1.0f};
+    float scalar = 0.0f;
+};
+
+class GpuMesh {
+public:
+    GpuMesh() = default;
+    ~GpuMesh();
+    GpuMesh(const GpuMesh&) = delete;
+    GpuMesh& operator=(const GpuMesh&) = delete;
+    // Needs a current context (creates the VAO/VBO on first use).
+    void upload(const std::vector<Vertex>& vertices, GLenum mode);
+    void clear();
+    void draw() const;
+    bool empty() const { return count_ == 0; }
+
+private:
+    GLuint vao_ = 0, vbo_ = 0;
+    GLenum mode_ = GL_TRIANGLES;
+    int count_ = 0;
+};
+
+inline glm::vec3 toGlm(const medialoop::Vec3& v) { return glm::vec3(float(v.x()), float(v.y()), float(v.z())); }
+
+}  // namespace explorer

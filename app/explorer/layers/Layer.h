@@ -1,0 +1,125 @@
+#pragma once
+// One layer of the explorer (as Polyscope's structures and quantities): a unit that builds
+// its GPU data from a PipelineResult (only when its inputs changed), draws it in the
+// renderer's passes and shows its own panel UI. Every layer is one file in layers/ plus one
+// line in the registry table (layers/Registry.cpp), which fixes the --layers keys, the
+// panel's order, the defaults and the draw order within each pass.
+#include "GpuMesh.h"
+
+#include "medialoop/pipeline/Pipeline.h"
+
+#include <glm/glm.hpp>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace explorer {
+
+class Scene;
+
+// A layer's registry line: name, panel label and defaults.
+struct LayerSpec {
+    const char* key;    // --layers and --opacity name
+    const char* label;  // panel label
+    bool visible;
+    glm::vec3 color;
+    float opacity;
+};
+
+// The renderer's passes, in this order; within a pass the visible layers draw in registry
+// order. Surfaces runs twice: opaque layers first, then transparent ones (no depth writes).
+enum class DrawPass {
+    Surfaces,    // triangle meshes (polygon offset on)
+    Wireframes,  // thin mesh edges over the surfaces
+    Features,    // control-mesh lines and vertex markers, over the wireframes
+    Overlay,     // pick markers
+};
+
+struct MeshStyle {
+    int colorMode = 0;       // 0: the colour given, 1: vertex colour, 2: viridis of the vertex scalar
+    bool flat = false;       // face normals from derivatives, facing the viewer (MA soups)
+    bool boxClip = false;    // discard outside the outer-MA box
+    float scalarMin = 0.0f, scalarMax = 1.0f;  // colour mode 2
+    bool scalarLog = false;
+    glm::mat4 model{1.0f};
+};
+
+struct LineStyle {
+    int colorMode = 0;       // 0: the colour given, 1: vertex colour
+    float pointSize = 1.0f;  // GL_POINTS meshes
+    bool roundPoints = false;
+    float depthBias = 1e-3f;  // towards the eye, fraction of the distance
+};
+
+// What layers draw with; the Renderer implements it for the current frame.
+class DrawContext {
+public:
+    virtual ~DrawContext() = default;
+    virtual void mesh(const GpuMesh& m, const glm::vec3& color, float opacity, const MeshStyle& style) = 0;
+    virtual void lines(const GpuMesh& m, const glm::vec3& color, float opacity, const LineStyle& style) = 0;
+    float pointSize = 9.0f;  // marker size (RenderSettings::pointSize)
+};
+
+// What the panel hooks may use besides the layer itself.
+struct PanelContext {
+    const medialoop::PipelineResult* shown = nullptr;  // may be null
+    bool hideTimings = false;
+    int displayLevel = 0;                   // the requested display tessellation level
+    std::function<void(int)> setDisplayLevel;  // recomputes the display tessellation (worker)
+};
+
+class Layer {
+public:
+    explicit Layer(const LayerSpec& spec)
+        : visible(spec.visible), color(spec.color), opacity(spec.opacity), key_(spec.key), label_(spec.label) {}
+    virtual ~Layer() = default;
+    Layer(const Layer&) = delete;
+    Layer& operator=(const Layer&) = delete;
+
+    const char* key() const { return key_; }
+    const char* label() const { return label_; }
+    bool transparent() const { return opacity < 0.999f; }
+
+    bool visible;
+    glm::vec3 color;
+    float opacity;
+    bool available = false;  // has data (the panel greys it out otherwise)
+
+    // --- command line ---------------------------------------------------------------
+    // Other --layers names that switch this layer on in a particular mode ("lfs" for the
+    // surface), listed after key() in the error message.
+    virtual std::vector<std::string> aliases() const { return {}; }
+    virtual void applyAlias(const std::string& /*name*/) {}
+
+    // --- data -----------------------------------------------------------------------
+    // Called with every new snapshot, in registry order: rebuild what depends on changed
+    // inputs only (each pipeline stage publishes a snapshot sharing the earlier objects).
+    virtual void build(const medialoop::PipelineResult& r, const Scene& scene) = 0;
+    // The layer's part of the scene box (camera framing, clipping plane), if any.
+    virtual bool bounds(glm::vec3& /*lo*/, glm::vec3& /*hi*/) const { return false; }
+    // After build() of every layer and whenever the picked foot point changes.
+    virtual void picked(const medialoop::PipelineResult& /*r*/, const Scene& /*scene*/) {}
+    // Writes the layer's geometry to PREFIX-<name>.obj; the number of files written.
+    virtual int exportObj(const std::string& /*prefix*/, const medialoop::PipelineResult& /*r*/) const { return 0; }
+
+    // --- drawing --------------------------------------------------------------------
+    // Called for visible layers only.
+    virtual void draw(DrawPass pass, DrawContext& ctx, const Scene& scene) const = 0;
+
+    // --- panel (ImGui) --------------------------------------------------------------
+    virtual bool hasOpacitySlider() const { return false; }  // in its row of the layer list
+    virtual void panelRow(PanelContext&) {}         // under its row in the layer list
+    virtual void panelSettings(PanelContext&) {}    // after the layer list
+    virtual void panelSection(PanelContext&) {}     // its own header after "Layers"
+    virtual void panelStatistics(PanelContext&) {}  // lines under "Statistics"
+
+private:
+    const char* key_;
+    const char* label_;
+};
+
+// The registry (layers/Registry.cpp): one new layer of each registered kind, in order.
+std::vector<std::unique_ptr<Layer>> createLayers();
+
+}  // namespace explorer

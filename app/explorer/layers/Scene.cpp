@@ -1,0 +1,110 @@
+#include "layers/Scene.h"
+
+#include "medialoop/base/Errors.h"
+
+#include <chrono>
+#include <limits>
+#include <sstream>
+
+namespace explorer {
+
+using namespace medialoop;
+
+Scene::Scene() : layers_(createLayers()) {}
+Scene::~Scene() = default;
+
+Layer* Scene::find(const std::string& key) {
+    for (auto& l : layers_)
+        if (key == l->key()) return l.get();
+    return nullptr;
+}
+
+const Layer* Scene::find(const std::string& key) const { return const_cast<Scene*>(this)->find(key); }
+
+std::string Scene::knownLayerNames() {
+    std::string s;
+    for (const auto& l : createLayers()) {
+        s += (s.empty() ? "" : ", ") + std::string(l->key());
+        for (const std::string& a : l->aliases()) s += ", " + a;
+    }
+    return s;
+}
+
+void Scene::applyLayerList(const std::string& list) {
+    for (auto& l : layers_) l->visible = false;
+    std::stringstream ss(list);
+    std::string item;
+    bool any = false;
+    while (std::getline(ss, item, ',')) {
+        if (item.empty()) continue;
+        any = true;
+        bool found = false;
+        for (auto& l : layers_) {
+            if (item == l->key()) l->visible = found = true;
+            for (const std::string& a : l->aliases())
+                if (item == a) {
+                    l->visible = found = true;
+                    l->applyAlias(item);
+                }
+        }
+        if (!found) throw InputError("unknown layer '" + item + "' (known: " + knownLayerNames() + ")");
+    }
+    if (!any) throw InputError("--layers is empty");
+}
+
+void Scene::rebuild(const PipelineResult& r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (r.mesh.get() != lastMesh_) picked_ = -1;
+    lastMesh_ = r.mesh.get();
+    for (auto& l : layers_) l->build(r, *this);
+    glm::vec3 blo(std::numeric_limits<float>::max()), bhi(-std::numeric_limits<float>::max());
+    bool any = false;
+    for (const auto& l : layers_) {
+        glm::vec3 a, b;
+        if (!l->bounds(a, b)) continue;
+        blo = glm::min(blo, a);
+        bhi = glm::max(bhi, b);
+        any = true;
+    }
+    hasGeometry = any;
+    if (any) lo = blo, hi = bhi;
+    if (picked_ >= 0 && (!r.foot || picked_ >= int(r.foot->vertices.size()))) picked_ = -1;
+    for (auto& l : layers_) l->picked(r, *this);
+    rebuildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Scene::pick(const PipelineResult& r, int v) {
+    picked_ = v >= 0 && r.foot && v < int(r.foot->vertices.size()) ? v : -1;
+    for (auto& l : layers_) l->picked(r, *this);
+}
+
+const TessellationLocator* Scene::locator(const std::shared_ptr<const Tessellation>& t, int slot) const {
+    CachedLocator& c = locators_[slot];
+    if (!t) return nullptr;
+    if (c.tessellation != t) {
+        c.locator = std::make_unique<TessellationLocator>(*t);
+        c.tessellation = t;
+    }
+    return c.locator.get();
+}
+
+std::optional<glm::vec3> Scene::raycast(const PipelineResult& r, const glm::vec3& o, const glm::vec3& d) const {
+    const TessellationLocator* loc = locator(r.display, 0);
+    if (!loc) return std::nullopt;
+    const auto hit = loc->raycast(Vec3(o.x, o.y, o.z), Vec3(d.x, d.y, d.z));
+    if (!hit) return std::nullopt;
+    return toGlm(hit->point);
+}
+
+int Scene::nearestFootVertex(const PipelineResult& r, const glm::vec3& p) const {
+    const TessellationLocator* loc = locator(r.foot, 1);
+    return loc ? loc->nearestVertex(Vec3(p.x, p.y, p.z)) : -1;
+}
+
+int Scene::exportObj(const std::string& prefix, const PipelineResult& r) const {
+    int n = 0;
+    for (const auto& l : layers_) n += l->exportObj(prefix, r);
+    return n;
+}
+
+}  // namespace explorer

@@ -1,0 +1,70 @@
+#pragma once
+// The layers of the explorer (created from the registry, in its order) and what they share:
+// the scene box, the picked foot point, cached spatial locators of the pipeline's
+// tessellations. Explorer, Renderer and Panel see layers only through this class and the
+// Layer interface.
+#include "layers/Layer.h"
+
+#include "medialoop/surface/TessellationLocator.h"
+
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace explorer {
+
+class Scene {
+public:
+    Scene();
+    ~Scene();
+    Scene(const Scene&) = delete;
+    Scene& operator=(const Scene&) = delete;
+
+    const std::vector<std::unique_ptr<Layer>>& layers() const { return layers_; }
+    Layer* find(const std::string& key);
+    const Layer* find(const std::string& key) const;
+
+    // Every --layers name, in registry order ("control, extraordinary, surface, patches, ...").
+    static std::string knownLayerNames();
+    // Applies a comma-separated --layers list: the named layers on, all others off (aliases
+    // such as "lfs" also set their layer's mode). Throws InputError for unknown names.
+    void applyLayerList(const std::string& list);
+
+    // Rebuilds the layers whose inputs in R changed; a new control mesh clears the pick.
+    void rebuild(const medialoop::PipelineResult& r);
+    double rebuildSeconds = 0;
+
+    // Scene box: union of the layers' bounds (control mesh, display tessellation).
+    glm::vec3 lo{-1.0f}, hi{1.0f};
+    bool hasGeometry = false;
+    float size() const { return glm::length(hi - lo); }  // for unbounded-sphere lines
+
+    // The picked foot-point vertex of R.foot, -1 for none; pick() validates and tells the layers.
+    int pickedVertex() const { return picked_; }
+    void pick(const medialoop::PipelineResult& r, int footVertex);
+    // First hit of the ray with R's display tessellation.
+    std::optional<glm::vec3> raycast(const medialoop::PipelineResult& r, const glm::vec3& origin,
+                                     const glm::vec3& dir) const;
+    // Foot-point vertex of R nearest to P, -1 without foot points.
+    int nearestFootVertex(const medialoop::PipelineResult& r, const glm::vec3& p) const;
+
+    // All layers' OBJ files; the number written.
+    int exportObj(const std::string& prefix, const medialoop::PipelineResult& r) const;
+
+private:
+    // Locator of T, built on first use and kept while T is the one asked for.
+    const medialoop::TessellationLocator* locator(const std::shared_ptr<const medialoop::Tessellation>& t,
+                                                  int slot) const;
+    std::vector<std::unique_ptr<Layer>> layers_;
+    int picked_ = -1;
+    const void* lastMesh_ = nullptr;
+    struct CachedLocator {
+        std::shared_ptr<const medialoop::Tessellation> tessellation;
+        std::unique_ptr<medialoop::TessellationLocator> locator;
+    };
+    mutable CachedLocator locators_[2];  // 0: display, 1: foot points
+};
+
+}  // namespace explorer

@@ -1,0 +1,283 @@
+// "surface": the limit surface as the display tessellation the worker computed
+// (PipelineResult::display), coloured uniformly, per patch, by extraordinary patches, or by
+// lfs at its vertices (PipelineResult::displayLfs, viridis, with legend, range and log).
+// Aliases "patches", "ev-patches" and "lfs" switch it on in that colouring.
+#include "layers/Layer.h"
+
+#include "Colormap.h"
+
+#include "medialoop/mesh/MeshIO.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace explorer {
+
+using namespace medialoop;
+
+namespace {
+
+enum class Coloring { Uniform, Patches, Extraordinary, Lfs };
+
+class SurfaceLayer final : public Layer {
+public:
+    using Layer::Layer;
+
+    std::vector<std::string> aliases() const override { return {"patches", "ev-patches", "lfs"}; }
+    void applyAlias(const std::string& name) override {
+        coloring_ = name == "patches" ? Coloring::Patches : name == "ev-patches" ? Coloring::Extraordinary : Coloring::Lfs;
+    }
+
+    void build(const PipelineResult& r, const Scene&) override {
+        const bool geomChanged = r.display != display_ || r.surface != surface_;
+        const bool lfsChanged = geomChanged || r.displayLfs != lfs_;
+        // A new run on the same control mesh keeps the user's lfs range.
+        const bool keepRange = hasLfs_ && r.mesh == mesh_;
+        const float keepMin = lfsMin_, keepMax = lfsMax_;
+        display_ = r.display;
+        surface_ = r.surface;
+        lfs_ = r.displayLfs;
+        mesh_ = r.mesh;
+        if (geomChanged) buildGeometry();
+        if (lfsChanged) {
+            buildLfs();
+            if (keepRange && hasLfs_) lfsMin_ = keepMin, lfsMax_ = keepMax;
+            uploadColors();
+        }
+    }
+
+    bool bounds(glm::vec3& lo, glm::vec3& hi) const override {
+        if (!available) return false;
+        lo = lo_;
+        hi = hi_;
+        return true;
+    }
+
+    void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
+        if (pass != DrawPass::Surfaces) return;
+        MeshStyle s;
+        s.colorMode = coloring_ == Coloring::Lfs && hasLfs_ ? 2 : coloring_ == Coloring::Uniform ? 0 : 1;
+        s.scalarMin = lfsMin_;
+        s.scalarMax = lfsMax_;
+        s.scalarLog = lfsLog_;
+        ctx.mesh(mesh3_, color, opacity, s);
+    }
+
+    int exportObj(const std::string& prefix, const PipelineResult&) const override {
+        if (!display_) return 0;
+        const Tessellation& t = *display_;
+        ObjWriteOptions o;
+        const std::vector<Vec3> normals = t.normals();
+        o.normals = &normals;
+        std::vector<Vec3> colors;
+        if (hasLfs_) {
+            for (std::size_t i = 0; i < t.vertices.size(); ++i) {
+                const float x = i < lfsPerVertex_.size() ? lfsPerVertex_[i] : 0.0f;
+                const float s = lfsLog_ ? (std::log(std::max(x, 1e-30f)) - std::log(lfsMin_)) /
+                                              (std::log(lfsMax_) - std::log(lfsMin_))
+                                        : (x - lfsMin_) / (lfsMax_ - lfsMin_);
+                const glm::vec3 c = viridis(s);
+                colors.emplace_back(c.r, c.g, c.b);
+            }
+            o.colors = &colors;
+        }
+        o.header = "medialoop-explorer: limit surface, display level " + std::to_string(t.level) +
+                   (hasLfs_ ? ", vertex colours = lfs (viridis)" : "");
+        writeObj(prefix + "-surface.obj", t.mesh(), o);
+        return 1;
+    }
+
+    bool hasOpacitySlider() const override { return true; }
+
+    void panelSettings(PanelContext& ctx) override {
+        int c = int(coloring_);
+        const char* modes[] = {"uniform", "patch colours", "extraordinary patches", "lfs (viridis)"};
+        if (ImGui::Combo("surface colour", &c, modes, 4)) {
+            coloring_ = Coloring(c);
+            uploadColors();
+        }
+        int dl = ctx.displayLevel;
+        if (ImGui::SliderInt("display level", &dl, 2, 16) && dl != ctx.displayLevel && ctx.setDisplayLevel)
+            ctx.setDisplayLevel(dl);
+        if (hasLfs_) {
+            ImGui::Checkbox("log lfs", &lfsLog_);
+            ImGui::DragFloatRange2("lfs range", &lfsMin_, &lfsMax_, (lfsDataMax_ - lfsDataMin_) / 200.0f,
+                                   lfsDataMin_ * 0.0f, lfsDataMax_ * 2.0f, "%.4g");
+            lfsMin_ = std::max(lfsMin_, 1e-12f);
+            lfsMax_ = std::max(lfsMax_, lfsMin_ * 1.0001f);
+            if (ImGui::SmallButton("reset range")) {
+                lfsMin_ = lfsDataMin_;
+                lfsMax_ = lfsDataMax_;
+            }
+            legend();
+        }
+    }
+
+    void panelStatistics(PanelContext&) override {
+        ImGui::Text("display tessellation: %d triangles (level %d)", display_ ? int(display_->triangles.size()) : 0,
+                    display_ ? display_->level : 0);
+    }
+
+private:
+    void buildGeometry() {
+        mesh3_.clear();
+        cpu_.clear();
+        available = false;
+        if (!display_ || !surface_) return;
+        const Tessellation& t = *display_;
+        lo_ = glm::vec3(std::numeric_limits<float>::max());
+        hi_ = glm::vec3(-std::numeric_limits<float>::max());
+        for (const auto& s : t.vertices) {
+            lo_ = glm::min(lo_, toGlm(s.geom.p));
+            hi_ = glm::max(hi_, toGlm(s.geom.p));
+        }
+        const std::vector<Vec3> normals = t.normals();
+        const int np = surface_->numPatches();
+        patchTouches_.assign(std::size_t(np), false);
+        patchCornerEv_.assign(std::size_t(np), {false, false, false});
+        patchCornerColor_.assign(std::size_t(np), {});
+        for (int k = 0; k < np; ++k) {
+            const PatchInfo& info = surface_->patch(k);
+            patchTouches_[std::size_t(k)] = info.touchesExtraordinary();
+            for (std::size_t j = 0; j < 3; ++j) {
+                patchCornerEv_[std::size_t(k)][j] = info.cornerExtraordinary[j];
+                patchCornerColor_[std::size_t(k)][j] = valenceColor(info.cornerValence[j]);
+            }
+        }
+        // Per-patch local index of each global vertex, for the (u, v) in the triangle's own
+        // patch (a vertex on a shared edge was evaluated by the lower-index patch).
+        std::vector<std::unordered_map<int, int>> local(t.patchVertexIds.size());
+        for (std::size_t k = 0; k < t.patchVertexIds.size(); ++k)
+            for (std::size_t j = 0; j < t.patchVertexIds[k].size(); ++j) local[k][t.patchVertexIds[k][j]] = int(j);
+        cpu_.resize(t.triangles.size() * 3);
+        uvw_.resize(t.triangles.size() * 3);
+        triPatch_.resize(t.triangles.size());
+        globalVertex_.resize(t.triangles.size() * 3);
+        for (std::size_t ti = 0; ti < t.triangles.size(); ++ti) {
+            const int k = ti < t.trianglePatch.size() ? t.trianglePatch[ti] : 0;
+            triPatch_[ti] = k;
+            for (std::size_t c = 0; c < 3; ++c) {
+                const int g = t.triangles[ti][c];
+                Vertex& v = cpu_[ti * 3 + c];
+                v.pos = toGlm(t.vertices[std::size_t(g)].geom.p);
+                v.normal = toGlm(normals[std::size_t(g)]);
+                globalVertex_[ti * 3 + c] = g;
+                glm::vec3 uvw(1.0f / 3.0f);
+                if (std::size_t(k) < local.size()) {
+                    auto it = local[std::size_t(k)].find(g);
+                    if (it != local[std::size_t(k)].end()) {
+                        const Vec2& uv = t.patchUV[std::size_t(k)][std::size_t(it->second)];
+                        uvw = glm::vec3(float(1 - uv.x() - uv.y()), float(uv.x()), float(uv.y()));
+                    }
+                }
+                uvw_[ti * 3 + c] = uvw;
+            }
+        }
+        available = true;
+    }
+
+    void buildLfs() {
+        lfsPerVertex_.clear();
+        hasLfs_ = false;
+        if (!lfs_ || !display_ || lfs_->size() != display_->vertices.size()) return;
+        lfsPerVertex_.assign(lfs_->begin(), lfs_->end());
+        float mn = std::numeric_limits<float>::max(), mx = -std::numeric_limits<float>::max();
+        for (float x : lfsPerVertex_)
+            if (std::isfinite(x) && x > 0) mn = std::min(mn, x), mx = std::max(mx, x);
+        if (mn > mx) return;
+        lfsDataMin_ = mn;
+        lfsDataMax_ = mx;
+        if (lfsDataMax_ <= lfsDataMin_) lfsDataMax_ = lfsDataMin_ * 1.001f + 1e-9f;
+        lfsMin_ = lfsDataMin_;
+        lfsMax_ = lfsDataMax_;
+        hasLfs_ = true;
+        double sum=0; for (float x : lfsPerVertex_) sum += x;
+    }
+
+    void uploadColors() {
+        if (cpu_.empty()) return;
+        const glm::vec3 base = color;
+        for (std::size_t i = 0; i < cpu_.size(); ++i) {
+            Vertex& v = cpu_[i];
+            const int k = triPatch_[i / 3];
+            switch (coloring_) {
+                case Coloring::Uniform: v.color = glm::vec4(base, 1.0f); break;
+                case Coloring::Patches: v.color = glm::vec4(categorical(k), 1.0f); break;
+                case Coloring::Extraordinary: {
+                    glm::vec3 c = base * 0.85f;
+                    if (k < int(patchTouches_.size()) && patchTouches_[std::size_t(k)]) {
+                        c = glm::vec3(0.95f, 0.78f, 0.45f);
+                        const glm::vec3 w = uvw_[i];
+                        for (int j = 0; j < 3; ++j)
+                            if (patchCornerEv_[std::size_t(k)][std::size_t(j)]) {
+                                const float a = std::pow(std::clamp(w[j], 0.0f, 1.0f), 2.0f);
+                                c = glm::mix(c, patchCornerColor_[std::size_t(k)][std::size_t(j)], a);
+                            }
+                    }
+                    v.color = glm::vec4(c, 1.0f);
+                    break;
+                }
+                case Coloring::Lfs: v.color = glm::vec4(base, 1.0f); break;
+            }
+            const int g = globalVertex_[i];
+            v.scalar = g < int(lfsPerVertex_.size()) ? lfsPerVertex_[std::size_t(g)] : 0.0f;
+        }
+        mesh3_.upload(cpu_, GL_TRIANGLES);
+    }
+
+    // The viridis bar with the range's ends and middle.
+    void legend() const {
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        const ImVec2 p = ImGui::GetCursorScreenPos();
+        const float w = ImGui::GetContentRegionAvail().x, h = 14.0f;
+        const int n = 48;
+        for (int i = 0; i < n; ++i) {
+            const glm::vec3 a = viridis(float(i) / float(n)), b = viridis(float(i + 1) / float(n));
+            const ImU32 ca = ImGui::ColorConvertFloat4ToU32(ImVec4(a.r, a.g, a.b, 1.0f));
+            const ImU32 cb = ImGui::ColorConvertFloat4ToU32(ImVec4(b.r, b.g, b.b, 1.0f));
+            dl->AddRectFilledMultiColor(ImVec2(p.x + w * float(i) / float(n), p.y),
+                                        ImVec2(p.x + w * float(i + 1) / float(n), p.y + h), ca, cb, cb, ca);
+        }
+        ImGui::Dummy(ImVec2(w, h));
+        auto value = [&](float t) {
+            return lfsLog_ ? std::exp(std::log(lfsMin_) + t * (std::log(lfsMax_) - std::log(lfsMin_)))
+                           : lfsMin_ + t * (lfsMax_ - lfsMin_);
+        };
+        ImGui::Text("%.3g", double(value(0.0f)));
+        ImGui::SameLine(w * 0.5f - 20.0f);
+        ImGui::Text("%.3g", double(value(0.5f)));
+        ImGui::SameLine(std::max(w - 50.0f, 0.0f));
+        ImGui::Text("%.3g", double(value(1.0f)));
+    }
+
+    Coloring coloring_ = Coloring::Uniform;
+    std::shared_ptr<const Tessellation> display_;
+    std::shared_ptr<const LimitSurface> surface_;
+    std::shared_ptr<const std::vector<double>> lfs_;
+    std::shared_ptr<const ValidatedMesh> mesh_;
+    GpuMesh mesh3_;
+    glm::vec3 lo_{0.0f}, hi_{0.0f};
+    // Per triangle corner: the vertex buffer, (1-u-v, u, v) in the triangle's patch, the
+    // tessellation vertex. Per triangle: its patch.
+    std::vector<Vertex> cpu_;
+    std::vector<glm::vec3> uvw_;
+    std::vector<int> globalVertex_, triPatch_;
+    std::vector<bool> patchTouches_;
+    std::vector<std::array<bool, 3>> patchCornerEv_;
+    std::vector<std::array<glm::vec3, 3>> patchCornerColor_;
+    // lfs colour map: per display vertex, data range and the user's range.
+    std::vector<float> lfsPerVertex_;
+    bool hasLfs_ = false, lfsLog_ = false;
+    float lfsDataMin_ = 0, lfsDataMax_ = 1, lfsMin_ = 0, lfsMax_ = 1;
+};
+
+}  // namespace
+
+std::unique_ptr<Layer> makeSurfaceLayer(const LayerSpec& spec) { return std::make_unique<SurfaceLayer>(spec); }
+
+}  // namespace explorer
