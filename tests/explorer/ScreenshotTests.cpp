@@ -23,9 +23,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 using namespace medialoop;
@@ -294,6 +297,25 @@ TEST_F(ExplorerScreenshots, UiPanel) {
         EXPECT_GT(hueFraction(im, 40, 50, 0.8f, 0.7f), 0.002) << "progress bars";
         EXPECT_GE(hueBins(im, 0.003), 4) << "the patch-coloured surface";
     });
+}
+
+// The layer registry drives --layers: an unknown name lists every key and alias in the
+// registry's order, and exits 2 without an image.
+TEST_F(ExplorerScreenshots, UnknownLayerListsTheRegistry) {
+    const fs::path log = out() / "unknown-layer.log";
+    const std::string cmd = "'" + std::string(EXPLORER_BIN) + "' --headless --mesh '" + (out() / "cuboid.obj").string() +
+                            "' --screenshot '" + (out() / "unknown-layer.png").string() +
+                            "' --layers surface,nope > '" + log.string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc));
+    EXPECT_EQ(WEXITSTATUS(rc), 2);
+    std::ifstream f(log);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("medialoop-explorer: error: unknown layer 'nope' (known: control, extraordinary, surface, "
+                        "patches, ev-patches, lfs, tess-wire, ma-inner, ma-outer, eps, spheres)"),
+              std::string::npos)
+        << text;
+    EXPECT_FALSE(fs::exists(out() / "unknown-layer.png"));
 }
 
 }  // namespace
