@@ -12,4 +12,11 @@ using GlProcLoader = GLADloadfunc;
 // or 0 if the context does not provide OpenGL 3.3.
 int loadGl(GlProcLoader loader);
 
+// True while a context loaded by loadGl() exists; the contexts clear it when they are
+// destroyed, so that GL objects outliving their context (GpuMesh, programs, textures in the
+// Explorer, destroyed after the context at exit) are dropped without GL calls into an
+// unloaded driver.
+bool glAlive();
+void setGlAlive(bool alive);
+
 }  // namespace explorer

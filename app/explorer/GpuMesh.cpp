@@ -7,8 +7,10 @@ namespace explorer {
 GpuMesh::~GpuMesh() { clear(); }
 
 void GpuMesh::clear() {
-    if (vbo_) glDeleteBuffers(1, &vbo_);
-    if (vao_) glDeleteVertexArrays(1, &vao_);
+    if (glAlive()) {
+        if (vbo_) glDeleteBuffers(1, &vbo_);
+        if (vao_) glDeleteVertexArrays(1, &vao_);
+    }
     vbo_ = vao_ = 0;
     count_ = 0;
 }

@@ -9,11 +9,19 @@
 
 namespace explorer {
 
+namespace {
+bool g_glAlive = false;
+}  // namespace
+
+bool glAlive() { return g_glAlive; }
+void setGlAlive(bool alive) { g_glAlive = alive; }
+
 int loadGl(GlProcLoader loader) {
     const int version = gladLoadGL(loader);
     if (!version) return 0;
     const int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
     if (major * 10 + minor < 33) return 0;
+    g_glAlive = true;
     return major * 10 + minor;
 }
 
@@ -49,6 +57,7 @@ HeadlessContext::HeadlessContext(int width, int height) {
 }
 
 HeadlessContext::~HeadlessContext() {
+    setGlAlive(false);
     if (ctx_) OSMesaDestroyContext(static_cast<OSMesaContext>(ctx_));
 }
 

@@ -59,7 +59,7 @@ private:
 }  // namespace
 
 Renderer::~Renderer() {
-    if (colormap_) glDeleteTextures(1, &colormap_);
+    if (colormap_ && glAlive()) glDeleteTextures(1, &colormap_);
 }
 
 void Renderer::init(const std::string& shaderDir) {

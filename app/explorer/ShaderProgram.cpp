@@ -41,7 +41,7 @@ GLuint compile(GLenum type, const std::string& path) {
 }  // namespace
 
 ShaderProgram::~ShaderProgram() {
-    if (program_) glDeleteProgram(program_);
+    if (program_ && glAlive()) glDeleteProgram(program_);
 }
 
 void ShaderProgram::load(const std::string& dir, const std::string& name) {

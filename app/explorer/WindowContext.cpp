@@ -37,6 +37,7 @@ WindowContext::WindowContext(int width, int height, const std::string& title, bo
 }
 
 WindowContext::~WindowContext() {
+    setGlAlive(false);
     if (window_) glfwDestroyWindow(window_);
     glfwTerminate();
 }
