@@ -22,6 +22,7 @@ target_compile_definitions(medialoop_base PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHEC
 medialoop_layer(mesh
   SOURCES src/mesh/MeshIO.cpp src/mesh/MeshValidation.cpp src/mesh/ShapeGenerators.cpp
           src/mesh/LoopTopology.cpp src/mesh/LoopRefinement.cpp src/mesh/Decimation.cpp
+          src/mesh/ExtraordinaryVertices.cpp
   PUBLIC medialoop_base PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 # Eigen's fixed-size quadrics trip GCC 12's -Wmaybe-uninitialized inside CGAL's
 # Garland-Heckbert policies (a false positive in library templates instantiated here).

@@ -20,6 +20,7 @@ endfunction()
 
 medialoop_add_test(test_loop_surface)
 medialoop_add_test(test_exact_evaluator)
+medialoop_add_test(test_extraordinary)
 medialoop_add_test(test_tessellation LIBS CGAL::CGAL)
 medialoop_add_test(test_tessellation_locator LIBS CGAL::CGAL)
 medialoop_add_test(test_validation LIBS CGAL::CGAL)

@@ -1,6 +1,10 @@
 #include "CliCommon.h"
 
+#include "medialoop/mesh/ExtraordinaryVertices.h"
+
 #include <unistd.h>
+
+#include <map>
 
 #include <cstdio>
 #include <iostream>
@@ -75,6 +79,52 @@ nlohmann::json statisticsJson(const MeshStatistics& s) {
     return {{"vertices", s.vertices}, {"edges", s.edges},          {"faces", s.faces},
             {"genus", s.genus},       {"extraordinary_vertices", s.extraordinaryVertices},
             {"valence_histogram", hist}, {"diameter", s.diameter}, {"volume", s.signedVolume}};
+}
+
+namespace {
+// Valence -> the EVs of that valence, in vertex order.
+std::map<int, std::vector<ExtraordinaryVertex>> evsByValence(const TriMesh& mesh) {
+    std::map<int, std::vector<ExtraordinaryVertex>> by;
+    for (const ExtraordinaryVertex& ev : extraordinaryVertices(mesh)) by[ev.eigen.valence].push_back(ev);
+    return by;
+}
+}  // namespace
+
+nlohmann::json extraordinaryJson(const TriMesh& mesh) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& [n, evs] : evsByValence(mesh)) {
+        const LoopEigenstructure& e = evs.front().eigen;
+        nlohmann::json ids = nlohmann::json::array();
+        for (const auto& ev : evs) ids.push_back(ev.vertex);
+        out.push_back({{"valence", n},
+                       {"count", evs.size()},
+                       {"lambda1", e.lambda1},
+                       {"mu", e.mu},
+                       {"nu", e.nu},
+                       {"alpha", e.alpha},
+                       {"curvature", e.boundedCurvature ? "bounded" : "unbounded"},
+                       {"vertices", ids}});
+    }
+    return out;
+}
+
+std::string formatExtraordinary(const TriMesh& mesh) {
+    std::ostringstream o;
+    for (const auto& [n, evs] : evsByValence(mesh)) {
+        const LoopEigenstructure& e = evs.front().eigen;
+        char line[200];
+        std::snprintf(line, sizeof line, "  valence %d: %zu EVs, lambda1 %.4f, mu %.4f, alpha %.3f, curvature %s (first: vertex %d)\n",
+                      n, evs.size(), e.lambda1, e.mu, e.alpha, e.boundedCurvature ? "bounded" : "unbounded (singular)",
+                      evs.front().vertex);
+        o << line;
+    }
+    return o.str();
+}
+
+nlohmann::json controlMeshJson(const ValidatedMesh& vm) {
+    nlohmann::json j = statisticsJson(vm.stats);
+    j["extraordinary_by_valence"] = extraordinaryJson(vm.mesh);
+    return j;
 }
 
 }  // namespace medialoop::cli

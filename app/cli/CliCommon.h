@@ -49,6 +49,13 @@ void report(const GlobalOptions& g, const std::string& text, const nlohmann::jso
 std::string formatStatistics(const MeshStatistics& s);
 nlohmann::json statisticsJson(const MeshStatistics& s);
 
+// Extraordinary vertices by valence with Loop's eigenstructure (mesh/ExtraordinaryVertices.h):
+// lambda1, mu, alpha, bounded curvature or singular, and the vertex indices.
+nlohmann::json extraordinaryJson(const TriMesh& mesh);
+std::string formatExtraordinary(const TriMesh& mesh);
+// statisticsJson plus extraordinaryJson: the "control_mesh" entry of every summary.json.
+nlohmann::json controlMeshJson(const ValidatedMesh& vm);
+
 // Subcommand registration: each adds its CLI::App and the function that runs it once
 // parsing (and the global options) are complete.
 struct Commands {

@@ -29,7 +29,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             writeSphereMeshes(out("spheres_outer_mesh.obj"), r->spheres->outer, *spheres);
         }
         nlohmann::json j = {{"parameters", paramsJson(r->params)},
-                            {"control_mesh", statisticsJson(r->mesh->stats)},
+                            {"control_mesh", controlMeshJson(*r->mesh)},
                             {"foot_points", r->foot->vertices.size()},
                             {"medial_axis", sphereStatsJson(*r->spheres, *r->axis)},
                             {"from_cache", r->axisFromCache},

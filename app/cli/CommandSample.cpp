@@ -23,7 +23,11 @@ nlohmann::json epsJson(const EpsSampling& e) {
             {"max_depth", e.maxDepth},
             {"sub_triangles_tested", e.subTriangles},
             {"sub_triangles_discarded_thin", e.discarded},
-            {"sub_triangles_at_depth_cap", e.depthCapped}};
+            {"sub_triangles_at_depth_cap", e.depthCapped},
+            // The guarantee: an eps-sample outside balls of radius delta around the singular EVs.
+            {"singular_vertices", e.singularVertices},
+            {"delta", e.singularRadius},
+            {"sub_triangles_unproven_within_delta", e.unproven}};
 }
 
 }  // namespace
@@ -45,6 +49,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             ProgressBar bar(!g.quiet);
             EpsSamplingOptions o;
             o.tolExp = params.tolExp;
+            o.singularRadius = params.delta * r->surface->diameter();
             try {
                 fit = fitTriangleBudget(*r->surface, *r->lfs, *triangles, o, bar.callback());
             } catch (const InputError& e) {
@@ -58,7 +63,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         writeEpsMesh(join(a->outDir, "eps_mesh.obj"), e);
         writeEpsDepthCsv(join(a->outDir, "eps_depth.csv"), e);
         writeEpsPoints(join(a->outDir, "eps_points.csv"), e);
-        nlohmann::json j = {{"parameters", paramsJson(params)}, {"sampling", epsJson(e)},
+        nlohmann::json j = {{"parameters", paramsJson(params)}, {"control_mesh", controlMeshJson(*r->mesh)}, {"sampling", epsJson(e)},
                             {"from_cache", r->axisFromCache},     {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
         std::string text = "eps = " + std::to_string(e.eps) + ": " + std::to_string(e.samples.size()) + " samples, " +
@@ -107,13 +112,17 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         if (*uniform > 0) {
             auto u = std::make_shared<EpsSampling>();
             u->eps = a->params.eps;
+            EpsSamplingOptions o;
+            o.tolExp = a->params.tolExp;
+            o.singularRadius = a->params.delta * r->surface->diameter();
+            u->singularRadius = singularRadius(o, r->surface->diameter());
             const Tessellation t = tessellate(*r->surface, *uniform);
             for (const auto& v : t.vertices) u->samples.push_back({v.patch, v.u, v.v, v.geom.p, 0, 0.0});
             u->triangles = t.triangles;
             q = u;
         }
         const EpsAnalysis an = analyzeEpsSampling(*r->surface, *q, *r->lfs, *level, bar.callback());
-        nlohmann::json j = {{"parameters", paramsJson(r->params)},
+        nlohmann::json j = {{"parameters", paramsJson(r->params)}, {"control_mesh", controlMeshJson(*r->mesh)},
                             {"analysis_level", *level},
                             {"analysis_points", an.points.size()},
                             {"ratio_max", an.maxRatio},
@@ -121,6 +130,9 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"ratio_q90", an.q90},
                             {"ratio_q99", an.q99},
                             {"violations", an.violations},
+                            {"delta", q->singularRadius},
+                            {"points_excluded_within_delta", an.excludedWithinDelta},
+                            {"sub_triangles_unproven_within_delta", q->unproven},
                             {"violation_fraction", an.violationFraction},
                             {"samples", q->samples.size()},
                             {"triangles", q->triangles.size()},

@@ -6,7 +6,7 @@
 namespace medialoop::cli {
 
 void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
-    struct Args { std::string mesh, out; int level = 4; int approx = 6; };
+    struct Args { std::string mesh, out, evaluator = "bfr"; int level = 4; int approx = 6; };
     auto a = std::make_shared<Args>();
     auto* sub = app.add_subcommand("tessellate", "Uniformly tessellate the Loop limit surface at level l");
     sub->add_option("mesh", a->mesh, "Control mesh")->required();
@@ -16,13 +16,14 @@ void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("--approx-level", a->approx, "Bfr smooth approximation level (Gregory end-cap depth)")
         ->check(rangeOf(kApproxLevel))
         ->capture_default_str();
+    addEvaluatorOption(sub, a->evaluator);
     sub->add_option("-o,--output", a->out, "Output OBJ with normals")->required();
     cmds.add(sub, [=, &g] {
-        if (a->level < 1) throw InputError("--level must be at least 1, got " + std::to_string(a->level));
         ValidatedMesh vm = loadMeshOrThrow(a->mesh, g);
         ProgressBar bar(!g.quiet);
         LimitSurface::Options opts;
         opts.approxLevelSmooth = a->approx;
+        opts.evaluator = LimitSurface::parseEvaluator(a->evaluator);
         opts.computeHulls = false;
         LimitSurface surface(vm.mesh, opts, bar.callback());
         Tessellation t = tessellate(surface, a->level, bar.callback());
@@ -32,7 +33,7 @@ void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         w.normals = &normals;
         w.header = "medialoop tessellation of " + a->mesh + " at level " + std::to_string(a->level);
         writeObj(a->out, t.mesh(), w);
-        nlohmann::json j = {{"mesh", a->mesh}, {"level", a->level}, {"vertices", t.vertices.size()},
+        nlohmann::json j = {{"mesh", a->mesh}, {"level", a->level}, {"evaluator", a->evaluator}, {"vertices", t.vertices.size()},
                             {"triangles", t.triangles.size()}, {"output", a->out}};
         report(g, "wrote level-" + std::to_string(a->level) + " tessellation (" + std::to_string(t.vertices.size()) +
                       " vertices, " + std::to_string(t.triangles.size()) + " triangles) to " + a->out + "\n", j);

@@ -8,11 +8,13 @@ void registerValidate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("mesh", *mesh, "Control mesh (.obj, .off, .ply, .stl)")->required();
     cmds.add(sub, [=, &g] {
         ValidatedMesh vm = loadMeshOrThrow(*mesh, g);
-        nlohmann::json j = statisticsJson(vm.stats);
+        nlohmann::json j = controlMeshJson(vm);
         j["mesh"] = *mesh;
         j["valid"] = true;
         j["warnings"] = vm.warnings;
-        report(g, "valid control mesh: " + *mesh + "\n" + formatStatistics(vm.stats), j);
+        report(g, "valid control mesh: " + *mesh + "\n" + formatStatistics(vm.stats) +
+                      (vm.stats.extraordinaryVertices > 0 ? "extraordinary vertices by valence:\n" + formatExtraordinary(vm.mesh) : ""),
+               j);
     });
 }
 

@@ -25,15 +25,24 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
     sub->add_option("--search", a.search, "Radius search: shrinking (fast) or bisection (the seed's)")
         ->check(CLI::IsMember({"shrinking", "bisection"}))
         ->capture_default_str();
+    addEvaluatorOption(sub, a.evaluator);
     sub->add_flag("--no-cache", a.noCache, "Recompute the medial axis even if cached");
     sub->add_option("--cache-dir", p.cacheDir, "Medial-axis cache folder (default: ~/.cache/medialoop)");
     sub->add_option("-o,--out", a.outDir, "Output folder")->required();
-    if (withEps) sub->add_option("-e,--eps", p.eps, "eps in (0, 1]")->check(epsRange())->capture_default_str();
+    if (withEps) {
+        sub->add_option("-e,--eps", p.eps, "eps in (0, 1]")->check(epsRange())->capture_default_str();
+        sub->add_option("--delta", p.delta,
+                        "Radius, in units of D, of the disks around singular extraordinary vertices (valence 3, >= 7) "
+                        "where lfs -> 0 and the eps-condition is left unproven (0: 1000 tau_mesh)")
+            ->check(CLI::Range(0.0, 1.0))
+            ->capture_default_str();
+    }
 }
 
 std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g) {
     a.params.useCache = !a.noCache;
     a.params.search = a.search == "bisection" ? RadiusSearch::Bisection : RadiusSearch::ShrinkingBall;
+    a.params.evaluator = LimitSurface::parseEvaluator(a.evaluator);
     ProgressBar bar(!g.quiet);
     auto r = runPipeline(a.params, nullptr, bar.callback(), nullptr);
     bar.done();
@@ -53,8 +62,9 @@ void prepareOutDir(const std::string& dir) {
 
 nlohmann::json paramsJson(const PipelineParams& p) {
     return {{"mesh", p.meshPath},   {"level", p.level},   {"start_level", p.startLevel},
-            {"tol_exp", p.tolExp},  {"eps", p.eps},       {"approx_level_smooth", p.approxLevelSmooth},
-            {"search", p.search == RadiusSearch::Bisection ? "bisection" : "shrinking"}};
+            {"tol_exp", p.tolExp},  {"eps", p.eps}, {"delta_over_D", p.delta},       {"approx_level_smooth", p.approxLevelSmooth},
+            {"search", p.search == RadiusSearch::Bisection ? "bisection" : "shrinking"},
+            {"evaluator", LimitSurface::toString(p.evaluator)}};
 }
 
 nlohmann::json timingsJson(const PipelineResult& r) {

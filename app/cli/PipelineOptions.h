@@ -10,6 +10,7 @@ struct PipelineArgs {
     std::string outDir;
     bool noCache = false;
     std::string search = "shrinking";
+    std::string evaluator = "bfr";
 };
 
 void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps);

@@ -26,4 +26,12 @@ CLI::Validator epsRange() {
         "in (0, 1]");
 }
 
+void addEvaluatorOption(CLI::App* sub, std::string& evaluator) {
+    sub->add_option("--evaluator", evaluator,
+                    "Limit-surface evaluator: bfr (OpenSubdiv, Gregory end caps at extraordinary vertices) or exact "
+                    "(Loop's limit surface everywhere)")
+        ->check(CLI::IsMember({"bfr", "exact"}))
+        ->capture_default_str();
+}
+
 }  // namespace medialoop::cli

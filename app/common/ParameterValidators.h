@@ -10,4 +10,8 @@ namespace medialoop::cli {
 CLI::Validator rangeOf(const IntRange& r);
 CLI::Validator epsRange();
 
+// --evaluator bfr|exact: Bfr (OpenSubdiv, Gregory end caps near extraordinary vertices, depth
+// --approx-level) or the exact Loop limit surface.
+void addEvaluatorOption(CLI::App* sub, std::string& evaluator);
+
 }  // namespace medialoop::cli

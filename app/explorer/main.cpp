@@ -210,6 +210,8 @@ int main(int argc, char** argv) {
     cli.add_option("--approx-level", opt.params.approxLevelSmooth, "Bfr approximation level")
         ->check(rangeOf(medialoop::kApproxLevel))
         ->capture_default_str();
+    std::string evaluator = "bfr";
+    medialoop::cli::addEvaluatorOption(&cli, evaluator);
     cli.add_option("--display-level", opt.displayLevel, "Tessellation level of the displayed surface")
         ->capture_default_str();
     cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")->capture_default_str();
@@ -240,6 +242,7 @@ int main(int argc, char** argv) {
     try {
         if (!meshPos.empty() && !meshOpt.empty() && meshPos != meshOpt) throw InputError("two different meshes given");
         opt.meshPath = meshOpt.empty() ? meshPos : meshOpt;
+        opt.params.evaluator = medialoop::LimitSurface::parseEvaluator(evaluator);
         if (noCache) opt.params.useCache = false;
         int w = 0, h = 0;
         parseSize(size, w, h);

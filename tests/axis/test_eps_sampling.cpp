@@ -414,3 +414,28 @@ TEST(EpsSamples, EpsOutsideZeroOneIsAnInputError) {
     const AxisRun& run = axisOf("cuboid");
     for (double e : {0.0, -1.0, 1.5, std::nan("")}) EXPECT_THROW(sample(run, e), InputError) << e;
 }
+
+// The guarantee near singular extraordinary vertices (valence 3, >= 7): with a delta-disk
+// around each, sub-patches inside a disk are left unproven instead of split, the result is
+// still an eps-sample everywhere outside the disks (independent check at a finer level), and
+// a larger delta never needs more samples.
+TEST(EpsSamples, SingularVerticesGetDeltaDisksAndTheRestIsProven) {
+    const ValidatedMesh vm = loadControlMesh(asset("eight400.off"));  // 58 vertices of valence 7, 8
+    const AxisRun run = runAxis(vm.mesh, 3);
+    const double D = run.surface->diameter();
+    EpsSamplingOptions o;
+    o.eps = 0.5;
+    const EpsSampling tight = computeEpsSampling(*run.surface, *run.lfs, o);
+    o.singularRadius = 0.05 * D;
+    const EpsSampling wide = computeEpsSampling(*run.surface, *run.lfs, o);
+    EXPECT_EQ(tight.singularVertices, 58);
+    EXPECT_DOUBLE_EQ(tight.singularRadius, 1000 * D * 1e-6);  // default: 1000 tau_mesh at m = 6
+    EXPECT_DOUBLE_EQ(wide.singularRadius, 0.05 * D);
+    EXPECT_GT(wide.unproven, 0);
+    EXPECT_GE(wide.unproven, tight.unproven);
+    EXPECT_LT(wide.samples.size(), tight.samples.size());
+    const EpsAnalysis an = analyzeEpsSampling(*run.surface, wide, *run.lfs, 9);
+    EXPECT_GT(an.excludedWithinDelta, 0);
+    EXPECT_EQ(an.violations, 0) << "max ratio " << an.maxRatio;
+    EXPECT_LT(an.maxRatio, o.eps);
+}

@@ -14,7 +14,8 @@ using namespace axistest;
 namespace {
 
 struct DefinitionReport {
-    int spheres = 0, converged = 0, focal = 0, unbounded = 0, other = 0;
+    int spheres = 0, converged = 0, focal = 0, unbounded = 0, singular = 0, other = 0;
+    int singularAway = 0;  // singular spheres whose foot point is not next to a valence-3 or >= 7 vertex
     double worstPenetration = 0;   // max over spheres of (r - distance to the dense samples) / D
     int notTouchingTwice = 0;      // converged spheres with no dense point near the sphere away from the foot
     int focalMismatch = 0;
@@ -56,6 +57,18 @@ DefinitionReport checkDefinition(const AxisRun& run, int denseLevel) {
                 // And the dense surface comes that close to the sphere there too.
                 const bool denseNear = index.nearestDistance(q) < h;
                 if (!(onSurface && onSphere && away && denseNear)) ++rep.notTouchingTwice;
+            } else if (m.status == SphereStatus::Singular) {
+                ++rep.singular;
+                // Independently of the eigen-analysis: a corner of the foot's patch has valence 3
+                // or >= 7, and the foot point is that corner or within half the patch of it.
+                const PatchInfo& info = run.surface->patch(f.patch);
+                const double w[3] = {1 - f.u - f.v, f.u, f.v};
+                bool next = false;
+                for (int c = 0; c < 3; ++c) {
+                    const int n = info.cornerValence[c];
+                    next = next || ((n == 3 || n >= 7) && w[c] >= 0.5);
+                }
+                if (!next) ++rep.singularAway;
             } else if (m.status == SphereStatus::Focal) {
                 ++rep.focal;
                 const Vec3 n = f.geom.normal();
@@ -66,9 +79,9 @@ DefinitionReport checkDefinition(const AxisRun& run, int denseLevel) {
             }
         }
     }
-    std::printf("spheres %d: converged %d, focal %d, unbounded %d, other %d; worst penetration %.3g D; "
+    std::printf("spheres %d: converged %d, focal %d, singular %d, unbounded %d, other %d; worst penetration %.3g D; "
                 "bad second touch %d; focal mismatch %d\n",
-                rep.spheres, rep.converged, rep.focal, rep.unbounded, rep.other, rep.worstPenetration,
+                rep.spheres, rep.converged, rep.focal, rep.singular, rep.unbounded, rep.other, rep.worstPenetration,
                 rep.notTouchingTwice, rep.focalMismatch);
     return rep;
 }
@@ -88,6 +101,8 @@ TEST_P(DefinitionCheck, SpheresAreEmptyAndTouchTwiceOrAreFocal) {
     EXPECT_EQ(rep.notTouchingTwice, 0);
     EXPECT_EQ(rep.focalMismatch, 0);
     EXPECT_EQ(rep.other, 0);
+    EXPECT_EQ(rep.singularAway, 0);
+    EXPECT_GT(rep.singular, 0);  // both meshes have valence-7+ vertices
     EXPECT_GT(rep.converged, rep.spheres / 2);
 }
 

@@ -35,7 +35,7 @@ public:
             status_.fill(0);
             if (spheres_)
                 for (const auto& s : side_ == Side::Inner ? spheres_->inner : spheres_->outer)
-                    ++status_[std::min<std::size_t>(std::size_t(s.status), 3)];
+                    ++status_[std::min<std::size_t>(std::size_t(s.status), kSphereStatusCount - 1)];
         }
     }
 
@@ -61,8 +61,8 @@ public:
 
     void panelStatistics(PanelContext&) override {
         ImGui::Text("%s MA: %d tris (%d dropped)", name(), triangles_, dropped_);
-        ImGui::Text("%s spheres: conv %d unb %d focal %d cap %d", name(), status_[0], status_[1], status_[2],
-                    status_[3]);
+        ImGui::Text("%s spheres: conv %d unb %d focal %d sing %d cap %d", name(), status_[0], status_[1], status_[2],
+                    status_[4], status_[3]);
     }
 
 private:
@@ -95,7 +95,7 @@ private:
     std::shared_ptr<const MedialSpheres> spheres_;
     GpuMesh soup_;
     int triangles_ = 0, dropped_ = 0;
-    std::array<int, 4> status_{};  // spheres of this side: converged, unbounded, focal, capped
+    std::array<int, kSphereStatusCount> status_{};  // spheres of this side, by SphereStatus
 };
 
 }  // namespace

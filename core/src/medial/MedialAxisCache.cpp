@@ -13,7 +13,8 @@ namespace medialoop {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr char kMagic[8] = {'M', 'L', 'A', 'X', 'I', 'S', '0', '2'};
+// 03: spheres at singular extraordinary vertices carry SphereStatus::Singular.
+constexpr char kMagic[8] = {'M', 'L', 'A', 'X', 'I', 'S', '0', '3'};
 
 struct Fnv1a {
     std::uint64_t h = 1469598103934665603ull;
@@ -69,7 +70,8 @@ std::uint64_t MedialAxisKey::hash() const {
     Fnv1a f;
     f.add(kMagic, sizeof kMagic);
     f.add(meshHash);
-    const std::int32_t v[5] = {level, startLevel, tolExp, approxLevelSmooth, std::int32_t(search)};
+    const std::int32_t v[6] = {level, startLevel, tolExp, approxLevelSmooth, std::int32_t(search),
+                               std::int32_t(evaluator)};
     f.add(v, sizeof v);
     return f.h;
 }
@@ -113,6 +115,10 @@ std::optional<MedialSpheres> loadCachedSpheres(const std::string& dir, const Med
     const unsigned char* p = bytes.data() + header;
     for (std::size_t i = 0; i < n; ++i, p += kRecordBytes) s.inner[i] = unpack(p);
     for (std::size_t i = 0; i < n; ++i, p += kRecordBytes) s.outer[i] = unpack(p);
+    // A status this build does not know is a foreign entry, not a result.
+    for (const auto* side : {&s.inner, &s.outer})
+        for (const MedialSphere& m : *side)
+            if (int(m.status) >= kSphereStatusCount) return std::nullopt;
     return s;
 }
 

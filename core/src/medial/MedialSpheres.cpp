@@ -1,5 +1,6 @@
 #include "medialoop/medial/MedialSpheres.h"
 #include "medialoop/base/Geometry.h"
+#include "medialoop/mesh/ExtraordinaryVertices.h"
 #include "medialoop/base/Parameters.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/surface/PatchBvh.h"
@@ -18,6 +19,7 @@ const char* toString(SphereStatus s) {
         case SphereStatus::Unbounded: return "unbounded";
         case SphereStatus::Focal: return "focal";
         case SphereStatus::IterationCap: return "iteration-cap";
+        case SphereStatus::Singular: return "singular";
     }
     return "?";
 }
@@ -204,10 +206,29 @@ MedialSphere bisection(const SearchContext& c) {
 
 }  // namespace
 
+SingularProximity singularProximity(const LimitSurface& surface, int patch, double u, double v) {
+    const PatchInfo& info = surface.patch(patch);
+    const double w[3] = {1 - u - v, u, v};  // barycentric weight of each corner
+    SingularProximity p;
+    for (int i = 0; i < 3; ++i) {
+        if (!info.cornerExtraordinary[i] || loopEigenstructure(info.cornerValence[i]).boundedCurvature) continue;
+        if (w[i] >= 0.5) p.nearSingular = true;
+        if (w[i] == 1.0) p.atSingular = true;
+    }
+    return p;
+}
+
 MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot, int side,
                               const MedialSphereOptions& options) {
     const SearchContext c = makeContext(surface, bvh, foot, side, options);
-    return options.search == RadiusSearch::Bisection ? bisection(c) : shrinkingBall(c);
+    MedialSphere m = options.search == RadiusSearch::Bisection ? bisection(c) : shrinkingBall(c);
+    // A focal sphere next to a singular EV is limited by the EV's unbounded curvature, not by a
+    // regular point's: say so. At the EV itself every bounded sphere is (seed ch. 7.2.1).
+    if (m.status != SphereStatus::Unbounded) {
+        const SingularProximity near = singularProximity(surface, foot.patch, foot.u, foot.v);
+        if (near.atSingular || (near.nearSingular && m.status == SphereStatus::Focal)) m.status = SphereStatus::Singular;
+    }
+    return m;
 }
 
 MedialSpheres computeMedialSpheres(const LimitSurface& surface, const PatchBvh& bvh, const Tessellation& foot,

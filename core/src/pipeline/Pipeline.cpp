@@ -40,7 +40,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
         checkParams(params);
         const PipelineParams* pp = prev ? &prev->params : nullptr;
         const bool sameSurface = pp && prev->surface && pp->meshPath == params.meshPath &&
-                                 pp->approxLevelSmooth == params.approxLevelSmooth;
+                                 pp->approxLevelSmooth == params.approxLevelSmooth && pp->evaluator == params.evaluator;
         if (sameSurface) {
             res->mesh = prev->mesh;
             res->surface = prev->surface;
@@ -49,6 +49,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
             timed("limit surface", [&] {
                 LimitSurface::Options o;
                 o.approxLevelSmooth = params.approxLevelSmooth;
+                o.evaluator = params.evaluator;
                 res->surface = std::make_shared<LimitSurface>(res->mesh->mesh, o, progress, cancel);
             });
         }
@@ -74,7 +75,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
             res->axisFromCache = prev->axisFromCache;
         } else {
             MedialAxisKey key{hashMesh(res->mesh->mesh), params.level, params.startLevel, params.tolExp,
-                              params.approxLevelSmooth, params.search};
+                              params.approxLevelSmooth, params.search, params.evaluator};
             const std::string dir = params.cacheDir.empty() ? defaultCacheDir() : params.cacheDir;
             if (params.useCache) {
                 if (auto cached = loadCachedSpheres(dir, key, res->foot->vertices.size())) {
@@ -110,13 +111,14 @@ std::shared_ptr<const PipelineResult> runPipeline(
             }
         }
         if (params.computeSampling) {
-            const bool sameEps = sameAxis && prev->eps && pp->eps == params.eps;
+            const bool sameEps = sameAxis && prev->eps && pp->eps == params.eps && pp->delta == params.delta;
             if (sameEps) res->eps = prev->eps;
             else {
                 timed("eps sampling", [&] {
                     EpsSamplingOptions o;
                     o.eps = params.eps;
                     o.tolExp = params.tolExp;
+                    o.singularRadius = params.delta * res->surface->diameter();
                     res->eps = std::make_shared<EpsSampling>(
                         computeEpsSampling(*res->surface, *res->lfs, o, progress, cancel));
                 });

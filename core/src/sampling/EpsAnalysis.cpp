@@ -1,4 +1,5 @@
 #include "medialoop/sampling/EpsAnalysis.h"
+#include "medialoop/mesh/ExtraordinaryVertices.h"
 #include "medialoop/base/Parameters.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/surface/Tessellation.h"
@@ -43,14 +44,28 @@ EpsAnalysis analyzeEpsSampling(const LimitSurface& surface, const EpsSampling& e
         stage.step(long(r.size()));
     });
     stage.finish();
-    std::vector<double> sorted = a.ratio;
+    // The tessellation's first vertices are the control vertices' limit points (Tessellation.h).
+    std::vector<Vec3> singular;
+    for (const ExtraordinaryVertex& ev : extraordinaryVertices(surface.controlMesh()))
+        if (ev.singular()) singular.push_back(t.vertices[ev.vertex].geom.p);
+    std::vector<bool> excluded(n, false);
+    std::vector<double> sorted;
+    sorted.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (const Vec3& p : singular)
+            if ((a.points[i] - p).norm() < eps.singularRadius) excluded[i] = true;
+        a.excludedWithinDelta += excluded[i];
+        if (!excluded[i]) sorted.push_back(a.ratio[i]);
+    }
+    if (sorted.empty()) sorted.push_back(0.0);
     std::sort(sorted.begin(), sorted.end());
-    auto quantile = [&](double f) { return sorted[std::min(n - 1, std::size_t(f * (n - 1) + 0.5))]; };
+    const std::size_t m = sorted.size();
+    auto quantile = [&](double f) { return sorted[std::min(m - 1, std::size_t(f * (m - 1) + 0.5))]; };
     a.maxRatio = sorted.back();
     a.q50 = quantile(0.5);
     a.q90 = quantile(0.9);
     a.q99 = quantile(0.99);
-    for (double r : a.ratio) a.violations += !(r < eps.eps);
+    for (std::size_t i = 0; i < n; ++i) a.violations += !excluded[i] && !(a.ratio[i] < eps.eps);
     a.violationFraction = double(a.violations) / double(n);
     return a;
 }

@@ -4,6 +4,7 @@
 #include "medialoop/sampling/EnclosingSphere.h"
 #include "medialoop/sampling/EpsTriangulation.h"
 #include "medialoop/base/Errors.h"
+#include "medialoop/mesh/ExtraordinaryVertices.h"
 
 #include <tbb/parallel_for.h>
 
@@ -30,7 +31,7 @@ Vec2 toUV(const Key& k) { return Vec2(double(k.U) / kScale, double(k.V) / kScale
 
 struct PatchSamples {
     std::map<Key, int> depth;  // every sample of the patch, with its depth
-    long subTriangles = 0, discarded = 0, depthCapped = 0;
+    long subTriangles = 0, discarded = 0, depthCapped = 0, unproven = 0;
     int maxDepth = 0;
 };
 
@@ -40,9 +41,26 @@ double minHeight(const Vec3& a, const Vec3& b, const Vec3& c) {
     return longest > 0 ? area2 / longest : 0.0;
 }
 
+// Limit points of the patch's corners that are singular extraordinary vertices.
+std::vector<Vec3> singularCorners(const LimitSurface& s, int patch) {
+    static const double cu[3] = {0, 1, 0}, cv[3] = {0, 0, 1};
+    const PatchInfo& info = s.patch(patch);
+    std::vector<Vec3> out;
+    for (int i = 0; i < 3; ++i)
+        if (info.cornerExtraordinary[i] && !loopEigenstructure(info.cornerValence[i]).boundedCurvature)
+            out.push_back(s.position(patch, cu[i], cv[i]));
+    return out;
+}
+
 PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch, const EpsSamplingOptions& o,
-                         double tau, int centreLevel) {
+                         double tau, double delta, int centreLevel, const CancelToken* cancel) {
     PatchSamples out;
+    const std::vector<Vec3> singular = singularCorners(s, patch);
+    auto withinDelta = [&](const Vec3& c, double r) {
+        for (const Vec3& p : singular)
+            if ((c - p).norm() + r <= delta) return true;
+        return false;
+    };
     struct Item { Key a, b, c; int depth; };
     const Key A{0, 0}, B{kScale, 0}, C{0, kScale};
     out.depth[A] = out.depth[B] = out.depth[C] = 0;
@@ -52,7 +70,9 @@ PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch,
         auto [it, inserted] = out.depth.emplace(k, d);
         if (!inserted) it->second = std::min(it->second, d);
     };
+    long steps = 0;
     while (!work.empty()) {
+        if (cancel && (++steps & 63) == 0 && cancel->cancelled()) throw Cancelled();
         const Item t = work.back();
         work.pop_back();
         const Vec2 ua = toUV(t.a), ub = toUV(t.b), uc = toUV(t.c);
@@ -65,6 +85,10 @@ PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch,
         ++out.subTriangles;
         const EnclosingSphere ball = enclosingSphere(s, patch, ua, ub, uc, centreLevel, tau);
         if (lfs.lfs(ball.centre) > 3 * ball.radius / o.eps) continue;  // Eq. (3.13) holds
+        if (withinDelta(ball.centre, ball.radius)) {
+            ++out.unproven;
+            continue;
+        }
         if (t.depth >= maxDepth) {
             ++out.depthCapped;
             continue;
@@ -111,6 +135,10 @@ TriMesh EpsSampling::mesh() const {
     return m;
 }
 
+double singularRadius(const EpsSamplingOptions& o, double diameter) {
+    return o.singularRadius > 0 ? o.singularRadius : 1000 * tauMesh(diameter, o.tolExp);
+}
+
 EpsSampling computeEpsSampling(const LimitSurface& s, const LfsOracle& lfs,
                                const EpsSamplingOptions& o, const ProgressCallback& progress,
                                const CancelToken* cancel) {
@@ -118,13 +146,14 @@ EpsSampling computeEpsSampling(const LimitSurface& s, const LfsOracle& lfs,
     const TriMesh& ctrl = s.controlMesh();
     const int K = s.numPatches();
     const double tau = tauMesh(s.diameter(), o.tolExp);
+    const double delta = singularRadius(o, s.diameter());
 
     // 1. Adaptive splitting, one independent worklist per patch (gather/scatter).
     std::vector<PatchSamples> per(K);
     {
         StageProgress stage("eps sampling", K, progress, cancel);
         tbb::parallel_for(0, K, [&](int k) {
-            per[k] = samplePatch(s, lfs, k, o, tau, o.centreLevel);
+            per[k] = samplePatch(s, lfs, k, o, tau, delta, o.centreLevel, cancel);
             stage.step();
         });
         stage.finish();
@@ -240,8 +269,11 @@ EpsSampling computeEpsSampling(const LimitSurface& s, const LfsOracle& lfs,
         out.subTriangles += per[k].subTriangles;
         out.discarded += per[k].discarded;
         out.depthCapped += per[k].depthCapped;
+        out.unproven += per[k].unproven;
         out.maxDepth = std::max(out.maxDepth, per[k].maxDepth);
     }
+    out.singularRadius = delta;
+    for (const ExtraordinaryVertex& ev : extraordinaryVertices(ctrl)) out.singularVertices += ev.singular();
     return out;
 }
 

@@ -1,4 +1,5 @@
 #include "medialoop/surface/LimitSurface.h"
+#include "medialoop/base/Errors.h"
 #include "medialoop/base/Parameters.h"
 #include "surface/BfrEvaluator.h"
 #include "surface/ExactLoopEvaluator.h"
@@ -47,6 +48,12 @@ Vec3 SurfacePoint::normal() const {
 }
 
 LimitSurface::~LimitSurface() = default;
+
+LimitSurface::Evaluator LimitSurface::parseEvaluator(const std::string& name) {
+    if (name == "bfr") return Evaluator::Bfr;
+    if (name == "exact") return Evaluator::Exact;
+    throw InputError("unknown limit-surface evaluator '" + name + "' (use bfr or exact)");
+}
 
 LimitSurface::LimitSurface(const TriMesh& control, const Options& options, const ProgressCallback& progress,
                            const CancelToken* cancel)

@@ -12,6 +12,7 @@ struct MedialAxisKey {
     std::uint64_t meshHash = 0;
     int level = 0, startLevel = 0, tolExp = 0, approxLevelSmooth = 0;
     RadiusSearch search = RadiusSearch::ShrinkingBall;
+    LimitSurface::Evaluator evaluator = LimitSurface::Evaluator::Bfr;
     std::uint64_t hash() const;
 };
 

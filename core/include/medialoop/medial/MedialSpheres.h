@@ -13,7 +13,13 @@ enum class SphereStatus : std::uint8_t {
     Unbounded = 1,     // outer sphere of a convex region: grows to a half-space
     Focal = 2,         // limited by curvature: second touch point merges with the foot point
     IterationCap = 3,  // search stopped at its iteration budget
+    // Limited by a singular extraordinary vertex (valence 3 or >= 7, unbounded curvature;
+    // mesh/ExtraordinaryVertices.h): the foot point is the EV or a focal point in the corner
+    // sub-patch next to it, where the exact maximal radius tends to 0. The radius is what the
+    // search certified (empty up to tau); it is not the limit value.
+    Singular = 4,
 };
+constexpr int kSphereStatusCount = 5;
 const char* toString(SphereStatus s);
 
 struct MedialSphere {
@@ -48,6 +54,14 @@ struct MedialSpheres {
 MedialSpheres computeMedialSpheres(const LimitSurface& surface, const PatchBvh& bvh, const Tessellation& foot,
                                    const MedialSphereOptions& options, const ProgressCallback& progress = {},
                                    const CancelToken* cancel = nullptr);
+
+// Whether the foot point (PATCH, U, V) lies in the corner sub-patch (parameter distance <= 1/2)
+// of a singular extraordinary vertex, and whether it is that vertex.
+struct SingularProximity {
+    bool nearSingular = false;
+    bool atSingular = false;
+};
+SingularProximity singularProximity(const LimitSurface& surface, int patch, double u, double v);
 
 // One sphere, for tests and the explorer's readout. SIDE = -1 inner, +1 outer.
 MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot, int side,

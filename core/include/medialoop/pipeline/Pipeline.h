@@ -20,7 +20,9 @@ struct PipelineParams {
     int startLevel = 16;      // l': Newton start values
     int tolExp = 6;           // m: tau_mesh = D 10^-m
     double eps = 0.5;         // eps in (0, 1]
+    double delta = 0;         // radius of the unproven disks around singular EVs, in units of D (0: 1000 tau)
     int approxLevelSmooth = 6;
+    LimitSurface::Evaluator evaluator = LimitSurface::Evaluator::Bfr;  // Bfr (Gregory caps) or exact Loop
     bool computeAxis = true;
     bool computeSampling = true;
     bool useCache = true;

@@ -11,7 +11,10 @@ struct EpsAnalysis {
     std::vector<double> distance, lfs, ratio;  // per analysis vertex
     double maxRatio = 0;
     double q50 = 0, q90 = 0, q99 = 0;
-    long violations = 0;  // vertices with d(p, Q) >= eps lfs(p)
+    long violations = 0;  // vertices with d(p, Q) >= eps lfs(p), outside the delta-disks
+    // Vertices within eps.singularRadius of a singular extraordinary vertex, where the sampling
+    // guarantees nothing (EpsSampling.h): their ratio is kept but not counted as a violation.
+    long excludedWithinDelta = 0;
     double violationFraction = 0;
 };
 

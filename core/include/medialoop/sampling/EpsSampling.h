@@ -13,6 +13,11 @@ struct EpsSamplingOptions {
     int tolExp = 6;        // tau_mesh = D 10^-m for discarding degenerate sub-triangles
     int centreLevel = 8;   // sampling of a sub-patch for its enclosing-ball centre
     int maxDepth = 20;     // hard stop against sharp features (counted, not silent)
+    // delta: around a singular extraordinary vertex (valence 3 or >= 7) lfs -> 0 and no finite
+    // sampling satisfies Eq. (3.13) there. A failing sub-patch whose enclosing ball lies within
+    // delta of such a vertex's limit point is left unproven (counted) instead of split, so the
+    // result is an eps-sample outside the disks of radius delta around them. 0: 1000 tau_mesh.
+    double singularRadius = 0;
 };
 
 struct EpsSample {
@@ -31,8 +36,14 @@ struct EpsSampling {
     long subTriangles = 0;           // enclosing-ball tests made
     long discarded = 0;              // sub-triangles thinner than tau_mesh
     long depthCapped = 0;            // sub-triangles still failing at maxDepth
+    double singularRadius = 0;       // delta actually used (absolute)
+    int singularVertices = 0;        // singular extraordinary vertices (delta-disks)
+    long unproven = 0;               // sub-triangles within delta of one, left failing Eq. (3.13)
     TriMesh mesh() const;
 };
+
+// delta = OPTIONS.singularRadius, or its default 1000 tau_mesh.
+double singularRadius(const EpsSamplingOptions& options, double diameter);
 
 EpsSampling computeEpsSampling(const LimitSurface& surface, const LfsOracle& lfs,
                                const EpsSamplingOptions& options, const ProgressCallback& progress = {},

@@ -16,6 +16,9 @@ public:
     // Bfr: OpenSubdiv (Gregory end caps within 2^-approxLevelSmooth of an extraordinary
     // vertex). Exact: Stam's exact evaluation there (ExactLoopEvaluator.h); ignores the levels.
     enum class Evaluator { Bfr, Exact };
+    static const char* toString(Evaluator e) { return e == Evaluator::Exact ? "exact" : "bfr"; }
+    // "bfr" or "exact"; throws InputError otherwise.
+    static Evaluator parseEvaluator(const std::string& name);
     struct Options {
         Evaluator evaluator = Evaluator::Bfr;
         int approxLevelSmooth = 6;  // Bfr refinement depth before a Gregory end cap (seed ch. 4.2.2)
