@@ -10,7 +10,7 @@ BUILD_DIR=${BUILD_DIR:-build}
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libosd-dev libcgal-dev libeigen3-dev libboost-dev libtbb-dev libgmp-dev libmpfr-dev
-  libglfw3-dev libimgui-dev libglm-dev libosmesa6-dev libgl-dev libstb-dev python3-glad
+  libglfw3-dev libimgui-dev libglm-dev libosmesa6-dev libgl-dev libstb-dev python3-glad python3-matplotlib
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcgal-demo xvfb xdotool x11-apps imagemagick
 )

@@ -9,7 +9,9 @@ add_executable(medialoop
   PipelineOptions.cpp
   CommandAxis.cpp
   CommandSample.cpp
+  CommandStudy.cpp
 )
 target_link_libraries(medialoop PRIVATE medialoop_core medialoop_app_common CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(medialoop PRIVATE ${MEDIALOOP_WARNINGS})
+target_compile_definitions(medialoop PRIVATE MEDIALOOP_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_study.py")
 set_target_properties(medialoop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

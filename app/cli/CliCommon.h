@@ -70,5 +70,6 @@ void registerBench(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 
 }  // namespace medialoop::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     cli::registerSample(app, g, cmds);
     cli::registerAnalyze(app, g, cmds);
     cli::registerBench(app, g, cmds);
+    cli::registerStudy(app, g, cmds);
 
     try {
         app.parse(argc, argv);
