@@ -1,4 +1,5 @@
 #include "medialoop/medial/LfsOracle.h"
+#include "base/CgalKernel.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -12,12 +13,11 @@
 
 namespace medialoop {
 namespace {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using cgal::Kernel;
+using cgal::toPoint;
 using Triangle = Kernel::Triangle_3;
 using TriangleIt = std::vector<Triangle>::const_iterator;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIt>>>;
-
-Kernel::Point_3 toPoint(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 // One soup's distance oracle; empty soups answer +inf.
 struct SoupTree {

@@ -1,4 +1,5 @@
 #include "medialoop/mesh/MeshIO.h"
+#include "base/CgalKernel.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 
@@ -13,7 +14,7 @@
 
 namespace medialoop {
 namespace fs = std::filesystem;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using cgal::Kernel;
 
 static std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();

@@ -1,4 +1,5 @@
 #include "medialoop/surface/LimitSurface.h"
+#include "base/CgalKernel.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/base/Parameters.h"
 #include "surface/BfrEvaluator.h"
@@ -12,7 +13,7 @@
 
 namespace medialoop {
 namespace {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using cgal::Kernel;
 
 std::vector<Tri> convexHullTriangles(const std::vector<Vec3>& pts) {
     std::vector<Kernel::Point_3> cp;

@@ -1,4 +1,5 @@
 #include "medialoop/surface/PatchBvh.h"
+#include "base/CgalKernel.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -18,7 +19,7 @@
 
 namespace medialoop {
 namespace {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using cgal::Kernel;
 
 struct HullBox {
     Kernel::Iso_cuboid_3 box;
@@ -42,19 +43,11 @@ private:
 
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, HullBoxPrimitive>>;
 // Kd-tree over the grid samples (indices into a flat array of their positions).
-struct SamplePointMap {
-    using key_type = std::size_t;
-    using value_type = Kernel::Point_3;
-    using reference = const Kernel::Point_3&;
-    using category = boost::readable_property_map_tag;
-    const std::vector<Kernel::Point_3>* points = nullptr;
-    friend reference get(const SamplePointMap& m, std::size_t i) { return (*m.points)[i]; }
-};
-using SampleTraits = CGAL::Search_traits_adapter<std::size_t, SamplePointMap, CGAL::Search_traits_3<Kernel>>;
-using SampleDistance =
-    CGAL::Distance_adapter<std::size_t, SamplePointMap, CGAL::Euclidean_distance<CGAL::Search_traits_3<Kernel>>>;
-using SampleSearch = CGAL::Orthogonal_k_neighbor_search<SampleTraits, SampleDistance>;
-using SampleTree = SampleSearch::Tree;
+using SamplePointMap = cgal::IndexedPointMap;
+using SampleTraits = cgal::IndexedTraits;
+using SampleDistance = cgal::IndexedDistance;
+using SampleSearch = cgal::IndexedSearch;
+using SampleTree = cgal::IndexedTree;
 using GridTriangleIt = std::vector<Kernel::Triangle_3>::const_iterator;
 using GridTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, GridTriangleIt>>>;
 

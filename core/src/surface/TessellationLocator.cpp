@@ -1,4 +1,5 @@
 #include "medialoop/surface/TessellationLocator.h"
+#include "base/CgalKernel.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -16,28 +17,19 @@
 
 namespace medialoop {
 namespace {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
+using cgal::Kernel;
+using cgal::Point;
 using Triangle = Kernel::Triangle_3;
 using TriangleIt = std::vector<Triangle>::const_iterator;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIt>>>;
 
 // Kd-tree over vertex indices, positions looked up in a flat array.
-struct VertexPointMap {
-    using key_type = std::size_t;
-    using value_type = Point;
-    using reference = const Point&;
-    using category = boost::readable_property_map_tag;
-    const std::vector<Point>* points = nullptr;
-    friend reference get(const VertexPointMap& m, std::size_t i) { return (*m.points)[i]; }
-};
-using VertexTraits = CGAL::Search_traits_adapter<std::size_t, VertexPointMap, CGAL::Search_traits_3<Kernel>>;
-using VertexDistance =
-    CGAL::Distance_adapter<std::size_t, VertexPointMap, CGAL::Euclidean_distance<CGAL::Search_traits_3<Kernel>>>;
-using VertexSearch = CGAL::Orthogonal_k_neighbor_search<VertexTraits, VertexDistance>;
-using VertexTree = VertexSearch::Tree;
-
-Point toPoint(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+using VertexPointMap = cgal::IndexedPointMap;
+using VertexTraits = cgal::IndexedTraits;
+using VertexDistance = cgal::IndexedDistance;
+using VertexSearch = cgal::IndexedSearch;
+using VertexTree = cgal::IndexedTree;
+using cgal::toPoint;
 Vec3 toVec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
 // Barycentric coordinates of P (in or near the plane of ABC), clamped to the triangle.
