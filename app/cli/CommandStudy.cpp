@@ -32,7 +32,7 @@ struct StudyArgs {
     int startLevel = 8;
     int tolExp = 12;    // the ray spheres: their radii go far below the default tau_mesh
     int maTolExp = 6;   // the pipeline's MA (lfs)
-    int maxEvs = 24;
+    int maxEvs = 200;  // all EVs of meshes up to 200 (hand480: 150 EVs, 42 s on 2 cores)
     int finestExp = 20;
     int fitOctaves = 10;
     bool noCache = false;
