@@ -22,6 +22,22 @@ elseif(NOT MEDIALOOP_SANITIZE STREQUAL "")
   message(FATAL_ERROR "MEDIALOOP_SANITIZE must be empty, 'address' or 'thread'")
 endif()
 
+# MEDIALOOP_FUZZ=ON: libFuzzer targets only (tests/fuzz, clang), ASan + UBSan; see scripts/fuzz.sh.
+option(MEDIALOOP_FUZZ "Build only the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(MEDIALOOP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MEDIALOOP_FUZZ=ON needs clang (libFuzzer is part of clang), not "
+      "${CMAKE_CXX_COMPILER_ID}: configure a fresh build folder with CC=clang CXX=clang++ (scripts/fuzz.sh does)")
+  endif()
+  if(NOT MEDIALOOP_SANITIZE STREQUAL "")
+    message(FATAL_ERROR "MEDIALOOP_FUZZ=ON brings its own sanitizers: leave MEDIALOOP_SANITIZE empty")
+  endif()
+  # Coverage instrumentation everywhere; the fuzz executables link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 option(MEDIALOOP_BUILD_EXPLORER "Build the GLFW/OSMesa explorer" ON)
 option(MEDIALOOP_BUILD_TESTS "Build the GoogleTest suite" ON)
 
@@ -45,6 +61,11 @@ find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+if(MEDIALOOP_FUZZ)
+  # The fuzz build needs only the core layers: no apps, no tests.
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(app)
 
 if(MEDIALOOP_BUILD_TESTS)

@@ -1,0 +1,6 @@
+// libFuzzer target: .ply files through loadControlMesh (readPolygonSoup + validateControlMesh).
+#include "FuzzMeshReader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    return fuzz::fuzzMeshFile(".ply", data, size);
+}
