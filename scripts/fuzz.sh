@@ -20,8 +20,12 @@ fi
 cmake --build "$BUILD_DIR" --parallel "$(nproc)" --target "${TARGETS[@]/#/fuzz_}" | grep -vE '^\[[0-9]+/[0-9]+\] ' || true
 [ "${PIPESTATUS[0]}" -eq 0 ] || { echo "fuzz: build failed" >&2; exit 2; }
 
-WORK=$(mktemp -d)
+# Corpus copies and the targets' scratch files (each input is written to a file) in memory
+# when /dev/shm is there.
+SCRATCH=/tmp; [ -d /dev/shm ] && [ -w /dev/shm ] && SCRATCH=/dev/shm
+WORK=$(mktemp -d "$SCRATCH/medialoop-fuzz-run.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
+export TMPDIR="$WORK"
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 failed=0
 for t in "${TARGETS[@]}"; do
