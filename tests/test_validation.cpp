@@ -74,6 +74,12 @@ const std::vector<BadCase> kBadCases = {
     {"tetrahedron.xyz", "unsupported mesh format"},
     {"index_out_of_range.obj", "index out of range"},
     {"index_out_of_range.off", "corrupt or unreadable off file"},  // CGAL's OFF reader hides the index
+    // A valid cube far outside double's comfortable range: a range message, not "zero-area".
+    {"cube_scaled_1e150.off", "coordinates out of the supported range"},
+    {"cube_scaled_1e-100.off", "coordinates out of the supported range"},
+    {"coincident_vertices.off", "coincident vertices"},  // two cube corners at the origin
+    {"zero_volume_tetrahedron.off", "zero-volume mesh"},  // four coplanar points, closed
+    {"valence_70.off", "exceeds the supported maximum 64"},  // apexes of a 70-gon bipyramid
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};

@@ -14,6 +14,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("--spheres", *spheres, "Also write sphere meshes for N foot points")->check(CLI::NonNegativeNumber);
     cmds.add(sub, [=, &g] {
         a->params.computeSampling = false;
+        checkOutDir(a->outDir);
         auto r = runWithProgress(*a, g);
         prepareOutDir(a->outDir);
         namespace fs = std::filesystem;

@@ -38,10 +38,12 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto* sub = app.add_subcommand("sample", "eps-sample the limit surface and triangulate the samples");
     addPipelineOptions(sub, *a, true);
     sub->add_option("--triangles", *triangles, "Instead of --eps: the eps whose mesh has at most N triangles, closest to N")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::PositiveNumber)
+        ->excludes(sub->get_option("--eps"));
     cmds.add(sub, [=, &g] {
         nlohmann::json trace = nlohmann::json::array();
         if (*triangles > 0) a->params.computeSampling = false;
+        checkOutDir(a->outDir);
         auto r = runWithProgress(*a, g);
         std::optional<TriangleBudgetFit> fit;
         PipelineParams params = r->params;
@@ -105,6 +107,7 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         ->check(CLI::NonNegativeNumber);
     cmds.add(sub, [=, &g] {
         if (*uniform > 0) a->params.computeSampling = false;
+        checkOutDir(a->outDir);
         auto r = runWithProgress(*a, g);
         ProgressBar bar(!g.quiet);
         // The sample set under test: the eps-sampling, or a uniform tessellation's vertices.

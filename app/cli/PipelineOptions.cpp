@@ -2,6 +2,8 @@
 #include "medialoop/base/Errors.h"
 
 #include <sys/resource.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -52,7 +54,32 @@ std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const Glo
     return r;
 }
 
+void checkOutDir(const std::string& dir) {
+    namespace fs = std::filesystem;
+    if (dir.empty()) throw InputError("output folder is empty: give a path with --out");
+    std::error_code ec;
+    fs::path p = fs::absolute(dir, ec);
+    if (fs::exists(p, ec) && !fs::is_directory(p, ec)) throw InputError("output folder is a file: " + dir);
+    // The folder, or the nearest ancestor that exists, must be a writable directory.
+    while (!fs::exists(p, ec) && p.has_parent_path() && p.parent_path() != p) p = p.parent_path();
+    // Permission bits do not tell (root passes access() on /proc, a read-only mount has them
+    // set): create and remove a probe file there.
+    bool writable = false;
+    if (fs::is_directory(p, ec)) {
+        const fs::path probe = p / (".medialoop-probe-" + std::to_string(::getpid()));
+        const int fd = ::open(probe.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0600);
+        if (fd >= 0) {
+            writable = true;
+            ::close(fd);
+            fs::remove(probe, ec);
+        }
+    }
+    if (!writable)
+        throw InputError("cannot write output folder " + dir + ": " + p.string() + " is not a writable directory");
+}
+
 void prepareOutDir(const std::string& dir) {
+    checkOutDir(dir);
     std::error_code ec;
     if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
         throw InputError("output folder is a file: " + dir);

@@ -18,6 +18,10 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps);
 // Runs the pipeline with a progress bar; throws InputError with the stage's message.
 std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g);
 
+// Before any computation: InputError unless DIR can be created or written (not a file, an
+// existing ancestor is a writable directory), so a bad --out fails at once.
+void checkOutDir(const std::string& dir);
+
 // Creates the output folder (error if it is a file).
 void prepareOutDir(const std::string& dir);
 

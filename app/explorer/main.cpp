@@ -214,8 +214,11 @@ int main(int argc, char** argv) {
     medialoop::cli::addEvaluatorOption(&cli, evaluator);
     cli.add_option("--display-level", opt.displayLevel, "Tessellation level of the displayed surface")
         ->capture_default_str();
-    cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")->capture_default_str();
-    cli.add_option("--pick-vertex", pickVertex, "Show the medial spheres of this foot-point vertex");
+    cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cli.add_option("--pick-vertex", pickVertex, "Show the medial spheres of this foot-point vertex")
+        ->check(CLI::NonNegativeNumber);
     float outerBox = 1.5f;
     cli.add_option("--outer-box", outerBox, "Outer MA is clipped to this multiple of the bounding box")->capture_default_str();
     cli.add_option("--clip", clip, "Clipping plane AZIMUTH,ELEVATION,OFFSET");

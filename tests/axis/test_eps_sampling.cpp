@@ -136,11 +136,26 @@ TEST_P(EpsSamplingCase, IsEpsSamplingAndTriangulationIsClosedOutwardAndEmbedded)
     EXPECT_LE(an.q99, an.maxRatio);
     // Recompute the worst ratio from the per-point arrays: the summary is consistent.
     ASSERT_EQ(an.ratio.size(), an.points.size());
+    // Excluded are exactly the points within delta of a singular EV's limit point (valence 3 or
+    // >= 7, counted here from the control mesh), and only those.
+    std::vector<Vec3> singular;
+    const std::vector<int> val = mltest::valences(run.surface->controlMesh());
+    for (int v = 0; v < int(val.size()); ++v)
+        if (val[v] == 3 || val[v] >= 7) singular.push_back(run.surface->position(run.foot.vertices[v].patch,
+                                                                                   run.foot.vertices[v].u,
+                                                                                   run.foot.vertices[v].v));
+    ASSERT_EQ(an.excluded.size(), an.points.size());
     double worst = 0;
+    long excluded = 0;
     for (std::size_t i = 0; i < an.ratio.size(); ++i) {
         ASSERT_GT(an.lfs[i], 0);
-        worst = std::max(worst, an.distance[i] / an.lfs[i]);
+        bool near = false;
+        for (const Vec3& p : singular) near = near || (an.points[i] - p).norm() < eps.singularRadius;
+        EXPECT_EQ(bool(an.excluded[i]), near);
+        excluded += near;
+        if (!near) worst = std::max(worst, an.distance[i] / an.lfs[i]);
     }
+    EXPECT_EQ(excluded, an.excludedWithinDelta);
     EXPECT_DOUBLE_EQ(worst, an.maxRatio);
     // And the analysis's d(p, Q) by brute force at some of its points.
     std::mt19937 rng(7);

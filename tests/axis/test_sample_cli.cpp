@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -188,4 +189,30 @@ TEST(SampleCli, EpsOutsideZeroOneAndBadBudgetsAreErrors) {
         EXPECT_EQ(runQuiet("sample " + kEight + " -l 3 --triangles " + std::string(n) + t.cache() + " -o " + t.str("o")), 2)
             << "--triangles " << n;
     EXPECT_FALSE(fs::exists(t.path / "o" / "summary.json"));
+}
+
+// A bad output location, or two ways of choosing eps at once, fail before any computation:
+// one line, exit 2, in well under a second, and nothing is written.
+TEST(SampleCli, BadOutputFolderAndConflictingOptionsFailAtOnce) {
+    TempDir t;
+    const fs::path err = t.path / "err.txt";
+    { std::ofstream(t.path / "a_file") << "x"; }
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"sample " + kHand + " -l 8 --eps 0.5 -o " + t.str("a_file"), "output folder is a file"},
+        {"sample " + kHand + " -l 8 --eps 0.5 -o " + t.str("a_file") + "/sub", "not a writable directory"},
+        {"axis " + kHand + " -l 8 -o /proc/medialoop-out", "not a writable directory"},
+        {"sample " + kHand + " -l 8 --eps 0.5 -o ''", "output folder is empty"},
+        {"sample " + kHand + " -l 8 --eps 0.5 --triangles 100 -o " + t.str("o"), "excludes"},
+    };
+    for (const auto& [args, what] : cases) {
+        const auto t0 = std::chrono::steady_clock::now();
+        EXPECT_EQ(runQuiet(args + t.cache(), err), 2) << args;
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        EXPECT_LT(s, 5.0) << args << ": computed before failing";  // the l = 8 axis alone takes ~7 s
+        const std::vector<std::string> msg = lines(slurp(err));
+        ASSERT_EQ(msg.size(), 1u) << slurp(err);
+        EXPECT_NE(msg[0].find(what), std::string::npos) << msg[0];
+    }
+    EXPECT_FALSE(fs::exists(t.path / "o"));
+    EXPECT_FALSE(fs::exists(t.path / "cache"));
 }

@@ -3,6 +3,8 @@
 #include "medialoop/base/Errors.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <tuple>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -176,6 +178,11 @@ ValidatedMesh validateControlMesh(const PolygonSoup& soup) {
     }
     ValidatedMesh out;
     TriMesh& m = out.mesh;
+    for (const auto& poly : soup.polygons)
+        for (int v : poly)
+            if (v < 0 || v >= int(soup.points.size()))
+                throw InputError("corrupt mesh: a face references vertex " + std::to_string(v) + " of " +
+                                 std::to_string(soup.points.size()));
     // Drop vertices no face uses; they carry no surface and would confuse the refiner.
     std::vector<int> remap(soup.points.size(), -1);
     for (const auto& poly : soup.polygons)
@@ -193,6 +200,41 @@ ValidatedMesh validateControlMesh(const PolygonSoup& soup) {
     for (const auto& poly : soup.polygons) m.faces.push_back({remap[poly[0]], remap[poly[1]], remap[poly[2]]});
 
     const double D = boundingBoxDiameter(m.points);
+    {
+        // Every tolerance is relative to D, and squared distances and volumes (D^2, D^3) must stay
+        // far inside double range: beyond these bounds the geometry overflows or underflows.
+        double extent = 0;
+        for (const Vec3& p : m.points) extent = std::max(extent, p.cwiseAbs().maxCoeff());
+        if (!(D >= kMinDiameter && D <= kMaxDiameter && extent <= kMaxDiameter)) {
+            char msg[200];
+            std::snprintf(msg, sizeof msg,
+                          "coordinates out of the supported range: bounding-box diameter %.3g, largest |coordinate| "
+                          "%.3g (supported: %g to %g; rescale the mesh)",
+                          D, extent, kMinDiameter, kMaxDiameter);
+            throw InputError(msg);
+        }
+    }
+    {
+        // Distinct vertices at one position make faces that meet in a point the topology does not
+        // know about: the limit surface pinches there and the sphere search cannot converge.
+        std::vector<int> order(m.points.size());
+        std::iota(order.begin(), order.end(), 0);
+        auto less = [&](int a, int b) {
+            const Vec3 &p = m.points[a], &q = m.points[b];
+            return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+        };
+        std::sort(order.begin(), order.end(), less);
+        std::size_t bad = 0;
+        std::pair<int, int> first{-1, -1};
+        for (std::size_t i = 1; i < order.size(); ++i)
+            if (m.points[order[i]] == m.points[order[i - 1]]) {
+                ++bad;
+                if (first.first < 0) first = std::minmax(order[i - 1], order[i]);
+            }
+        if (bad)
+            fail("coincident vertices", bad, "vertices share a position with another",
+                 "vertices " + std::to_string(first.first) + " and " + std::to_string(first.second));
+    }
     {
         std::size_t bad = 0;
         int first = -1;
@@ -241,6 +283,19 @@ ValidatedMesh validateControlMesh(const PolygonSoup& soup) {
         }
     }
     out.stats = computeStatistics(m);
+    {
+        int worst = 0, at = -1;
+        const std::vector<int> valence = vertexValences(m);
+        for (int v = 0; v < int(valence.size()); ++v)
+            if (valence[v] > worst) worst = valence[v], at = v;
+        if (worst > kMaxValence)
+            throw InputError("vertex valence " + std::to_string(worst) + " exceeds the supported maximum " +
+                             std::to_string(kMaxValence) + " (vertex " + std::to_string(at) +
+                             "); remesh around it or split its fan");
+    }
+    if (!(std::abs(out.stats.signedVolume) > 1e-12 * D * D * D))
+        throw InputError("zero-volume mesh: signed volume " + std::to_string(out.stats.signedVolume) +
+                         " (a closed surface must enclose a volume; is it flat or folded onto itself?)");
     if (out.stats.signedVolume < 0) {
         for (Tri& t : m.faces) std::swap(t[1], t[2]);
         out.stats.signedVolume = -out.stats.signedVolume;

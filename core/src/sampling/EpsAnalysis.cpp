@@ -48,7 +48,8 @@ EpsAnalysis analyzeEpsSampling(const LimitSurface& surface, const EpsSampling& e
     std::vector<Vec3> singular;
     for (const ExtraordinaryVertex& ev : extraordinaryVertices(surface.controlMesh()))
         if (ev.singular()) singular.push_back(t.vertices[ev.vertex].geom.p);
-    std::vector<bool> excluded(n, false);
+    std::vector<bool>& excluded = a.excluded;
+    excluded.assign(n, false);
     std::vector<double> sorted;
     sorted.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {

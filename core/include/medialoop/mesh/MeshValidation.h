@@ -26,7 +26,14 @@ struct ValidatedMesh {
     std::vector<std::string> warnings;  // repairs made: flipped orientation, dropped unused vertices
 };
 
-// Throws InputError naming the first violated condition with a count and an example.
+// Supported input: bounding-box diameter D and every |coordinate| within these bounds (every
+// tolerance is relative to D, and D^3 must stay far inside double range), and vertex valences
+// up to kMaxValence (the per-patch work of Bfr and the exact evaluator grows with the valence).
+inline constexpr double kMinDiameter = 1e-30, kMaxDiameter = 1e30;
+inline constexpr int kMaxValence = 64;
+
+// Throws InputError naming the first violated condition with a count and an example: also
+// coordinates out of range, coincident vertices, a valence above kMaxValence, zero volume.
 ValidatedMesh validateControlMesh(const PolygonSoup& soup);
 
 // readPolygonSoup + validateControlMesh.

@@ -9,6 +9,7 @@ struct EpsAnalysis {
     int analysisLevel = 0;
     std::vector<Vec3> points;
     std::vector<double> distance, lfs, ratio;  // per analysis vertex
+    std::vector<bool> excluded;                // per analysis vertex: within delta of a singular EV
     double maxRatio = 0;
     double q50 = 0, q90 = 0, q99 = 0;
     long violations = 0;  // vertices with d(p, Q) >= eps lfs(p), outside the delta-disks
