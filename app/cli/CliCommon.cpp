@@ -2,6 +2,7 @@
 
 #include "medialoop/mesh/ExtraordinaryVertices.h"
 
+#include <csignal>
 #include <unistd.h>
 
 #include <map>
@@ -11,6 +12,27 @@
 #include <sstream>
 
 namespace medialoop::cli {
+
+CancelToken& interruptToken() {
+    static CancelToken token;
+    return token;
+}
+
+namespace {
+extern "C" void onInterrupt(int) { interruptToken().cancel(); }  // an atomic store: signal-safe
+}  // namespace
+
+void installInterruptHandlers() {
+    struct sigaction sa {};
+    sa.sa_handler = onInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+}
+
+void checkInterrupted() {
+    if (interruptToken().cancelled()) throw Interrupted();
+}
 
 ProgressBar::ProgressBar(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO)) {}
 ProgressBar::~ProgressBar() { done(); }

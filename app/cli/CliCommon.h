@@ -23,6 +23,16 @@ struct GlobalOptions {
     int threads = 0;  // 0: all cores
 };
 
+// Cancelled by SIGINT / SIGTERM (installInterruptHandlers): every long stage checks it, so an
+// interrupted command stops within a progress step, writes nothing and exits 130.
+CancelToken& interruptToken();
+void installInterruptHandlers();
+// Throws Interrupted if a signal arrived.
+void checkInterrupted();
+struct Interrupted : std::runtime_error {
+    Interrupted() : std::runtime_error("interrupted") {}
+};
+
 // Draws a one-line progress bar on stderr once a stage has run for a second.
 class ProgressBar {
 public:

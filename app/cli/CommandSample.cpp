@@ -53,7 +53,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             o.tolExp = params.tolExp;
             o.singularRadius = params.delta * r->surface->diameter();
             try {
-                fit = fitTriangleBudget(*r->surface, *r->lfs, *triangles, o, bar.callback());
+                fit = fitTriangleBudget(*r->surface, *r->lfs, *triangles, o, bar.callback(), &interruptToken());
             } catch (const InputError& e) {
                 throw InputError(std::string("--triangles: ") + e.what());
             }
@@ -124,7 +124,7 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             u->triangles = t.triangles;
             q = u;
         }
-        const EpsAnalysis an = analyzeEpsSampling(*r->surface, *q, *r->lfs, *level, bar.callback());
+        const EpsAnalysis an = analyzeEpsSampling(*r->surface, *q, *r->lfs, *level, bar.callback(), &interruptToken());
         nlohmann::json j = {{"parameters", paramsJson(r->params)}, {"control_mesh", controlMeshJson(*r->mesh)},
                             {"analysis_level", *level},
                             {"analysis_points", an.points.size()},
@@ -148,7 +148,8 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             PipelineParams p = r->params;
             p.level = *refLevel;
             p.computeSampling = false;
-            auto ref = runPipeline(p, r, bar.callback(), nullptr);
+            auto ref = runPipeline(p, r, bar.callback(), &interruptToken());
+            if (ref->cancelled) throw Interrupted();
             if (!ref->error.empty()) throw InputError(ref->error);
             const Tessellation probe = tessellate(*r->surface, 4);
             std::vector<Vec3> q;

@@ -128,7 +128,8 @@ void runStudy(const StudyArgs& a, const GlobalOptions& g) {
         p.useCache = !a.noCache;
         p.cacheDir = a.cacheDir;
         ProgressBar bar(!g.quiet);
-        auto r = runPipeline(p, nullptr, bar.callback(), nullptr);
+        auto r = runPipeline(p, nullptr, bar.callback(), &interruptToken());
+        if (r->cancelled) throw Interrupted();
         bar.done();
         if (!r->error.empty()) throw InputError(r->error);
         std::shared_ptr<const PatchBvh> bvh = r->bvh;

@@ -46,7 +46,8 @@ std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const Glo
     a.params.search = a.search == "bisection" ? RadiusSearch::Bisection : RadiusSearch::ShrinkingBall;
     a.params.evaluator = LimitSurface::parseEvaluator(a.evaluator);
     ProgressBar bar(!g.quiet);
-    auto r = runPipeline(a.params, nullptr, bar.callback(), nullptr);
+    auto r = runPipeline(a.params, nullptr, bar.callback(), &interruptToken());
+    if (r->cancelled) throw Interrupted();
     bar.done();
     if (!r->error.empty()) throw InputError(r->error);
     if (!g.quiet)
@@ -79,6 +80,7 @@ void checkOutDir(const std::string& dir) {
 }
 
 void prepareOutDir(const std::string& dir) {
+    checkInterrupted();  // the last point at which an interrupt leaves no file behind
     checkOutDir(dir);
     std::error_code ec;
     if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))

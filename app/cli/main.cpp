@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     cli::registerBench(app, g, cmds);
     cli::registerStudy(app, g, cmds);
 
+    cli::installInterruptHandlers();
     try {
         app.parse(argc, argv);
         std::unique_ptr<tbb::global_control> threadLimit;
@@ -42,6 +43,12 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         std::cerr << "medialoop: error: " << e.what() << "\n";
         return 2;
+    } catch (const Cancelled&) {
+        std::cerr << "medialoop: interrupted: stopped before writing results\n";
+        return 130;
+    } catch (const cli::Interrupted&) {
+        std::cerr << "medialoop: interrupted: stopped before writing results\n";
+        return 130;
     } catch (const InputError& e) {
         std::cerr << "medialoop: error: " << e.what() << "\n";
         return 2;

@@ -101,3 +101,25 @@ TEST(AxisCli, ImpossibleParametersAreErrors) {
     EXPECT_FALSE(fs::exists(t.path / "x" / "summary.json"));
     EXPECT_EQ(runQuiet("axis /nonexistent.off -o " + (t.path / "x").string()), 2);
 }
+
+// SIGTERM or SIGINT during the computation: the command stops within a progress step, says so
+// on one line, exits 130 and leaves no output folder, temporary or cache entry behind.
+TEST(AxisCli, SignalStopsTheComputationAndWritesNothing) {
+    TempDir t;
+    for (const char* sig : {"TERM", "INT"}) {
+        const fs::path out = t.path / (std::string("out-") + sig), err = t.path / "err.txt";
+        const std::string cmd = "timeout --preserve-status -s " + std::string(sig) + " 2 " + shellQuote(MEDIALOOP_CLI) +
+                                " -q axis " + shellQuote(kMesh) + " -l 16 --no-cache -o " + shellQuote(out.string()) +
+                                " > /dev/null 2> " + shellQuote(err.string());
+        const auto t0 = std::chrono::steady_clock::now();
+        const int rc = std::system(cmd.c_str());
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ASSERT_TRUE(WIFEXITED(rc)) << sig;
+        EXPECT_EQ(WEXITSTATUS(rc), 130) << sig << ": " << slurp(err);
+        EXPECT_LT(s, 4.0) << sig << ": did not stop within 2 s of the signal";  // the l = 16 axis takes ~20 s
+        const std::vector<std::string> msg = lines(slurp(err));
+        ASSERT_EQ(msg.size(), 1u) << slurp(err);
+        EXPECT_NE(msg[0].find("interrupted"), std::string::npos) << msg[0];
+        EXPECT_FALSE(fs::exists(out)) << sig;
+    }
+}
