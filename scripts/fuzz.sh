@@ -26,7 +26,7 @@ SCRATCH=/tmp; [ -d /dev/shm ] && [ -w /dev/shm ] && SCRATCH=/dev/shm
 WORK=$(mktemp -d "$SCRATCH/medialoop-fuzz-run.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 export TMPDIR="$WORK"
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/fuzz/ubsan.supp}
 failed=0
 for t in "${TARGETS[@]}"; do
   bin="$BUILD_DIR/fuzz/fuzz_$t"

@@ -80,6 +80,9 @@ const std::vector<BadCase> kBadCases = {
     {"coincident_vertices.off", "coincident vertices"},  // two cube corners at the origin
     {"zero_volume_tetrahedron.off", "zero-volume mesh"},  // four coplanar points, closed
     {"valence_70.off", "exceeds the supported maximum 64"},  // apexes of a 70-gon bipyramid
+    // Found by fuzzing: CGAL's PLY reader crashed on this header, its OFF reader casts -1 to size_t.
+    {"property_before_element.ply", "a property before any element"},
+    {"negative_facet_size.off", "corrupt or unreadable off file"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};
