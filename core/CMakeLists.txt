@@ -20,7 +20,7 @@ medialoop_layer(base
 target_compile_definitions(medialoop_base PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK)
 
 medialoop_layer(mesh
-  SOURCES src/mesh/MeshIO.cpp src/mesh/MeshValidation.cpp src/mesh/ShapeGenerators.cpp
+  SOURCES src/mesh/MeshIO.cpp src/mesh/MeshHeaderCheck.cpp src/mesh/MeshValidation.cpp src/mesh/ShapeGenerators.cpp
           src/mesh/LoopTopology.cpp src/mesh/LoopRefinement.cpp src/mesh/Decimation.cpp
           src/mesh/ExtraordinaryVertices.cpp
   PUBLIC medialoop_base PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)

@@ -20,6 +20,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -83,6 +84,12 @@ const std::vector<BadCase> kBadCases = {
     // Found by fuzzing: CGAL's PLY reader crashed on this header, its OFF reader casts -1 to size_t.
     {"property_before_element.ply", "a property before any element"},
     {"negative_facet_size.off", "corrupt or unreadable off file"},
+    // Header counts the file cannot hold (CGAL would allocate gigabytes before reading).
+    {"huge_vertex_count.off", "header declares 1000000000 vertices and 12 faces, more than the"},
+    {"huge_face_count_binary.off", "header declares 3 vertices and 2147483647 faces, more than the"},
+    {"negative_vertex_count_binary.off", "negative vertex count -1 in the header"},
+    {"huge_face_count.ply", "element 'face' declares 3000000000 items, more than the"},
+    {"huge_vertex_count_binary.ply", "element 'vertex' declares 100000000 items, more than the"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};
@@ -303,6 +310,49 @@ TEST(MeshFormats, SameStatisticsFromEveryFormat) {
         EXPECT_NEAR(s.diameter, s0.diameter, tol * s0.diameter);
         EXPECT_NEAR(s.signedVolume, s0.signedVolume, 10 * tol * std::abs(s0.signedVolume));
     }
+}
+
+// The header checks are bounds, not guesses: a binary OFF tetrahedron whose bytes are exactly
+// what its header declares loads; declaring one face more than the bytes hold is refused,
+// while the same extra face in a file with the bytes for it gets past the check to CGAL.
+std::string binaryOffTetrahedron(std::int32_t faces) {
+    auto be32 = [](std::string& s, std::uint32_t v) {
+        for (int shift = 24; shift >= 0; shift -= 8) s += char((v >> shift) & 0xff);
+    };
+    auto f32 = [&](std::string& s, float f) {
+        std::uint32_t u;
+        std::memcpy(&u, &f, 4);
+        be32(s, u);
+    };
+    std::string s = "OFF BINARY\n";
+    be32(s, 4), be32(s, std::uint32_t(faces)), be32(s, 0);
+    const float xyz[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (const auto& p : xyz) f32(s, p[0]), f32(s, p[1]), f32(s, p[2]);
+    const std::uint32_t tris[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    for (const auto& t : tris) be32(s, 3), be32(s, t[0]), be32(s, t[1]), be32(s, t[2]);
+    return s;
+}
+
+void writeFile(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+
+TEST(MeshFormats, OffHeaderCountsAreCheckedAgainstTheBytesThatFollow) {
+    const fs::path exact = scratchDir() / "tetra_binary.off";
+    writeFile(exact, binaryOffTetrahedron(4));
+    EXPECT_EQ(loadControlMesh(exact.string()).stats.faces, 4);
+
+    // After the header: 4 vertices * 12 bytes + 4 faces * 16 bytes = 112 bytes, room for at
+    // most (112 - 48) / 4 = 16 faces of a 4-byte size each.
+    const fs::path tooMany = scratchDir() / "tetra_binary_17.off";
+    writeFile(tooMany, binaryOffTetrahedron(17));
+    const std::string msg = loadError(tooMany.string());
+    EXPECT_NE(msg.find("header declares 4 vertices and 17 faces, more than the 112 bytes after it can hold"),
+              std::string::npos)
+        << msg;
+    const fs::path atTheBound = scratchDir() / "tetra_binary_16.off";
+    writeFile(atTheBound, binaryOffTetrahedron(16));
+    const std::string cgalMsg = loadError(atTheBound.string());  // CGAL's own failure: the data ends
+    EXPECT_NE(cgalMsg.find("corrupt or unreadable off file"), std::string::npos) << cgalMsg;
+    EXPECT_EQ(cgalMsg.find("more than the"), std::string::npos) << cgalMsg;
 }
 
 TEST(MeshFormats, WriteObjIsAtomicAndCarriesNormals) {

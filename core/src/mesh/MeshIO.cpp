@@ -1,5 +1,6 @@
 #include "medialoop/mesh/MeshIO.h"
 #include "base/CgalKernel.h"
+#include "mesh/MeshHeaderCheck.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 
@@ -22,34 +23,19 @@ static std::string lowerExtension(const std::string& path) {
     return ext;
 }
 
-// CGAL's PLY reader (Debian's CGAL 5.5) indexes its element list with back() when a
-// "property" line comes before any "element" line, and crashes: refuse such headers first.
-// The header is ASCII in every PLY variant, so this reads lines up to end_header only.
-void checkPlyHeader(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    bool sawElement = false;
-    std::string line;
-    for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
-        std::istringstream words(line);
-        std::string keyword;
-        words >> keyword;
-        if (keyword == "end_header") return;
-        if (keyword == "element") sawElement = true;
-        if (keyword == "property" && !sawElement)
-            throw InputError("corrupt or unreadable ply file: " + path + " (a property before any element)");
-    }
-}
-
 PolygonSoup readPolygonSoup(const std::string& path) {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError("missing file: " + path);
     if (fs::is_directory(path, ec)) throw InputError("not a file: " + path + " is a directory");
-    if (fs::file_size(path, ec) == 0) throw InputError("empty file: " + path);
+    const std::uintmax_t fileSize = fs::file_size(path, ec);
+    if (ec || fileSize == 0) throw InputError((ec ? "unreadable file: " : "empty file: ") + path);
     const std::string ext = lowerExtension(path);
     if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl")
         throw InputError("unsupported mesh format '" + ext + "': " + path + " (use .obj, .off, .ply or .stl)");
 
-    if (ext == ".ply") checkPlyHeader(path);
+    // CGAL sizes its vectors from these headers' counts before reading any element.
+    if (ext == ".ply") checkPlyHeader(path, fileSize);
+    if (ext == ".off") checkOffHeader(path, fileSize);
     std::vector<Kernel::Point_3> pts;
     std::vector<std::vector<std::size_t>> polys;
     bool ok = false;
