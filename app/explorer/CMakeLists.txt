@@ -39,6 +39,7 @@ add_library(medialoop_explorer_lib STATIC
   Colormap.cpp
   ShaderProgram.cpp
   GpuMesh.cpp
+  LfsDifference.cpp
   # The layers: Layer.h is the interface, Registry.cpp the table, one file per layer.
   layers/Registry.cpp
   layers/Scene.cpp
@@ -46,6 +47,7 @@ add_library(medialoop_explorer_lib STATIC
   layers/ExtraordinaryLayer.cpp
   layers/SurfaceLayer.cpp
   layers/TessWireLayer.cpp
+  layers/GregoryLayer.cpp
   layers/MedialAxisLayer.cpp
   layers/EpsLayer.cpp
   layers/SpheresLayer.cpp

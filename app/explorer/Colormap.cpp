@@ -41,6 +41,23 @@ glm::vec3 depthColor(int d, int maxDepth) {
     return {float(c.x()), float(c.y()), float(c.z())};
 }
 
+glm::vec3 sphereStatusColor(int status) {
+    switch (status) {
+        case 0: return {0.62f, 0.62f, 0.64f};
+        case 1: return {0.55f, 0.80f, 1.00f};
+        case 2: return {1.00f, 0.85f, 0.10f};
+        case 3: return {0.60f, 0.25f, 0.95f};
+        case 4: return {0.95f, 0.25f, 0.95f};
+        default: return {0.0f, 0.0f, 0.0f};
+    }
+}
+
+glm::vec3 diverging(float t) {
+    t = std::clamp(t, -1.0f, 1.0f);
+    const glm::vec3 blue(0.23f, 0.30f, 0.75f), white(0.92f, 0.92f, 0.92f), red(0.71f, 0.02f, 0.15f);
+    return t < 0 ? glm::mix(white, blue, -t) : glm::mix(white, red, t);
+}
+
 glm::vec3 categorical(int i) { return hsvToRgb(0.13f + 0.618034f * float(i), 0.55f, 0.92f); }
 
 glm::vec3 valenceColor(int valence) {

@@ -16,9 +16,17 @@ glm::vec3 categorical(int i);
 // 7 cyan, 8 blue, 9+ magenta.
 glm::vec3 valenceColor(int valence);
 
+// Colour of a medial sphere's status (medialoop::SphereStatus as int): converged grey,
+// unbounded light blue, focal yellow, iteration cap purple, singular magenta.
+glm::vec3 sphereStatusColor(int status);
+
 // Recursion depth D of MAX_DEPTH: discrete steps of viridis (depth 0 dark purple).
 glm::vec3 depthColor(int d, int maxDepth);
 
 glm::vec3 hsvToRgb(float h, float s, float v);
+
+// Diverging map for signed values, t in [-1, 1] (clamped): blue (-1) through near-white (0)
+// to red (+1), symmetric, so that equal magnitudes of either sign look equally strong.
+glm::vec3 diverging(float t);
 
 }  // namespace explorer

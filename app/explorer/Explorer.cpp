@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <numeric>
+#include <tuple>
 
 namespace explorer {
 
@@ -46,10 +47,47 @@ void Explorer::runPipeline(bool synchronous) {
     int threads = opt.threads;
     if (threads == 0 && !synchronous) threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
     model.setThreads(threads);
-    if (synchronous)
+    const bool compare = comparisonWanted();
+    if (synchronous) {
         model.runSync(opt.params);
-    else
+        if (compare) startComparison(opt.params, true);
+    } else {
         model.run(opt.params);
+        // Both workers share TBB's thread limit, so running them at once costs no extra cores.
+        if (compare) startComparison(opt.params, false);
+    }
+}
+
+namespace {
+// The parameters a comparison run depends on (not eps: it computes no sampling).
+auto runKey(const PipelineParams& p) {
+    return std::make_tuple(p.meshPath, p.level, p.startLevel, p.tolExp, p.approxLevelSmooth, int(p.evaluator),
+                           p.displayLevel, int(p.search), p.useCache, p.cacheDir);
+}
+}  // namespace
+
+void Explorer::startComparison(const PipelineParams& params, bool synchronous) {
+    const PipelineParams p = comparisonParams(params);
+    requestedComparison = std::make_unique<PipelineParams>(p);
+    if (synchronous)
+        comparison.runSync(p);
+    else
+        comparison.run(p);
+}
+
+void Explorer::ensureComparison() {
+    if (!comparisonWanted() || !shown || !shown->mesh || !shown->error.empty()) return;
+    const PipelineParams p = comparisonParams(shown->params);
+    if (requestedComparison && runKey(*requestedComparison) == runKey(p)) return;
+    startComparison(shown->params, false);  // under the thread limit model.setThreads() set
+}
+
+PipelineParams Explorer::comparisonParams(const PipelineParams& params) {
+    PipelineParams p = params;
+    p.evaluator = params.evaluator == LimitSurface::Evaluator::Exact ? LimitSurface::Evaluator::Bfr
+                                                                      : LimitSurface::Evaluator::Exact;
+    p.computeSampling = false;
+    return p;
 }
 
 void Explorer::setDisplayLevel(int level) {
@@ -58,18 +96,21 @@ void Explorer::setDisplayLevel(int level) {
     PipelineParams p = shown->params;  // not the panel's edited, not yet run parameters
     p.displayLevel = level;
     model.run(p);
+    if (comparisonWanted()) startComparison(p, false);
 }
 
 bool Explorer::syncWithModel() {
-    const std::uint64_t g = model.generation();
-    if (g == shownGeneration) return false;
+    const std::uint64_t g = model.generation(), gc = comparison.generation();
+    if (g == shownGeneration && gc == shownComparisonGeneration) return false;
     auto r = model.result();
     shownGeneration = g;
+    shownComparisonGeneration = gc;
+    shownComparison = comparison.result();
     if (!r) return false;
     // Layers rebuild only the parts whose inputs changed (each stage publishes a snapshot).
     const bool newMesh = !shown || shown->mesh != r->mesh;
     shown = r;
-    scene.rebuild(*r);
+    scene.rebuild(*r, shownComparison);
     if (scene.hasGeometry && (newMesh || !framedOnce)) {
         if (!opt.cameraFromFile || framedOnce) camera.frame(scene.lo, scene.hi);
         else camera.sceneRadius = 0.5f * scene.size();
@@ -104,6 +145,12 @@ void Explorer::pickAt(float px, float py, int w, int h) {
 
 void Explorer::pickVertex(int v) {
     if (shown) scene.pick(*shown, v);
+}
+
+void Explorer::frameBox(const glm::vec3& lo, const glm::vec3& hi) {
+    camera.frame(lo, hi);
+    // frame() sets the clip planes to the box; keep the rest of the scene in front of the far one.
+    camera.sceneRadius = std::max(camera.sceneRadius, 0.5f * scene.size());
 }
 
 void Explorer::notify(const std::string& msg) {

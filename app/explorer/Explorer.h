@@ -28,6 +28,9 @@ struct ExplorerOptions {
     int threads = 0;
     bool printFrameTimes = false;
     bool hideTimings = false;  // panel shows no times (reproducible --ui screenshots)
+    // Also run the pipeline with the other evaluator (Explorer::comparison), for the EV
+    // panel's second radii and the lfs-difference map; on by itself when a shown layer needs it.
+    bool compareEvaluators = false;
 };
 
 class Explorer {
@@ -36,8 +39,15 @@ public:
 
     // After a context is current: shaders, GPU objects.
     void initGl();
-    // Starts the pipeline on the current options (background in the window).
+    // Starts the pipeline on the current options (background in the window), and the
+    // comparison run when it is wanted.
     void runPipeline(bool synchronous);
+    bool comparisonWanted() const { return opt.compareEvaluators || scene.wantsComparison(); }
+    // Starts the comparison run of the shown result if it is wanted and not yet run for it
+    // (a layer switched to the difference map after the run); window mode, once a frame.
+    void ensureComparison();
+    // PARAMS with the other evaluator, no eps-sampling: what the comparison model runs.
+    static medialoop::PipelineParams comparisonParams(const medialoop::PipelineParams& params);
     // Display tessellation level: recomputed (with its lfs) by the worker from the shown
     // result's parameters.
     void setDisplayLevel(int level);
@@ -51,6 +61,8 @@ public:
     void drawPanel(int w, int h);  // ImGui calls; Panel.cpp
     void pickAt(float px, float py, int w, int h);
     void pickVertex(int v);
+    // Camera onto the box [LO, HI] from the current direction, far plane kept on the scene.
+    void frameBox(const glm::vec3& lo, const glm::vec3& hi);
     void saveScreenshot(const std::string& path, int w, int h);
     void exportObj();
     void notify(const std::string& msg);
@@ -70,12 +82,16 @@ public:
 
     ExplorerOptions opt;
     Model model;
+    Model comparison;  // the same parameters with the other evaluator
     Scene scene;
     Renderer renderer;
     Camera camera;
     RenderSettings settings;
     std::shared_ptr<const medialoop::PipelineResult> shown;
     std::uint64_t shownGeneration = ~0ull;
+    std::shared_ptr<const medialoop::PipelineResult> shownComparison;
+    std::uint64_t shownComparisonGeneration = ~0ull;
+    std::unique_ptr<medialoop::PipelineParams> requestedComparison;  // last comparison started
     bool framedOnce = false;
     bool showUi = true;
     std::string status;  // last message shown in the panel
@@ -87,6 +103,7 @@ private:
     bool dragging_[3] = {false, false, false};
     float lastX_ = 0, lastY_ = 0;
     std::deque<std::pair<double, double>> frames_;
+    void startComparison(const medialoop::PipelineParams& params, bool synchronous);
 };
 
 }  // namespace explorer

@@ -1,6 +1,8 @@
 // The ImGui panel (Explorer::drawPanel).
 #include "Explorer.h"
 
+#include "medialoop/base/Parameters.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -49,12 +51,21 @@ void Explorer::drawPanel(int w, int h) {
         ImGui::SliderInt("tol exp m", &p.tolExp, 2, 12);
         float eps = float(p.eps);
         if (ImGui::SliderFloat("eps", &eps, 0.05f, 1.0f, "%.2f")) p.eps = eps;
-        ImGui::SliderInt("approx level", &p.approxLevelSmooth, 1, 10);
+        int evaluator = p.evaluator == LimitSurface::Evaluator::Exact ? 1 : 0;
+        const char* evaluators[] = {LimitSurface::toString(LimitSurface::Evaluator::Bfr),
+                                    LimitSurface::toString(LimitSurface::Evaluator::Exact)};
+        if (ImGui::Combo("evaluator", &evaluator, evaluators, 2))
+            p.evaluator = evaluator == 1 ? LimitSurface::Evaluator::Exact : LimitSurface::Evaluator::Bfr;
+        ImGui::SliderInt("approx level", &p.approxLevelSmooth, kApproxLevel.lo, kApproxLevel.hi);
+        ImGui::Checkbox("comparison run (other evaluator)", &opt.compareEvaluators);
         ImGui::SliderInt("threads (0=auto)", &opt.threads, 0, int(std::max(1u, std::thread::hardware_concurrency())));
         ImGui::Checkbox("cache", &p.useCache);
         if (ImGui::Button("Run")) runPipeline(false);
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) model.cancel();
+        if (ImGui::Button("Cancel")) {
+            model.cancel();
+            comparison.cancel();
+        }
         ImGui::SameLine();
         ImGui::TextUnformatted(model.busy() ? "running..." : "idle");
 
@@ -67,6 +78,9 @@ void Explorer::drawPanel(int w, int h) {
                               s.seconds, s.done ? "" : " ...");
             ImGui::ProgressBar(float(s.fraction), ImVec2(-1.0f, 0.0f), overlay);
         }
+        if (comparisonWanted() && comparison.busy()) ImGui::TextDisabled("comparison run: running...");
+        if (shown && shown->mesh)
+            for (const std::string& w : shown->mesh->warnings) ImGui::TextWrapped("warning: %s", w.c_str());
         if (shown && !shown->error.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
             ImGui::TextWrapped("error: %s", shown->error.c_str());
@@ -77,6 +91,9 @@ void Explorer::drawPanel(int w, int h) {
     // --- layers: the registry's list, then each layer's settings ----------------------
     PanelContext ctx;
     ctx.shown = shown.get();
+    ctx.comparison = scene.comparison();
+    ctx.frameBox = [this](const glm::vec3& lo, const glm::vec3& hi) { frameBox(lo, hi); };
+    ctx.pickFootVertex = [this](int v) { pickVertex(v); };
     ctx.hideTimings = opt.hideTimings;
     ctx.displayLevel = opt.displayLevel;
     ctx.setDisplayLevel = [this](int level) { setDisplayLevel(level); };

@@ -145,6 +145,7 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
     while (!win.shouldClose()) {
         glfwPollEvents();
         app.syncWithModel();
+        app.ensureComparison();
         int fw, fh;
         win.framebufferSize(fw, fh);
         if (fw <= 0 || fh <= 0) {
@@ -225,6 +226,8 @@ int main(int argc, char** argv) {
     cli.add_flag("--no-cache", noCache, "Do not read or write the medial-axis cache");
     cli.add_flag("--print-frame-times", opt.printFrameTimes, "Print frame times to stdout (once a second)");
     cli.add_flag("--no-timings", opt.hideTimings, "Panel shows no times (reproducible screenshots)");
+    cli.add_flag("--compare", opt.compareEvaluators,
+                 "Also run the other evaluator (EV panel radii; on by itself for lfs-diff)");
     std::vector<std::string> opacities;
     cli.add_option("--opacity", opacities, "Layer opacity LAYER=F, e.g. --opacity surface=0.4 (repeatable)");
     cli.add_flag("!--no-vsync", vsync, "Window: do not wait for vertical sync");

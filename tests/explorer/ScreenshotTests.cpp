@@ -123,10 +123,13 @@ protected:
         fs::create_directories(out());
         writeObj((out() / "cuboid.obj").string(), makeCuboid(2, 1, 1));
         writeObj((out() / "cross.obj").string(), crossPrism());
+        writeObj((out() / "bipyramid8.obj").string(), bipyramid8());
         // A fixed camera per scene, so the references do not depend on framing code.
         writeCamera("cam-cuboid.json", "[0, 0, 0]", 4.6, 0.7, 0.45);
         writeCamera("cam-cuboid-close.json", "[0, 0, 0]", 2.9, 0.7, 0.45);
         writeCamera("cam-cross.json", "[0, 0, 0]", 8.5, 0.45, 0.95);
+        writeCamera("cam-bipyramid.json", "[0, 0, 0]", 2.6, 0.7, 0.35);
+        writeCamera("cam-bipyramid-far.json", "[0, 0, 0]", 3.4, 0.7, 0.35);
     }
 
     static void writeCamera(const std::string& name, const std::string& target, double dist, double yaw,
@@ -154,6 +157,27 @@ protected:
             m.faces.push_back({i, n + j, n + i});
             m.faces.push_back({ct, n + i, n + j});
             m.faces.push_back({cb, j, i});
+        }
+        return m;
+    }
+
+    // Eight equator vertices (valence 4, bounded curvature) and two apexes of valence 8
+    // (singular), with a fixed jitter so that no symmetry hides the cos 2theta mode: the
+    // spike inspector's scenes.
+    static TriMesh bipyramid8() {
+        const int n = 8;
+        auto jitter = [](int i, int k) { return 0.1 * std::sin(12.9898 * i + 78.233 * k); };
+        TriMesh m;
+        for (int i = 0; i < n; ++i) {
+            const double a = 2 * M_PI * i / n;
+            m.points.emplace_back(std::cos(a) + jitter(i, 0), std::sin(a) + jitter(i, 1), jitter(i, 2));
+        }
+        m.points.emplace_back(jitter(n, 0), jitter(n, 1), 1.0 + jitter(n, 2));
+        m.points.emplace_back(jitter(n + 1, 0), jitter(n + 1, 1), -1.0 + jitter(n + 1, 2));
+        for (int i = 0; i < n; ++i) {
+            const int j = (i + 1) % n;
+            m.faces.push_back({i, j, n});
+            m.faces.push_back({j, i, n + 1});
         }
         return m;
     }
@@ -299,6 +323,40 @@ TEST_F(ExplorerScreenshots, UiPanel) {
     });
 }
 
+// The spike inspector (issue 9): the EV panel with both evaluators' radii at every EV (the
+// comparison run), the Gregory-cap outlines around the EVs.
+TEST_F(ExplorerScreenshots, ExtraordinaryVertexPanel) {
+    const Image img = render("ev-panel", "--mesh bipyramid8.obj --camera cam-bipyramid-far.json --approx-level 3 "
+                                         "--layers surface,ev-panel,gregory --compare --ui --no-timings --assets-dir .",
+                             1024, 640);
+    compare("ev-panel", img, [](const Image& im) {
+        EXPECT_GT(hueFraction(im, 290, 310, 0.6f, 0.6f), 0.0004) << "singular radii (magenta) in the table";
+        EXPECT_GT(hueFraction(im, 20, 40, 0.7f, 0.6f), 0.0004) << "valence-4 orange in the table and markers";
+        EXPECT_GT(hueFraction(im, 130, 150, 0.6f, 0.5f), 0.0005) << "the green Gregory-cap outlines";
+    });
+}
+
+// lfs(exact) - lfs(bfr) on the surface: both signs occur on this mesh at approx level 2.
+TEST_F(ExplorerScreenshots, LfsDifferenceMap) {
+    const Image img = render("lfs-diff", "--mesh bipyramid8.obj --camera cam-bipyramid.json --approx-level 2 "
+                                         "--layers lfs-diff");
+    compare("lfs-diff", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
+        EXPECT_GT(hueFraction(im, 340, 10, 0.5f, 0.3f), 0.01) << "red: exact lfs larger";
+        EXPECT_GT(hueFraction(im, 215, 240, 0.4f, 0.3f), 0.01) << "blue: exact lfs smaller";
+    });
+}
+
+// The inner MA by sphere status, with markers at focal (yellow) and singular (magenta) spheres.
+TEST_F(ExplorerScreenshots, SphereStatusColouring) {
+    const Image img = render("ma-status", "--mesh bipyramid8.obj --camera cam-bipyramid.json "
+                                          "--layers ma-inner-status,control");
+    compare("ma-status", img, [](const Image& im) {
+        EXPECT_GT(hueFraction(im, 45, 55, 0.8f, 0.8f), 0.0003) << "focal markers";
+        EXPECT_GT(hueFraction(im, 290, 310, 0.6f, 0.6f), 0.0003) << "singular markers";
+    });
+}
+
 // The layer registry drives --layers: an unknown name lists every key and alias in the
 // registry's order, and exits 2 without an image.
 TEST_F(ExplorerScreenshots, UnknownLayerListsTheRegistry) {
@@ -311,8 +369,9 @@ TEST_F(ExplorerScreenshots, UnknownLayerListsTheRegistry) {
     EXPECT_EQ(WEXITSTATUS(rc), 2);
     std::ifstream f(log);
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    EXPECT_NE(text.find("medialoop-explorer: error: unknown layer 'nope' (known: control, extraordinary, surface, "
-                        "patches, ev-patches, lfs, tess-wire, ma-inner, ma-outer, eps, spheres)"),
+    EXPECT_NE(text.find("medialoop-explorer: error: unknown layer 'nope' (known: control, extraordinary, ev-panel, "
+                        "surface, patches, ev-patches, lfs, lfs-diff, tess-wire, gregory, ma-inner, ma-inner-status, "
+                        "ma-outer, ma-outer-status, eps, spheres)"),
               std::string::npos)
         << text;
     EXPECT_FALSE(fs::exists(out() / "unknown-layer.png"));

@@ -1,7 +1,19 @@
-// "extraordinary": control vertices of valence != 6 as round markers coloured by valence.
+// "extraordinary": control vertices of valence != 6 as round markers coloured by valence,
+// and the EV panel section: every EV with its Loop eigenstructure (valence, bounded or
+// unbounded curvature, alpha) and the inner and outer maximal radius at it for the shown
+// evaluator and for the comparison run's (the spike inspector, issue 9). A row click frames
+// the camera on the EV and picks it. Alias "ev-panel" also opens (and scrolls to) the section.
 #include "layers/Layer.h"
 
 #include "Colormap.h"
+
+#include "medialoop/medial/MedialSpheres.h"
+#include "medialoop/mesh/ExtraordinaryVertices.h"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
 
 namespace explorer {
 
@@ -9,26 +21,68 @@ using namespace medialoop;
 
 namespace {
 
+// "4.2e-2": two significant digits in six characters, so that four radii fit the panel.
+void formatRadius(char* out, std::size_t size, double x) {
+    if (!(x > 0)) {
+        std::snprintf(out, size, "%.1g", x);
+        return;
+    }
+    int e = int(std::floor(std::log10(x)));
+    double m = x / std::pow(10.0, e);
+    if (m >= 9.95) m /= 10, ++e;
+    std::snprintf(out, size, "%.1fe%d", m, e);
+}
+
+// The sphere of side SIDE at foot vertex V of R, if R has spheres there. Foot vertex i is
+// control vertex i (Tessellation's canonical order), so V is also the EV's vertex index.
+const MedialSphere* sphereAt(const PipelineResult* r, int v, bool inner) {
+    if (!r || !r->spheres) return nullptr;
+    const auto& s = inner ? r->spheres->inner : r->spheres->outer;
+    return std::size_t(v) < s.size() ? &s[std::size_t(v)] : nullptr;
+}
+
+void radiusCell(const MedialSphere* s, double diameter) {
+    if (!s) {
+        ImGui::TextDisabled("--");
+        return;
+    }
+    if (s->status == SphereStatus::Unbounded) {
+        ImGui::TextUnformatted("inf");
+        return;
+    }
+    // The status says how far to trust the radius: colour as in the MA layers' status colouring.
+    const glm::vec3 c = sphereStatusColor(int(s->status));
+    const ImVec4 color = s->status == SphereStatus::Converged ? ImGui::GetStyle().Colors[ImGuiCol_Text]
+                                                              : ImVec4(c.r, c.g, c.b, 1.0f);
+    char text[16];
+    formatRadius(text, sizeof text, s->radius / diameter);
+    ImGui::TextColored(color, "%s", text);
+}
+
 class ExtraordinaryLayer final : public Layer {
 public:
     using Layer::Layer;
+
+    std::vector<std::string> aliases() const override { return {"ev-panel"}; }
+    void applyAlias(const std::string&) override { openSection_ = true; }
 
     void build(const PipelineResult& r, const Scene&) override {
         if (r.mesh == last_) return;
         last_ = r.mesh;
         points_.clear();
+        evs_.clear();
+        selected_ = -1;
         available = false;
         if (!r.mesh) return;
         const TriMesh& m = r.mesh->mesh;
-        const std::vector<int> valence = vertexValences(m);
+        evs_ = extraordinaryVertices(m);
         std::vector<Vertex> pts;
-        for (std::size_t i = 0; i < m.points.size(); ++i)
-            if (valence[i] != 6) {
-                Vertex v;
-                v.pos = toGlm(m.points[i]);
-                v.color = glm::vec4(valenceColor(valence[i]), 1.0f);
-                pts.push_back(v);
-            }
+        for (const ExtraordinaryVertex& ev : evs_) {
+            Vertex v;
+            v.pos = toGlm(m.points[std::size_t(ev.vertex)]);
+            v.color = glm::vec4(valenceColor(ev.eigen.valence), 1.0f);
+            pts.push_back(v);
+        }
         points_.upload(pts, GL_POINTS);
         available = !pts.empty();
     }
@@ -43,9 +97,111 @@ public:
         ctx.lines(points_, color, opacity, s);
     }
 
+    void panelSection(PanelContext& ctx) override {
+        if (openSection_) ImGui::SetNextItemOpen(true);
+        char header[64];
+        std::snprintf(header, sizeof header, "Extraordinary vertices (%zu)###evs", evs_.size());
+        const bool open = ImGui::CollapsingHeader(header);
+        if (openSection_) {
+            ImGui::SetScrollHereY(0.0f);  // --layers ev-panel: the section at the panel's top
+            openSection_ = false;
+        }
+        if (!open) return;
+        const PipelineResult* r = ctx.shown;
+        if (!r || !r->mesh || evs_.empty()) {
+            ImGui::TextDisabled(r && r->mesh ? "no extraordinary vertices" : "no mesh");
+            return;
+        }
+        const PipelineResult* other = ctx.comparison;
+        const double D = r->mesh->stats.diameter;
+        const char* here = LimitSurface::toString(r->params.evaluator);
+        const char* there = LimitSurface::toString(r->params.evaluator == LimitSurface::Evaluator::Exact
+                                                       ? LimitSurface::Evaluator::Bfr
+                                                       : LimitSurface::Evaluator::Exact);
+        ImGui::TextWrapped("Maximal radii at the EV in units of D. in/out: %s (approx level %d); in*/out*: %s "
+                           "(comparison run). Click a row to frame and pick the EV.",
+                           here, r->params.approxLevelSmooth, there);
+        legendLine();
+        if (!other) ImGui::TextDisabled("in*/out*: turn on the comparison run");
+        const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersV |
+                                      ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollX;
+        const int columns = other ? 8 : 6;
+        ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(3.0f, 1.0f));
+        const bool table =
+            ImGui::BeginTable("ev-table", columns, flags, ImVec2(0.0f, 16.0f * ImGui::GetTextLineHeightWithSpacing()));
+        ImGui::PopStyleVar();
+        if (!table) return;
+        ImGui::TableSetupScrollFreeze(0, 1);
+        ImGui::TableSetupColumn("v");
+        ImGui::TableSetupColumn("n");
+        ImGui::TableSetupColumn("curv");
+        ImGui::TableSetupColumn("alpha");
+        ImGui::TableSetupColumn("in");
+        ImGui::TableSetupColumn("out");
+        if (other) {
+            ImGui::TableSetupColumn("in*");
+            ImGui::TableSetupColumn("out*");
+        }
+        ImGui::TableHeadersRow();
+        for (const ExtraordinaryVertex& ev : evs_) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            char id[16];
+            std::snprintf(id, sizeof id, "%d", ev.vertex);
+            if (ImGui::Selectable(id, selected_ == ev.vertex, ImGuiSelectableFlags_SpanAllColumns)) {
+                selected_ = ev.vertex;
+                focus(*r, ctx, ev.vertex);
+            }
+            ImGui::TableNextColumn();
+            ImGui::TextColored(ImVec4(valenceColor(ev.eigen.valence).r, valenceColor(ev.eigen.valence).g,
+                                      valenceColor(ev.eigen.valence).b, 1.0f),
+                               "%d", ev.eigen.valence);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(ev.singular() ? "unb" : "bnd");
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", ev.eigen.alpha);
+            ImGui::TableNextColumn();
+            radiusCell(sphereAt(r, ev.vertex, true), D);
+            ImGui::TableNextColumn();
+            radiusCell(sphereAt(r, ev.vertex, false), D);
+            if (other) {
+                ImGui::TableNextColumn();
+                radiusCell(sphereAt(other, ev.vertex, true), D);
+                ImGui::TableNextColumn();
+                radiusCell(sphereAt(other, ev.vertex, false), D);
+            }
+        }
+        ImGui::EndTable();
+    }
+
 private:
+    static void legendLine() {
+        const glm::vec3 f = sphereStatusColor(int(SphereStatus::Focal)), s = sphereStatusColor(int(SphereStatus::Singular)),
+                        i = sphereStatusColor(int(SphereStatus::IterationCap));
+        ImGui::TextColored(ImVec4(f.r, f.g, f.b, 1.0f), "focal");
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(s.r, s.g, s.b, 1.0f), "singular");
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(i.r, i.g, i.b, 1.0f), "iteration cap");
+        ImGui::SameLine();
+        ImGui::TextUnformatted("inf unbounded");
+    }
+
+    // Camera onto a box of 2 * kFocusFraction D around the EV's limit point; picks it.
+    static constexpr float kFocusFraction = 0.03f;
+    static void focus(const PipelineResult& r, PanelContext& ctx, int v) {
+        Vec3 p = r.mesh->mesh.points[std::size_t(v)];
+        if (r.foot && std::size_t(v) < r.foot->vertices.size()) p = r.foot->vertices[std::size_t(v)].geom.p;
+        const float half = kFocusFraction * float(r.mesh->stats.diameter);
+        if (ctx.frameBox) ctx.frameBox(toGlm(p) - glm::vec3(half), toGlm(p) + glm::vec3(half));
+        if (ctx.pickFootVertex) ctx.pickFootVertex(v);
+    }
+
     std::shared_ptr<const ValidatedMesh> last_;
     GpuMesh points_;
+    std::vector<ExtraordinaryVertex> evs_;
+    int selected_ = -1;
+    bool openSection_ = false;
 };
 
 }  // namespace

@@ -64,9 +64,14 @@ public:
 // What the panel hooks may use besides the layer itself.
 struct PanelContext {
     const medialoop::PipelineResult* shown = nullptr;  // may be null
+    // The comparison run: the same parameters with the other evaluator (Explorer::comparison),
+    // null when off or not yet computed; may be behind SHOWN (other parameters).
+    const medialoop::PipelineResult* comparison = nullptr;
     bool hideTimings = false;
     int displayLevel = 0;                   // the requested display tessellation level
     std::function<void(int)> setDisplayLevel;  // recomputes the display tessellation (worker)
+    std::function<void(const glm::vec3&, const glm::vec3&)> frameBox;  // camera onto a box
+    std::function<void(int)> pickFootVertex;                          // as a click on it would
 };
 
 class Layer {
@@ -91,6 +96,9 @@ public:
     // surface), listed after key() in the error message.
     virtual std::vector<std::string> aliases() const { return {}; }
     virtual void applyAlias(const std::string& /*name*/) {}
+    // True while the layer shows something of the comparison run (Scene::comparison()), so
+    // that the explorer computes it.
+    virtual bool wantsComparison() const { return false; }
 
     // --- data -----------------------------------------------------------------------
     // Called with every new snapshot, in registry order: rebuild what depends on changed

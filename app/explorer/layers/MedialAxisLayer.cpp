@@ -1,6 +1,11 @@
 // "ma-inner" / "ma-outer": one side's medial-axis soup (MedialAxis::inner / outer), flat
 // shaded; the outer one is clipped to the outer-MA box. One class, parameterised by side.
+// Colouring "sphere status" (aliases "ma-inner-status" / "ma-outer-status") colours every
+// soup vertex by its sphere's SphereStatus and marks the medial points of focal and singular
+// spheres, the ones to distrust near extraordinary vertices.
 #include "layers/Layer.h"
+
+#include "Colormap.h"
 
 #include "medialoop/medial/MedialAxis.h"
 #include "medialoop/mesh/MeshIO.h"
@@ -22,29 +27,46 @@ class MedialAxisLayer final : public Layer {
 public:
     MedialAxisLayer(const LayerSpec& spec, Side side) : Layer(spec), side_(side) {}
 
+    std::vector<std::string> aliases() const override {
+        return {side_ == Side::Inner ? "ma-inner-status" : "ma-outer-status"};
+    }
+    void applyAlias(const std::string&) override { byStatus_ = true; }
+
     void build(const PipelineResult& r, const Scene&) override {
-        if (r.axis != axis_) {
-            axis_ = r.axis;
-            soup_.clear();
-            triangles_ = dropped_ = 0;
-            available = false;
-            if (axis_) buildSoup(side_ == Side::Inner ? axis_->inner : axis_->outer);
-        }
+        const bool changed = r.axis != axis_ || r.spheres != spheres_;
         if (r.spheres != spheres_) {
             spheres_ = r.spheres;
             status_.fill(0);
             if (spheres_)
-                for (const auto& s : side_ == Side::Inner ? spheres_->inner : spheres_->outer)
+                for (const auto& s : sideSpheres())
                     ++status_[std::min<std::size_t>(std::size_t(s.status), kSphereStatusCount - 1)];
         }
+        if (r.axis != axis_) {
+            axis_ = r.axis;
+            triangles_ = dropped_ = 0;
+        }
+        if (!changed) return;
+        soup_.clear();
+        markers_.clear();
+        available = false;
+        if (axis_) buildSoup(side_ == Side::Inner ? axis_->inner : axis_->outer);
     }
 
     void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
-        if (pass != DrawPass::Surfaces) return;
-        MeshStyle s;
-        s.flat = true;
-        s.boxClip = side_ == Side::Outer;
-        ctx.mesh(soup_, color, opacity, s);
+        if (pass == DrawPass::Surfaces) {
+            MeshStyle s;
+            s.flat = true;
+            s.boxClip = side_ == Side::Outer;
+            s.colorMode = byStatus_ ? 1 : 0;
+            ctx.mesh(soup_, color, opacity, s);
+        } else if (pass == DrawPass::Features && byStatus_) {
+            LineStyle s;
+            s.colorMode = 1;
+            s.pointSize = 0.8f * ctx.pointSize;
+            s.roundPoints = true;
+            s.depthBias = 2e-3f;
+            ctx.lines(markers_, color, 1.0f, s);
+        }
     }
 
     int exportObj(const std::string& prefix, const PipelineResult& r) const override {
@@ -59,6 +81,22 @@ public:
 
     bool hasOpacitySlider() const override { return true; }
 
+    void panelRow(PanelContext&) override {
+        if (!visible) return;
+        ImGui::Indent();
+        ImGui::Checkbox("colour by sphere status", &byStatus_);
+        if (byStatus_) {
+            const char* names[] = {"conv", "unb", "focal", "cap", "sing"};
+            for (int i = 0; i < kSphereStatusCount; ++i) {
+                if (i == 1) continue;  // unbounded spheres have no soup vertex
+                const glm::vec3 c = sphereStatusColor(i);
+                ImGui::SameLine();
+                ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1.0f), "%s", names[i]);
+            }
+        }
+        ImGui::Unindent();
+    }
+
     void panelStatistics(PanelContext&) override {
         ImGui::Text("%s MA: %d tris (%d dropped)", name(), triangles_, dropped_);
         ImGui::Text("%s spheres: conv %d unb %d focal %d sing %d cap %d", name(), status_[0], status_[1], status_[2],
@@ -67,20 +105,43 @@ public:
 
 private:
     const char* name() const { return side_ == Side::Inner ? "inner" : "outer"; }
+    const std::vector<MedialSphere>& sideSpheres() const {
+        return side_ == Side::Inner ? spheres_->inner : spheres_->outer;
+    }
+
+    // Soup vertex I's colour by status (the layer colour for converged spheres).
+    glm::vec4 statusColor(std::size_t i) const {
+        if (!spheres_ || i >= sideSpheres().size()) return glm::vec4(color, 1.0f);
+        const int st = int(sideSpheres()[i].status);
+        return glm::vec4(st == 0 ? 0.55f * color + 0.3f : sphereStatusColor(st), 1.0f);
+    }
 
     void buildSoup(const MedialSoup& s) {
         std::vector<Vertex> v;
         v.reserve(s.triangles.size() * 3);
+        std::vector<Vertex> marks;
+        if (spheres_) {
+            const auto& spheres = sideSpheres();
+            for (std::size_t i = 0; i < spheres.size() && i < s.points.size(); ++i)
+                if (spheres[i].status == SphereStatus::Focal || spheres[i].status == SphereStatus::Singular) {
+                    Vertex m;
+                    m.pos = toGlm(s.points[i]);
+                    m.color = glm::vec4(sphereStatusColor(int(spheres[i].status)), 1.0f);
+                    marks.push_back(m);
+                }
+        }
+        markers_.upload(marks, GL_POINTS);
         for (const Tri& t : s.triangles) {
             const glm::vec3 a = toGlm(s.points[std::size_t(t[0])]), b = toGlm(s.points[std::size_t(t[1])]),
                             c = toGlm(s.points[std::size_t(t[2])]);
             glm::vec3 n = glm::cross(b - a, c - a);
             const float len = glm::length(n);
             n = len > 0 ? n / len : glm::vec3(0, 0, 1);
-            for (const glm::vec3& p : {a, b, c}) {
+            for (std::size_t k = 0; k < 3; ++k) {
                 Vertex x;
-                x.pos = p;
+                x.pos = k == 0 ? a : k == 1 ? b : c;
                 x.normal = n;
+                x.color = statusColor(std::size_t(t[k]));
                 v.push_back(x);
             }
         }
@@ -93,7 +154,8 @@ private:
     Side side_;
     std::shared_ptr<const MedialAxis> axis_;
     std::shared_ptr<const MedialSpheres> spheres_;
-    GpuMesh soup_;
+    GpuMesh soup_, markers_;  // markers: medial points of focal and singular spheres
+    bool byStatus_ = false;
     int triangles_ = 0, dropped_ = 0;
     std::array<int, kSphereStatusCount> status_{};  // spheres of this side, by SphereStatus
 };

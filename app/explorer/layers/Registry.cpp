@@ -12,6 +12,7 @@ namespace explorer {
     X(makeExtraordinaryLayer,   "extraordinary", "Extraordinary vertices",    true,  (1.0f, 0.5f, 0.1f),    1.0f)  \
     X(makeSurfaceLayer,         "surface",       "Limit surface",             true,  (0.72f, 0.76f, 0.82f), 1.0f)  \
     X(makeTessWireLayer,        "tess-wire",     "Tessellation wireframe",    false, (0.25f, 0.25f, 0.3f),  0.6f)  \
+    X(makeGregoryLayer,         "gregory",       "Gregory cap footprint",     false, (0.0f, 0.9f, 0.35f),   1.0f)  \
     X(makeInnerMedialAxisLayer, "ma-inner",      "Inner medial axis",         false, (0.86f, 0.22f, 0.18f), 1.0f)  \
     X(makeOuterMedialAxisLayer, "ma-outer",      "Outer medial axis",         false, (0.18f, 0.42f, 0.92f), 1.0f)  \
     X(makeEpsLayer,             "eps",           "eps-sampled mesh (depth)",  false, (0.9f, 0.9f, 0.9f),    1.0f)  \

@@ -52,10 +52,28 @@ void Scene::applyLayerList(const std::string& list) {
     if (!any) throw InputError("--layers is empty");
 }
 
-void Scene::rebuild(const PipelineResult& r) {
+bool Scene::wantsComparison() const {
+    for (const auto& l : layers_)
+        if (l->visible && l->wantsComparison()) return true;
+    return false;
+}
+
+namespace {
+// A comparison run goes with R when it is of the same mesh file and parameters except the
+// evaluator (the worker may still be on an older run).
+bool matches(const PipelineResult& r, const PipelineResult& c) {
+    const PipelineParams &a = r.params, &b = c.params;
+    return a.meshPath == b.meshPath && a.level == b.level && a.startLevel == b.startLevel && a.tolExp == b.tolExp &&
+           a.approxLevelSmooth == b.approxLevelSmooth && a.displayLevel == b.displayLevel &&
+           a.evaluator != b.evaluator && r.mesh && c.mesh && r.mesh->mesh.points == c.mesh->mesh.points;
+}
+}  // namespace
+
+void Scene::rebuild(const PipelineResult& r, std::shared_ptr<const PipelineResult> comparison) {
     const auto t0 = std::chrono::steady_clock::now();
     if (r.mesh.get() != lastMesh_) picked_ = -1;
     lastMesh_ = r.mesh.get();
+    comparison_ = comparison && matches(r, *comparison) ? std::move(comparison) : nullptr;
     for (auto& l : layers_) l->build(r, *this);
     glm::vec3 blo(std::numeric_limits<float>::max()), bhi(-std::numeric_limits<float>::max());
     bool any = false;

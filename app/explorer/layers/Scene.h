@@ -33,7 +33,14 @@ public:
     void applyLayerList(const std::string& list);
 
     // Rebuilds the layers whose inputs in R changed; a new control mesh clears the pick.
-    void rebuild(const medialoop::PipelineResult& r);
+    // COMPARISON (may be null): the run with the other evaluator, kept for the layers.
+    void rebuild(const medialoop::PipelineResult& r,
+                 std::shared_ptr<const medialoop::PipelineResult> comparison = nullptr);
+    // The comparison run of the last rebuild() if it is of the same control mesh and
+    // display level as the shown one and has the other evaluator, else null.
+    const medialoop::PipelineResult* comparison() const { return comparison_.get(); }
+    // Some visible layer shows the comparison run.
+    bool wantsComparison() const;
     double rebuildSeconds = 0;
 
     // Scene box: union of the layers' bounds (control mesh, display tessellation).
@@ -60,6 +67,7 @@ private:
     std::vector<std::unique_ptr<Layer>> layers_;
     int picked_ = -1;
     const void* lastMesh_ = nullptr;
+    std::shared_ptr<const medialoop::PipelineResult> comparison_;
     struct CachedLocator {
         std::shared_ptr<const medialoop::Tessellation> tessellation;
         std::unique_ptr<medialoop::TessellationLocator> locator;

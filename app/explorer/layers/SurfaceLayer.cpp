@@ -1,10 +1,13 @@
 // "surface": the limit surface as the display tessellation the worker computed
 // (PipelineResult::display), coloured uniformly, per patch, by extraordinary patches, or by
-// lfs at its vertices (PipelineResult::displayLfs, viridis, with legend, range and log).
-// Aliases "patches", "ev-patches" and "lfs" switch it on in that colouring.
+// lfs at its vertices (PipelineResult::displayLfs, viridis, with legend, range and log), or by
+// lfs(exact) - lfs(Bfr) against the comparison run (LfsDifference.h, diverging map symmetric
+// about 0). Aliases "patches", "ev-patches", "lfs" and "lfs-diff" switch it on in that colouring.
 #include "layers/Layer.h"
 
 #include "Colormap.h"
+#include "LfsDifference.h"
+#include "layers/Scene.h"
 
 #include "medialoop/mesh/MeshIO.h"
 
@@ -22,18 +25,30 @@ using namespace medialoop;
 
 namespace {
 
-enum class Coloring { Uniform, Patches, Extraordinary, Lfs };
+enum class Coloring { Uniform, Patches, Extraordinary, Lfs, LfsDiff };
 
 class SurfaceLayer final : public Layer {
 public:
     using Layer::Layer;
 
-    std::vector<std::string> aliases() const override { return {"patches", "ev-patches", "lfs"}; }
+    std::vector<std::string> aliases() const override { return {"patches", "ev-patches", "lfs", "lfs-diff"}; }
     void applyAlias(const std::string& name) override {
-        coloring_ = name == "patches" ? Coloring::Patches : name == "ev-patches" ? Coloring::Extraordinary : Coloring::Lfs;
+        coloring_ = name == "patches"      ? Coloring::Patches
+                    : name == "ev-patches" ? Coloring::Extraordinary
+                    : name == "lfs"        ? Coloring::Lfs
+                                           : Coloring::LfsDiff;
     }
+    bool wantsComparison() const override { return coloring_ == Coloring::LfsDiff; }
 
-    void build(const PipelineResult& r, const Scene&) override {
+    void build(const PipelineResult& r, const Scene& scene) override {
+        const PipelineResult* other = scene.comparison();
+        const auto otherLfs = other ? other->displayLfs : nullptr;
+        const bool diffChanged = otherLfs != otherLfs_ || r.displayLfs != lfs_ || r.display != display_;
+        otherLfs_ = otherLfs;
+        if (diffChanged) {
+            diff_ = lfsDifference(r, other);
+            diffRange_ = defaultDiffRange(diff_);
+        }
         const bool geomChanged = r.display != display_ || r.surface != surface_;
         const bool lfsChanged = geomChanged || r.displayLfs != lfs_;
         // A new run on the same control mesh keeps the user's lfs range.
@@ -47,8 +62,8 @@ public:
         if (lfsChanged) {
             buildLfs();
             if (keepRange && hasLfs_) lfsMin_ = keepMin, lfsMax_ = keepMax;
-            uploadColors();
         }
+        if (lfsChanged || diffChanged) uploadColors();
     }
 
     bool bounds(glm::vec3& lo, glm::vec3& hi) const override {
@@ -96,8 +111,9 @@ public:
 
     void panelSettings(PanelContext& ctx) override {
         int c = int(coloring_);
-        const char* modes[] = {"uniform", "patch colours", "extraordinary patches", "lfs (viridis)"};
-        if (ImGui::Combo("surface colour", &c, modes, 4)) {
+        const char* modes[] = {"uniform", "patch colours", "extraordinary patches", "lfs (viridis)",
+                               "lfs exact - bfr"};
+        if (ImGui::Combo("surface colour", &c, modes, 5)) {
             coloring_ = Coloring(c);
             uploadColors();
         }
@@ -116,6 +132,7 @@ public:
             }
             legend();
         }
+        if (coloring_ == Coloring::LfsDiff) diffPanel();
     }
 
     void panelStatistics(PanelContext&) override {
@@ -196,7 +213,6 @@ private:
         lfsMin_ = lfsDataMin_;
         lfsMax_ = lfsDataMax_;
         hasLfs_ = true;
-        double sum=0; for (float x : lfsPerVertex_) sum += x;
     }
 
     void uploadColors() {
@@ -223,6 +239,12 @@ private:
                     break;
                 }
                 case Coloring::Lfs: v.color = glm::vec4(base, 1.0f); break;
+                case Coloring::LfsDiff: {
+                    const int g = globalVertex_[i];
+                    v.color = diff_.perVertex.empty() ? glm::vec4(base * 0.6f, 1.0f)
+                                                      : glm::vec4(diverging(diff_.perVertex[std::size_t(g)] / diffRange_), 1.0f);
+                    break;
+                }
             }
             const int g = globalVertex_[i];
             v.scalar = g < int(lfsPerVertex_.size()) ? lfsPerVertex_[std::size_t(g)] : 0.0f;
@@ -255,7 +277,55 @@ private:
         ImGui::Text("%.3g", double(value(1.0f)));
     }
 
+    // The diverging bar over [-range, range] (units of D) and what the map shows.
+    void diffPanel() {
+        if (diff_.perVertex.empty()) {
+            ImGui::TextDisabled("lfs difference: %s", diff_.why.c_str());
+            return;
+        }
+        if (ImGui::DragFloat("diff range", &diffRange_, diffRange_ / 50.0f, 1e-12f, diff_.maxAbs * 2.0f, "%.2e D")) {
+            diffRange_ = std::max(diffRange_, 1e-12f);
+            uploadColors();
+        }
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        const ImVec2 p = ImGui::GetCursorScreenPos();
+        const float w = ImGui::GetContentRegionAvail().x, h = 14.0f;
+        const int n = 48;
+        for (int i = 0; i < n; ++i) {
+            const glm::vec3 a = diverging(2.0f * float(i) / float(n) - 1.0f),
+                            b = diverging(2.0f * float(i + 1) / float(n) - 1.0f);
+            const ImU32 ca = ImGui::ColorConvertFloat4ToU32(ImVec4(a.r, a.g, a.b, 1.0f));
+            const ImU32 cb = ImGui::ColorConvertFloat4ToU32(ImVec4(b.r, b.g, b.b, 1.0f));
+            dl->AddRectFilledMultiColor(ImVec2(p.x + w * float(i) / float(n), p.y),
+                                        ImVec2(p.x + w * float(i + 1) / float(n), p.y + h), ca, cb, cb, ca);
+        }
+        ImGui::Dummy(ImVec2(w, h));
+        ImGui::Text("%.2e", double(-diffRange_));
+        ImGui::SameLine(w * 0.5f - 4.0f);
+        ImGui::TextUnformatted("0");
+        ImGui::SameLine(std::max(w - 56.0f, 0.0f));
+        ImGui::Text("%.2e", double(diffRange_));
+        ImGui::TextWrapped("lfs(exact) - lfs(bfr) in D: red exact larger (%d vertices), blue smaller (%d); "
+                           "max |diff| %.2e",
+                           diff_.positive, diff_.negative, double(diff_.maxAbs));
+    }
+
+    // The 98th percentile of the nonzero |differences|: a few spike vertices would otherwise
+    // take the whole range and leave the rest of the map white.
+    static float defaultDiffRange(const LfsDifference& d) {
+        std::vector<float> mags;
+        for (float x : d.perVertex)
+            if (x != 0) mags.push_back(std::abs(x));
+        if (mags.empty()) return 1e-6f;
+        const std::size_t k = std::min(mags.size() - 1, std::size_t(0.98 * double(mags.size())));
+        std::nth_element(mags.begin(), mags.begin() + std::ptrdiff_t(k), mags.end());
+        return std::max(mags[k], 1e-12f);
+    }
+
     Coloring coloring_ = Coloring::Uniform;
+    LfsDifference diff_;
+    float diffRange_ = 1e-6f;
+    std::shared_ptr<const std::vector<double>> otherLfs_;
     std::shared_ptr<const Tessellation> display_;
     std::shared_ptr<const LimitSurface> surface_;
     std::shared_ptr<const std::vector<double>> lfs_;
