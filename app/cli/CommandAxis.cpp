@@ -6,12 +6,19 @@
 
 namespace medialoop::cli {
 
+// Each sphere mesh is an icosphere of 162 vertices and 320 faces (~20 kB of OBJ): 10000 of
+// them are a 200 MB file, which is as many as a viewer can show anyway.
+constexpr IntRange kSphereMeshes{"number of sphere meshes", 0, 10000};
+
 void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto a = std::make_shared<PipelineArgs>();
     auto spheres = std::make_shared<int>(0);
     auto* sub = app.add_subcommand("axis", "Compute the inner and outer medial axis (spheres, MA soups) and write them");
     addPipelineOptions(sub, *a, false);
-    sub->add_option("--spheres", *spheres, "Also write sphere meshes for N foot points")->check(CLI::NonNegativeNumber);
+    sub->add_option("--spheres", *spheres,
+                    "Also write sphere meshes for N foot points per side, spread over the bounded spheres (at most " +
+                        std::to_string(kSphereMeshes.hi) + ")")
+        ->check(rangeOf(kSphereMeshes));
     cmds.add(sub, [=, &g] {
         a->params.computeSampling = false;
         checkOutDir(a->outDir);
@@ -25,9 +32,19 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         writeSoupObj(out("ma_outer.obj"), r->axis->outer);
         writeSoupMa(out("ma_inner.ma"), r->axis->inner);
         writeSoupMa(out("ma_outer.ma"), r->axis->outer);
+        // A side whose spheres are all unbounded (the outside of a convex surface) has no
+        // sphere mesh: no file, and the count 0 says why.
+        std::string sphereText;
+        nlohmann::json sphereMeshes;
         if (*spheres > 0) {
-            writeSphereMeshes(out("spheres_inner_mesh.obj"), r->spheres->inner, *spheres);
-            writeSphereMeshes(out("spheres_outer_mesh.obj"), r->spheres->outer, *spheres);
+            const int inner = writeSphereMeshes(out("spheres_inner_mesh.obj"), r->spheres->inner, *spheres);
+            const int outer = writeSphereMeshes(out("spheres_outer_mesh.obj"), r->spheres->outer, *spheres);
+            sphereMeshes = {{"requested", *spheres}, {"inner", inner}, {"outer", outer}};
+            auto side = [](const char* name, int n) {
+                return n > 0 ? std::to_string(n) + " in spheres_" + name + "_mesh.obj"
+                             : std::string("none (no bounded ") + name + " sphere, no file)";
+            };
+            sphereText = "sphere meshes: inner " + side("inner", inner) + ", outer " + side("outer", outer) + "\n";
         }
         nlohmann::json j = {{"parameters", paramsJson(r->params)},
                             {"control_mesh", controlMeshJson(*r->mesh)},
@@ -36,6 +53,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"from_cache", r->axisFromCache},
                             {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
+        if (*spheres > 0) j["sphere_meshes"] = sphereMeshes;
         writeTextFile(out("summary.json"), j.dump(2) + "\n");
         const auto& ms = j["medial_axis"];
         report(g,
@@ -43,7 +61,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                    std::to_string(r->foot->vertices.size()) + " foot points" + (r->axisFromCache ? " (cached)" : "") +
                    "\n  inner: " + ms["inner"]["status"].dump() + ", " + ms["inner"]["triangles"].dump() +
                    " triangles\n  outer: " + ms["outer"]["status"].dump() + ", " + ms["outer"]["triangles"].dump() +
-                   " triangles\nwrote " + a->outDir + "/{spheres_*.csv, ma_*.obj, ma_*.ma, summary.json}\n",
+                   " triangles\n" + sphereText + "wrote " + a->outDir + "/{spheres_*.csv, ma_*.obj, ma_*.ma, summary.json}\n",
                j);
     });
 }

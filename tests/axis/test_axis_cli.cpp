@@ -3,6 +3,7 @@
 #include "support/Cli.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -100,6 +101,41 @@ TEST(AxisCli, ImpossibleParametersAreErrors) {
         EXPECT_EQ(runQuiet("axis " + kMesh + " " + p + " -o " + (t.path / "x").string()), 2) << p;
     EXPECT_FALSE(fs::exists(t.path / "x" / "summary.json"));
     EXPECT_EQ(runQuiet("axis /nonexistent.off -o " + (t.path / "x").string()), 2);
+}
+
+// --spheres N: more than the bounded spheres of a side writes all of them; a side without
+// any (the outside of a convex surface: every outer sphere is unbounded) gets no file rather
+// than an empty one; N beyond the stated maximum is an error before any computation.
+TEST(AxisCli, SphereMeshesCoverTheBoundedSpheresAndNothingEmpty) {
+    TempDir t;
+    const std::string ico = (t.path / "ico.off").string();
+    ASSERT_EQ(runQuiet("generate icosphere --level 1 -o " + ico), 0);
+    const fs::path out = t.path / "o";
+    ASSERT_EQ(runQuiet("axis " + ico + " -l 2 --no-cache -o " + out.string() + " --spheres 10000"), 0);
+    const nlohmann::json j = nlohmann::json::parse(slurp(out / "summary.json"));
+    const nlohmann::json& inner = j["medial_axis"]["inner"]["status"];
+    const nlohmann::json& outer = j["medial_axis"]["outer"]["status"];
+    long innerBounded = 0;
+    for (const auto& [status, n] : inner.items())
+        if (status != "unbounded") innerBounded += n.get<long>();
+    ASSERT_GT(innerBounded, 0);
+    ASSERT_LT(innerBounded, 10000);
+    EXPECT_EQ(outer.value("unbounded", 0L), j["medial_axis"]["outer"]["spheres"].get<long>());  // convex
+    EXPECT_EQ(j["sphere_meshes"]["inner"].get<long>(), innerBounded);
+    EXPECT_EQ(j["sphere_meshes"]["outer"].get<long>(), 0);
+    EXPECT_FALSE(fs::exists(out / "spheres_outer_mesh.obj"));
+    // One 162-vertex icosphere per bounded inner sphere.
+    std::istringstream obj(slurp(out / "spheres_inner_mesh.obj"));
+    long vertices = 0;
+    for (std::string line; std::getline(obj, line);) vertices += line.rfind("v ", 0) == 0;
+    EXPECT_EQ(vertices, 162 * innerBounded);
+
+    const CliResult r = runCli("axis " + ico + " -l 2 --no-cache -o " + (t.path / "x").string() + " --spheres 1000000000");
+    EXPECT_EQ(r.exitCode, 2);
+    const std::vector<std::string> err = lines(r.err);
+    ASSERT_EQ(err.size(), 1u) << r.err;
+    EXPECT_EQ(err[0], "medialoop: error: --spheres: number of sphere meshes must be in [0, 10000], got 1000000000");
+    EXPECT_FALSE(fs::exists(t.path / "x"));
 }
 
 // SIGTERM or SIGINT during the computation: the command stops within a progress step, says so

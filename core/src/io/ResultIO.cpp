@@ -54,13 +54,14 @@ void writeSoupMa(const std::string& path, const MedialSoup& soup) {
     writeTextFile(path, o.str());
 }
 
-void writeSphereMeshes(const std::string& path, const std::vector<MedialSphere>& spheres, int count) {
+int writeSphereMeshes(const std::string& path, const std::vector<MedialSphere>& spheres, int count) {
     const TriMesh unit = makeIcosphere(2);
     TriMesh all;
     std::vector<std::size_t> picked;
     for (std::size_t i = 0; i < spheres.size(); ++i)
         if (spheres[i].status != SphereStatus::Unbounded) picked.push_back(i);
     const std::size_t n = std::min<std::size_t>(picked.size(), std::size_t(std::max(0, count)));
+    if (n == 0) return 0;  // an empty OBJ would look like a failed write
     for (std::size_t j = 0; j < n; ++j) {
         const MedialSphere& m = spheres[picked[j * picked.size() / n]];
         const int base = int(all.points.size());
@@ -68,6 +69,7 @@ void writeSphereMeshes(const std::string& path, const std::vector<MedialSphere>&
         for (const Tri& t : unit.faces) all.faces.push_back({t[0] + base, t[1] + base, t[2] + base});
     }
     writeObj(path, all);
+    return int(n);
 }
 
 void writeEpsMesh(const std::string& path, const EpsSampling& eps) {

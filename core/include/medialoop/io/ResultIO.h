@@ -18,8 +18,9 @@ void writeSoupObj(const std::string& path, const MedialSoup& soup);
 // "nv ne nf", then "v x y z r", "e i j", "f i j k".
 void writeSoupMa(const std::string& path, const MedialSoup& soup);
 
-// Sphere meshes (icospheres) for COUNT foot points spread evenly over the list.
-void writeSphereMeshes(const std::string& path, const std::vector<MedialSphere>& spheres, int count);
+// Sphere meshes (icospheres) for COUNT bounded spheres spread evenly over the list (all of
+// them if fewer). Returns how many were written; with none, no file is written at all.
+int writeSphereMeshes(const std::string& path, const std::vector<MedialSphere>& spheres, int count);
 
 // eps mesh coloured by depth; points CSV patch,u,v,x,y,z,depth,lfs; depth sidecar.
 void writeEpsMesh(const std::string& path, const EpsSampling& eps);
