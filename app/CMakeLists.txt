@@ -5,6 +5,8 @@ target_link_libraries(medialoop_app_common PUBLIC medialoop_core CLI11::CLI11)
 target_compile_options(medialoop_app_common PRIVATE ${MEDIALOOP_WARNINGS})
 
 add_subdirectory(cli)
+include(GNUInstallDirs)
+install(TARGETS medialoop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(MEDIALOOP_BUILD_EXPLORER)
   add_subdirectory(explorer)
 endif()

@@ -36,6 +36,7 @@ set_target_properties(medialoop_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Everything except main() lives in a library so the screenshot tests could reuse pieces.
 add_library(medialoop_explorer_lib STATIC
   Camera.cpp
+  DataDirs.cpp
   Colormap.cpp
   ShaderProgram.cpp
   GpuMesh.cpp
@@ -77,8 +78,8 @@ target_link_libraries(medialoop_explorer_lib PUBLIC
   medialoop_core medialoop_app_common medialoop_glad PkgConfig::IMGUI PkgConfig::GLFW3 PkgConfig::OSMESA
   ${STB_LIBRARY} nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_options(medialoop_explorer_lib PRIVATE ${MEDIALOOP_WARNINGS})
-# Shaders are read at run time from the source tree (edit, press Reload in the panel);
-# --shader-dir overrides it.
+# Shaders are read at run time: from <exe dir>/../share/medialoop/shaders when installed, else
+# from the source tree (edit, press Reload in the panel); --shader-dir overrides it (DataDirs.h).
 target_compile_definitions(medialoop_explorer_lib PUBLIC
   MEDIALOOP_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
   MEDIALOOP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
@@ -88,3 +89,11 @@ add_executable(medialoop-explorer main.cpp)
 target_link_libraries(medialoop-explorer PRIVATE medialoop_explorer_lib)
 target_compile_options(medialoop-explorer PRIVATE ${MEDIALOOP_WARNINGS})
 set_target_properties(medialoop-explorer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# cmake --install <build> [--prefix P]: P/bin/medialoop-explorer, P/share/medialoop/shaders
+# and .../assets, where DataDirs.h looks first. (The medialoop CLI installs from app/.)
+include(GNUInstallDirs)
+install(TARGETS medialoop-explorer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/medialoop/shaders)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/medialoop/assets
+  FILES_MATCHING PATTERN "*.off" PATTERN "*.obj" PATTERN "*.ply" PATTERN "*.stl" PATTERN "*.md")

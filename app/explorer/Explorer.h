@@ -2,6 +2,7 @@
 // Application state shared by the window and headless modes: pipeline model, scene
 // (layers), renderer, camera, panel state, input handling.
 #include "Camera.h"
+#include "DataDirs.h"
 #include "Model.h"
 #include "Renderer.h"
 #include "layers/Scene.h"
@@ -19,8 +20,8 @@ struct ExplorerOptions {
     std::string meshPath;
     std::string cameraPath = "camera.json";
     bool cameraFromFile = false;
-    std::string shaderDir = MEDIALOOP_SHADER_DIR;
-    std::string assetsDir = MEDIALOOP_ASSETS_DIR;
+    std::string shaderDir = defaultShaderDir();  // installed share/ first, then the source tree
+    std::string assetsDir = defaultAssetsDir();
     std::string screenshotPath = "medialoop-screenshot.png";
     std::string exportPrefix = "medialoop-export";
     int displayLevel = 8;

@@ -357,6 +357,33 @@ TEST_F(ExplorerScreenshots, SphereStatusColouring) {
     });
 }
 
+// An installed binary finds its shaders in <exe dir>/../share/medialoop/shaders (the layout
+// cmake --install writes), a build tree's binary the source tree's; both render.
+TEST_F(ExplorerScreenshots, ShadersNextToAnInstalledBinary) {
+    const fs::path prefix = out() / "install-prefix";
+    fs::remove_all(prefix);
+    fs::create_directories(prefix / "bin");
+    fs::copy_file(EXPLORER_BIN, prefix / "bin" / "medialoop-explorer");
+    fs::create_directories(prefix / "share" / "medialoop");
+    fs::copy(fs::path(SCREENSHOT_DIR).parent_path() / "shaders", prefix / "share" / "medialoop" / "shaders");
+    const fs::path log = out() / "installed.log";
+    const std::string bin = (prefix / "bin" / "medialoop-explorer").string();
+    ASSERT_EQ(std::system(("'" + bin + "' --help > '" + log.string() + "' 2>&1").c_str()), 0);
+    std::ifstream f(log);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("--shader-dir TEXT=" + (prefix / "share" / "medialoop" / "shaders").string()), std::string::npos)
+        << text;
+    const fs::path png = out() / "installed.png";
+    fs::remove(png);
+    const std::string cmd = "cd '" + out().string() + "' && '" + bin +
+                            "' --headless --no-cache --size 160x120 --mesh cuboid.obj --screenshot '" + png.string() +
+                            "' > '" + log.string() + "' 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    Image img;
+    ASSERT_TRUE(loadPng(png.string(), img));
+    EXPECT_GT(1.0 - backgroundFraction(img), 0.05) << "the installed binary drew nothing";
+}
+
 // The layer registry drives --layers: an unknown name lists every key and alias in the
 // registry's order, and exits 2 without an image.
 TEST_F(ExplorerScreenshots, UnknownLayerListsTheRegistry) {

@@ -159,7 +159,7 @@ public:
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(ev.singular() ? "unb" : "bnd");
             ImGui::TableNextColumn();
-            ImGui::Text("%.3f", ev.eigen.alpha);
+            ImGui::Text("%.2f", ev.eigen.alpha);
             ImGui::TableNextColumn();
             radiusCell(sphereAt(r, ev.vertex, true), D);
             ImGui::TableNextColumn();

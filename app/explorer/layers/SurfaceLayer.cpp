@@ -120,7 +120,7 @@ public:
         int dl = ctx.displayLevel;
         if (ImGui::SliderInt("display level", &dl, 2, 16) && dl != ctx.displayLevel && ctx.setDisplayLevel)
             ctx.setDisplayLevel(dl);
-        if (hasLfs_) {
+        if (hasLfs_ && coloring_ != Coloring::LfsDiff) {  // the difference map has its own range
             ImGui::Checkbox("log lfs", &lfsLog_);
             ImGui::DragFloatRange2("lfs range", &lfsMin_, &lfsMax_, (lfsDataMax_ - lfsDataMin_) / 200.0f,
                                    lfsDataMin_ * 0.0f, lfsDataMax_ * 2.0f, "%.4g");
