@@ -90,6 +90,11 @@ const std::vector<BadCase> kBadCases = {
     {"negative_vertex_count_binary.off", "negative vertex count -1 in the header"},
     {"huge_face_count.ply", "element 'face' declares 3000000000 items, more than the"},
     {"huge_vertex_count_binary.ply", "element 'vertex' declares 100000000 items, more than the"},
+    // Counts inside the data, which CGAL also resizes to before reading (found by fuzzing).
+    {"huge_face_size.off", "face 0 declares 1000000000 vertices, more than the file's 222 bytes can hold"},
+    {"huge_list_count.ply", "face 0 has a 'vertex_indices' list of 4000000000 values, more than the"},
+    {"negative_list_count_binary.ply", "face 1 has a 'vertex_indices' list of 18446744073709551615 values"},
+    {"integer_coordinate.ply", "vertex property 'z' has type int, expected float or double"},  // CGAL: null deref
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};

@@ -1,22 +1,27 @@
 #pragma once
-// Pre-checks of OFF and PLY headers before CGAL reads the file. CGAL (Debian's 5.5) sizes its
-// vectors from the header's counts before it reads a single element, so a 40-byte file that
-// declares 2^31 vertices makes it allocate gigabytes; and its PLY reader crashes on a property
-// before any element. These checks read only the header and refuse, with one line, counts that
-// the rest of the file cannot hold: every element needs at least a few bytes of the file.
+// Pre-checks of OFF and PLY files before CGAL reads them. CGAL (Debian's 5.5) sizes its
+// vectors from counts in the file before it reads what they count: the header's vertex and
+// face counts, and each face's vertex count; so a 40-byte file that declares 2^31 vertices or
+// one face of 10^9 vertices makes it allocate gigabytes. Its PLY reader also dereferences null
+// for a property before any element or a vertex coordinate that is not float or double. These
+// checks walk the file with the same reads as CGAL but store nothing, and refuse, with one
+// line, a count that the rest of the file cannot hold.
 #include <cstdint>
 #include <string>
 
 namespace medialoop {
 
-// Throws InputError when the OFF header's vertex or face count is negative or larger than the
-// bytes after the header can hold (ASCII: 2 bytes per coordinate and per face; binary: 4).
-// Leaves headers it cannot parse to CGAL, which then fails with the generic message.
+// Throws InputError when the OFF header's vertex or face count is negative or more than the
+// bytes after the header can hold (ASCII: 2 bytes per coordinate and per face; binary: 4), or
+// a face's vertex count is more than the file can hold. Reads with CGAL's File_scanner_OFF;
+// leaves files it cannot parse to CGAL, which then fails with the generic message.
 void checkOffHeader(const std::string& path, std::uintmax_t fileSize);
 
-// Throws InputError for a property before any element, a negative element count, or element
-// counts whose items (binary: the properties' sizes; ASCII: 2 bytes per property; at least
-// one byte per item) do not fit in the bytes after end_header.
+// Throws InputError for a property before any element, a negative element count, element
+// counts whose items (binary: the properties' sizes; ASCII: 2 bytes per value; at least one
+// byte per item) do not fit in the bytes after end_header, a vertex x/y/z that is not float
+// or double (a halfedge source/target not uint), or a list whose count the bytes left cannot
+// hold.
 void checkPlyHeader(const std::string& path, std::uintmax_t fileSize);
 
 }  // namespace medialoop
