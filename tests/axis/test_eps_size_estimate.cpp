@@ -1,0 +1,84 @@
+// The eps-sampling size estimate (sampling/EpsSizeEstimate.h) against the sampling itself: the
+// CLI refuses an eps whose estimate exceeds kEpsTriangleLimit, so the estimate must be near
+// the real count where it can be checked, grow as eps^-2, and stay finite and fast where the
+// sampling could never finish.
+#include "AxisTestUtil.h"
+
+#include "medialoop/mesh/ShapeGenerators.h"
+#include "medialoop/sampling/EpsSizeEstimate.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+using namespace axistest;
+
+namespace {
+
+TriMesh shapeMesh(const std::string& name) {
+    if (name == "torus24x12") return makeTorus(3, 1, 24, 12);
+    if (name == "cuboid") return makeCuboid(2, 1, 1);
+    return loadControlMesh(asset(name + ".off")).mesh;
+}
+
+const AxisRun& axisOf(const std::string& name) {
+    static std::map<std::string, AxisRun> runs;
+    auto it = runs.find(name);
+    if (it == runs.end()) it = runs.emplace(name, runAxis(shapeMesh(name), 3)).first;
+    return it->second;
+}
+
+struct SizeCase {
+    const char* shape;
+    double eps;
+};
+
+class EpsSizeEstimateCase : public ::testing::TestWithParam<SizeCase> {};
+
+TEST_P(EpsSizeEstimateCase, IsWithinAFactorTwoOfTheSampling) {
+    const SizeCase c = GetParam();
+    const AxisRun& run = axisOf(c.shape);
+    EpsSamplingOptions o;
+    o.eps = c.eps;
+    const double estimate = estimateEpsTriangles(*run.surface, *run.lfs, o);
+    const double actual = double(computeEpsSampling(*run.surface, *run.lfs, o).triangles.size());
+    std::printf("%s eps %.3g: estimate %.0f, sampling %.0f triangles (ratio %.2f)\n", c.shape, c.eps, estimate, actual,
+                estimate / actual);
+    EXPECT_LT(estimate, 2 * actual);
+    EXPECT_GT(estimate, 0.5 * actual);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, EpsSizeEstimateCase,
+                         ::testing::Values(SizeCase{"cuboid", 0.5}, SizeCase{"cuboid", 0.2},
+                                           SizeCase{"torus24x12", 0.2}, SizeCase{"eight400", 0.5},
+                                           SizeCase{"hand480", 0.5}),
+                         [](const ::testing::TestParamInfo<SizeCase>& info) {
+                             return std::string(info.param.shape) + "_eps" +
+                                    std::to_string(int(std::lround(info.param.eps * 100)));
+                         });
+
+// Halving eps quadruples the estimate (once the sampling is well below one triangle per
+// patch); eps = 1e-6 and 1e-300 are answered in well under a second with finite counts far
+// above the limit (the tau_mesh floor bounds them), not by running the sampling.
+TEST(EpsSizeEstimate, GrowsAsEpsToTheMinusTwoAndIsFastAndFiniteForTinyEps) {
+    const AxisRun& run = axisOf("eight400");
+    EpsSamplingOptions o;
+    o.eps = 0.01;
+    const double at01 = estimateEpsTriangles(*run.surface, *run.lfs, o);
+    o.eps = 0.005;
+    const double at005 = estimateEpsTriangles(*run.surface, *run.lfs, o);
+    EXPECT_NEAR(at005 / at01, 4.0, 0.4);
+    for (double eps : {1e-6, 1e-300}) {
+        o.eps = eps;
+        const auto t0 = std::chrono::steady_clock::now();
+        const double n = estimateEpsTriangles(*run.surface, *run.lfs, o);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        EXPECT_TRUE(std::isfinite(n)) << eps;
+        EXPECT_GT(n, 1000 * kEpsTriangleLimit) << eps;
+        EXPECT_LT(s, 1.0) << eps;
+    }
+}
+
+}  // namespace
