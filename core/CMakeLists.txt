@@ -32,6 +32,7 @@ medialoop_layer(surface
   SOURCES src/surface/LimitSurface.cpp src/surface/BfrEvaluator.cpp src/surface/ExactLoopEvaluator.cpp src/surface/Tessellation.cpp
           src/surface/PatchSampleGrid.cpp src/surface/PatchClosestPoint.cpp src/surface/PatchBvh.cpp
           src/surface/TessellationLocator.cpp src/surface/GregoryFootprint.cpp
+          src/surface/SingularGrading.cpp
   PUBLIC medialoop_mesh PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 
 medialoop_layer(medial

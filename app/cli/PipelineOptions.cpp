@@ -15,6 +15,11 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
     sub->add_option("-l,--level", p.level, "Foot-point tessellation level l")
         ->check(rangeOf(kFootLevel))
         ->capture_default_str();
+    sub->add_option("--singular-rings", p.singularRings,
+                    "Rings of extra foot points toward each singular extraordinary vertex (valence 3, >= 7), at "
+                    "parameter distances 2^-1 ... 2^-N of the foot spacing; 0: uniform foot points")
+        ->check(rangeOf(kSingularRings))
+        ->capture_default_str();
     sub->add_option("--start-level", p.startLevel, "Newton start-value tessellation level l'")
         ->check(rangeOf(kStartLevel))
         ->capture_default_str();
@@ -90,7 +95,7 @@ void prepareOutDir(const std::string& dir) {
 }
 
 nlohmann::json paramsJson(const PipelineParams& p) {
-    return {{"mesh", p.meshPath},   {"level", p.level},   {"start_level", p.startLevel},
+    return {{"mesh", p.meshPath},   {"level", p.level},   {"singular_rings", p.singularRings}, {"start_level", p.startLevel},
             {"tol_exp", p.tolExp},  {"eps", p.eps}, {"delta_over_D", p.delta},       {"approx_level_smooth", p.approxLevelSmooth},
             {"search", p.search == RadiusSearch::Bisection ? "bisection" : "shrinking"},
             {"evaluator", LimitSurface::toString(p.evaluator)}};

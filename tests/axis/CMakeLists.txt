@@ -12,5 +12,6 @@ target_compile_definitions(test_sample_cli PRIVATE MEDIALOOP_CLI="$<TARGET_FILE:
 add_dependencies(test_sample_cli medialoop)
 medialoop_add_test(test_pipeline)
 medialoop_add_test(test_ev_study)
+medialoop_add_test(test_singular_grading LIBS CGAL::CGAL)
 target_compile_definitions(test_ev_study PRIVATE MEDIALOOP_CLI="$<TARGET_FILE:medialoop>")
 add_dependencies(test_ev_study medialoop)

@@ -4,6 +4,7 @@
 #include "medialoop/base/Errors.h"
 #include "medialoop/medial/MedialAxisCache.h"
 #include "medialoop/surface/PatchBvh.h"
+#include "medialoop/surface/SingularGrading.h"
 
 #include <chrono>
 
@@ -14,6 +15,7 @@ using Clock = std::chrono::steady_clock;
 
 void checkParams(const PipelineParams& p) {
     checkRange(kFootLevel, p.level);
+    checkRange(kSingularRings, p.singularRings);
     checkRange(kStartLevel, p.startLevel);
     checkRange(kTolExp, p.tolExp);
     checkEps(p.eps);
@@ -57,14 +59,19 @@ std::shared_ptr<const PipelineResult> runPipeline(
             if (sameSurface && prev->display && pp->displayLevel == params.displayLevel) res->display = prev->display;
             else res->display = std::make_shared<Tessellation>(tessellate(*res->surface, params.displayLevel, {}, cancel));
         }
-        if (sameSurface && prev->foot && pp->level == params.level) res->foot = prev->foot;
-        else timed("tessellation", [&] { res->foot = std::make_shared<Tessellation>(tessellate(*res->surface, params.level, progress, cancel)); });
+        const bool sameFoot = sameSurface && prev->foot && pp->level == params.level &&
+                              pp->singularRings == params.singularRings;
+        if (sameFoot) res->foot = prev->foot;
+        else timed("tessellation", [&] {
+            res->foot = std::make_shared<Tessellation>(gradeTowardSingularVertices(
+                *res->surface, tessellate(*res->surface, params.level, progress, cancel), params.singularRings, cancel));
+        });
         if (!params.computeAxis) {
             res->finished = true;
             publish();
             return res;
         }
-        const bool sameAxis = sameSurface && prev->spheres && pp->level == params.level &&
+        const bool sameAxis = sameFoot && prev->spheres &&
                               pp->startLevel == params.startLevel && pp->tolExp == params.tolExp &&
                               pp->search == params.search;
         if (sameSurface && prev->bvh && pp->startLevel == params.startLevel) res->bvh = prev->bvh;
@@ -75,7 +82,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
             res->axisFromCache = prev->axisFromCache;
         } else {
             MedialAxisKey key{hashMesh(res->mesh->mesh), params.level, params.startLevel, params.tolExp,
-                              params.approxLevelSmooth, params.search, params.evaluator};
+                              params.approxLevelSmooth, params.search, params.evaluator, params.singularRings};
             const std::string dir = params.cacheDir.empty() ? defaultCacheDir() : params.cacheDir;
             if (params.useCache) {
                 if (auto cached = loadCachedSpheres(dir, key, res->foot->vertices.size())) {

@@ -13,6 +13,7 @@ struct MedialAxisKey {
     int level = 0, startLevel = 0, tolExp = 0, approxLevelSmooth = 0;
     RadiusSearch search = RadiusSearch::ShrinkingBall;
     LimitSurface::Evaluator evaluator = LimitSurface::Evaluator::Bfr;
+    int singularRings = 0;  // foot points graded toward singular EVs (SingularGrading.h)
     std::uint64_t hash() const;
 };
 

@@ -17,6 +17,7 @@ struct EpsSampling;
 struct PipelineParams {
     std::string meshPath;
     int level = 4;            // l: foot-point tessellation level
+    int singularRings = 6;    // foot-point rings toward singular EVs (SingularGrading.h), 0: uniform
     int startLevel = 16;      // l': Newton start values
     int tolExp = 6;           // m: tau_mesh = D 10^-m
     double eps = 0.5;         // eps in (0, 1]

@@ -14,6 +14,7 @@ struct SurfaceSample {
 
 struct Tessellation {
     int level = 1;
+    int singularRings = 0;                 // > 0: graded toward singular EVs (SingularGrading.h)
     std::vector<SurfaceSample> vertices;
     std::vector<Tri> triangles;            // oriented like the control mesh (outward)
     std::vector<int> trianglePatch;        // patch each triangle lies on
