@@ -147,10 +147,21 @@ void Explorer::pickVertex(int v) {
     if (shown) scene.pick(*shown, v);
 }
 
-void Explorer::frameBox(const glm::vec3& lo, const glm::vec3& hi) {
-    camera.frame(lo, hi);
-    // frame() sets the clip planes to the box; keep the rest of the scene in front of the far one.
+bool Explorer::focusVertex(int v) {
+    if (!shown || !shown->mesh || v < 0 || std::size_t(v) >= shown->mesh->mesh.points.size()) return false;
+    Vec3 p = shown->mesh->mesh.points[std::size_t(v)];
+    if (shown->foot && std::size_t(v) < shown->foot->vertices.size()) p = shown->foot->vertices[std::size_t(v)].geom.p;
+    const float half = kFocusFraction * float(shown->mesh->stats.diameter);
+    const Camera home = camera;
+    camera.frame(toGlm(p) - glm::vec3(half), toGlm(p) + glm::vec3(half));
+    camera.homeTarget = home.homeTarget;
+    camera.homeDistance = home.homeDistance;
+    camera.homeYaw = home.homeYaw;
+    camera.homePitch = home.homePitch;
+    // frame() fits the clip planes to the box; keep the rest of the scene before the far one.
     camera.sceneRadius = std::max(camera.sceneRadius, 0.5f * scene.size());
+    pickVertex(v);
+    return true;
 }
 
 void Explorer::notify(const std::string& msg) {

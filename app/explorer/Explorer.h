@@ -62,8 +62,11 @@ public:
     void drawPanel(int w, int h);  // ImGui calls; Panel.cpp
     void pickAt(float px, float py, int w, int h);
     void pickVertex(int v);
-    // Camera onto the box [LO, HI] from the current direction, far plane kept on the scene.
-    void frameBox(const glm::vec3& lo, const glm::vec3& hi);
+    // Camera onto a box of +-kFocusFraction D around control vertex V's limit point (foot
+    // vertex V: the foot tessellation lists the control vertices first), from the current
+    // direction, and picks it; the home view (R) stays the scene's. False if V is no vertex.
+    bool focusVertex(int v);
+    static constexpr float kFocusFraction = 0.03f;
     void saveScreenshot(const std::string& path, int w, int h);
     void exportObj();
     void notify(const std::string& msg);

@@ -92,8 +92,7 @@ void Explorer::drawPanel(int w, int h) {
     PanelContext ctx;
     ctx.shown = shown.get();
     ctx.comparison = scene.comparison();
-    ctx.frameBox = [this](const glm::vec3& lo, const glm::vec3& hi) { frameBox(lo, hi); };
-    ctx.pickFootVertex = [this](int v) { pickVertex(v); };
+    ctx.focusVertex = [this](int v) { focusVertex(v); };
     ctx.hideTimings = opt.hideTimings;
     ctx.displayLevel = opt.displayLevel;
     ctx.setDisplayLevel = [this](int level) { setDisplayLevel(level); };

@@ -80,7 +80,7 @@ void cbKey(GLFWwindow*, int key, int, int action, int mods) {
     g_app->onKey(key, (mods & GLFW_MOD_CONTROL) != 0);
 }
 
-int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex,
+int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex, int focusVertex,
                 const std::string& layerList) {
     HeadlessContext ctx(w, h);
     if (!layerList.empty()) app.scene.applyLayerList(layerList);
@@ -97,6 +97,8 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
                  std::to_string(app.shown->foot ? app.shown->foot->vertices.size() : 0) + " foot points)");
         app.pickVertex(pickVertex);
     }
+    if (focusVertex >= 0 && !app.focusVertex(focusVertex))
+        fail("--focus-vertex " + std::to_string(focusVertex) + " is not a control vertex");
     app.showUi = ui;
     if (ui) imguiInit(nullptr);
     // Two frames with the panel: ImGui sizes auto-fit windows on the first.
@@ -220,6 +222,10 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     cli.add_option("--pick-vertex", pickVertex, "Show the medial spheres of this foot-point vertex")
         ->check(CLI::NonNegativeNumber);
+    int focusVertex = -1;
+    cli.add_option("--focus-vertex", focusVertex,
+                   "Headless: frame and pick this control vertex, as a click on its EV-panel row does")
+        ->check(CLI::NonNegativeNumber);
     float outerBox = 1.5f;
     cli.add_option("--outer-box", outerBox, "Outer MA is clipped to this multiple of the bounding box")->capture_default_str();
     cli.add_option("--clip", clip, "Clipping plane AZIMUTH,ELEVATION,OFFSET");
@@ -276,7 +282,7 @@ int main(int argc, char** argv) {
         if (headless) {
             if (opt.meshPath.empty()) throw InputError("--headless needs a mesh (--mesh M)");
             if (screenshot.empty()) throw InputError("--headless needs --screenshot out.png");
-            return runHeadless(app, w, h, screenshot, ui, pickVertex, layerList);
+            return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, layerList);
         }
         if (!layerList.empty()) app.scene.applyLayerList(layerList);
         return runWindow(app, w, h, vsync, msaa, frames, screenshot);

@@ -336,6 +336,19 @@ TEST_F(ExplorerScreenshots, ExtraordinaryVertexPanel) {
     });
 }
 
+// A click on an EV's row, headless: the camera on +-3% D around the valence-8 apex (control
+// vertex 8), picked, with the star-shaped outline of its Gregory caps at a = 4.
+TEST_F(ExplorerScreenshots, FocusOnExtraordinaryVertex) {
+    const Image img = render("ev-focus", "--mesh bipyramid8.obj --camera cam-bipyramid.json --approx-level 4 "
+                                         "--layers surface,gregory,tess-wire,spheres --opacity surface=0.6 "
+                                         "--focus-vertex 8");
+    compare("ev-focus", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.5) << "close up: the surface fills most of the view";
+        EXPECT_GT(hueFraction(im, 130, 150, 0.6f, 0.5f), 0.0008) << "the green cap outline around the EV";
+        EXPECT_GT(hueFraction(im, 340, 20, 0.25f), 0.05) << "the picked EV's inner sphere";
+    });
+}
+
 // lfs(exact) - lfs(bfr) on the surface: both signs occur on this mesh at approx level 2.
 TEST_F(ExplorerScreenshots, LfsDifferenceMap) {
     const Image img = render("lfs-diff", "--mesh bipyramid8.obj --camera cam-bipyramid.json --approx-level 2 "

@@ -150,7 +150,7 @@ public:
             std::snprintf(id, sizeof id, "%d", ev.vertex);
             if (ImGui::Selectable(id, selected_ == ev.vertex, ImGuiSelectableFlags_SpanAllColumns)) {
                 selected_ = ev.vertex;
-                focus(*r, ctx, ev.vertex);
+                if (ctx.focusVertex) ctx.focusVertex(ev.vertex);
             }
             ImGui::TableNextColumn();
             ImGui::TextColored(ImVec4(valenceColor(ev.eigen.valence).r, valenceColor(ev.eigen.valence).g,
@@ -185,16 +185,6 @@ private:
         ImGui::TextColored(ImVec4(i.r, i.g, i.b, 1.0f), "iteration cap");
         ImGui::SameLine();
         ImGui::TextUnformatted("inf unbounded");
-    }
-
-    // Camera onto a box of 2 * kFocusFraction D around the EV's limit point; picks it.
-    static constexpr float kFocusFraction = 0.03f;
-    static void focus(const PipelineResult& r, PanelContext& ctx, int v) {
-        Vec3 p = r.mesh->mesh.points[std::size_t(v)];
-        if (r.foot && std::size_t(v) < r.foot->vertices.size()) p = r.foot->vertices[std::size_t(v)].geom.p;
-        const float half = kFocusFraction * float(r.mesh->stats.diameter);
-        if (ctx.frameBox) ctx.frameBox(toGlm(p) - glm::vec3(half), toGlm(p) + glm::vec3(half));
-        if (ctx.pickFootVertex) ctx.pickFootVertex(v);
     }
 
     std::shared_ptr<const ValidatedMesh> last_;

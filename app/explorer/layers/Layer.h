@@ -70,8 +70,7 @@ struct PanelContext {
     bool hideTimings = false;
     int displayLevel = 0;                   // the requested display tessellation level
     std::function<void(int)> setDisplayLevel;  // recomputes the display tessellation (worker)
-    std::function<void(const glm::vec3&, const glm::vec3&)> frameBox;  // camera onto a box
-    std::function<void(int)> pickFootVertex;                          // as a click on it would
+    std::function<void(int)> focusVertex;  // Explorer::focusVertex: frame and pick a control vertex
 };
 
 class Layer {
