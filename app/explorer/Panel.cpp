@@ -79,8 +79,13 @@ void Explorer::drawPanel(int w, int h) {
             ImGui::ProgressBar(float(s.fraction), ImVec2(-1.0f, 0.0f), overlay);
         }
         if (comparisonWanted() && comparison.busy()) ImGui::TextDisabled("comparison run: running...");
-        if (shown && shown->mesh)
+        if (shown && shown->mesh && !shown->mesh->warnings.empty()) {
+            // Repairs validation made to the control mesh (MeshValidation.h): the surface shown is
+            // of the repaired mesh, not of the file as written.
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1.0f));
             for (const std::string& w : shown->mesh->warnings) ImGui::TextWrapped("warning: %s", w.c_str());
+            ImGui::PopStyleColor();
+        }
         if (shown && !shown->error.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
             ImGui::TextWrapped("error: %s", shown->error.c_str());
