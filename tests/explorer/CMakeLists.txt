@@ -29,6 +29,16 @@ gtest_discover_tests(explorer_screenshot_tests
   PROPERTIES LABELS explorer TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
 
+# Unit tests of the explorer's non-GL pieces, on real pipeline runs (no context needed).
+add_executable(explorer_unit_tests LfsDifferenceTests.cpp)
+target_link_libraries(explorer_unit_tests PRIVATE medialoop_explorer_lib GTest::gtest_main)
+target_compile_options(explorer_unit_tests PRIVATE ${MEDIALOOP_WARNINGS})
+target_compile_definitions(explorer_unit_tests PRIVATE SCREENSHOT_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+gtest_discover_tests(explorer_unit_tests
+  TEST_PREFIX "explorer."
+  PROPERTIES LABELS explorer TIMEOUT 300
+  DISCOVERY_TIMEOUT 60)
+
 add_custom_target(update-screenshots
   COMMAND ${CMAKE_COMMAND} -E env MEDIALOOP_UPDATE_SCREENSHOTS=1 $<TARGET_FILE:explorer_screenshot_tests>
   DEPENDS explorer_screenshot_tests medialoop-explorer
