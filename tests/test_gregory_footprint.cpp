@@ -68,7 +68,6 @@ TEST(GregoryFootprint, CapsAreTheExtraordinaryCorners) {
     const auto outline = gregoryFootprintOutline(surface, 3, 8);
     ASSERT_EQ(outline.size(), caps.size());
     for (const auto& line : outline) EXPECT_EQ(line.size(), std::size_t(9));
-    EXPECT_EQ(gregoryCapSize(0), 1.0);
     EXPECT_EQ(gregoryCapSize(10), std::ldexp(1.0, -10));
 }
 

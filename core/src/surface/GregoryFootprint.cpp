@@ -20,7 +20,7 @@ Vec2 GregoryCap::innerEdgeEnd() const {
     return (1 - size) * cornerUV(corner) + size * cornerUV((corner + 2) % 3);
 }
 
-double gregoryCapSize(int approxLevel) { return approxLevel <= 0 ? 1.0 : std::ldexp(1.0, -approxLevel); }
+double gregoryCapSize(int approxLevel) { return std::ldexp(1.0, -approxLevel); }
 
 std::vector<GregoryCap> gregoryFootprint(const LimitSurface& surface, int approxLevel) {
     std::vector<GregoryCap> caps;

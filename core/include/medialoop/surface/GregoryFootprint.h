@@ -29,7 +29,8 @@ struct GregoryCap {
     Vec2 innerEdgeEnd() const;
 };
 
-// Parameter size of Bfr's end caps at approximation level APPROX_LEVEL: 2^-a (1 for a <= 0).
+// Parameter size of Bfr's end caps at approximation level APPROX_LEVEL: 2^-a. LimitSurface
+// takes a in kApproxLevel (1..10, base/Parameters.h), the range the tests verify.
 double gregoryCapSize(int approxLevel);
 
 // Every end cap of SURFACE's patches at APPROX_LEVEL, by patch then corner. Depends on the
