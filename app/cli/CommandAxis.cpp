@@ -49,7 +49,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         nlohmann::json j = {{"parameters", paramsJson(r->params)},
                             {"control_mesh", controlMeshJson(*r->mesh)},
                             {"foot_points", r->foot->vertices.size()},
-                            {"medial_axis", sphereStatsJson(*r->spheres, *r->axis)},
+                            {"medial_axis", sphereStatsJson(*r)},
                             {"from_cache", r->axisFromCache},
                             {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};

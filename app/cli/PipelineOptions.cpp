@@ -1,5 +1,7 @@
 #include "PipelineOptions.h"
 #include "medialoop/base/Errors.h"
+#include "medialoop/medial/SphereStatistics.h"
+#include "medialoop/sampling/EpsSizeEstimate.h"
 
 #include <sys/resource.h>
 #include <fcntl.h>
@@ -43,19 +45,30 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
                         "where lfs -> 0 and the eps-condition is left unproven (0: 1000 tau_mesh)")
             ->check(CLI::Range(0.0, 1.0))
             ->capture_default_str();
+        sub->add_flag("--force", a.force,
+                      "Run even if the estimated size is above the limit (" + std::to_string(long(kEpsTriangleLimit)) +
+                          " triangles, about two minutes)");
     }
 }
 
-std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g) {
+std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g,
+                                                      std::shared_ptr<const PipelineResult> previous) {
     a.params.useCache = !a.noCache;
     a.params.search = a.search == "bisection" ? RadiusSearch::Bisection : RadiusSearch::ShrinkingBall;
     a.params.evaluator = LimitSurface::parseEvaluator(a.evaluator);
     ProgressBar bar(!g.quiet);
-    auto r = runPipeline(a.params, nullptr, bar.callback(), &interruptToken());
+    const bool first = previous == nullptr;
+    const auto earlierTimings = first ? std::vector<std::pair<std::string, double>>{} : previous->timings;
+    std::shared_ptr<const PipelineResult> r = runPipeline(a.params, std::move(previous), bar.callback(), &interruptToken());
     if (r->cancelled) throw Interrupted();
     bar.done();
     if (!r->error.empty()) throw InputError(r->error);
-    if (!g.quiet)
+    if (!first) {  // the summary's timings cover both runs
+        auto all = std::make_shared<PipelineResult>(*r);
+        all->timings.insert(all->timings.begin(), earlierTimings.begin(), earlierTimings.end());
+        r = all;
+    }
+    if (!g.quiet && first)
         for (const auto& w : r->mesh->warnings) std::fprintf(stderr, "medialoop: warning: %s\n", w.c_str());
     return r;
 }
@@ -107,8 +120,27 @@ nlohmann::json timingsJson(const PipelineResult& r) {
     return t;
 }
 
-nlohmann::json sphereStatsJson(const MedialSpheres& s, const MedialAxis& a) {
-    auto side = [](const std::vector<MedialSphere>& v, const MedialSoup& soup) {
+// Status counts of the spheres in the corner sub-patches of the EVs, per valence ("6": away
+// from every EV): where focal and singular spheres gather.
+static nlohmann::json statusByValenceJson(const LimitSurface& surface, const Tessellation& foot,
+                                          const std::vector<MedialSphere>& spheres) {
+    const StatusByValence b = statusByCornerValence(surface, foot, spheres);
+    auto counts = [](const StatusCounts& c) {
+        nlohmann::json j = nlohmann::json::object();
+        for (int k = 0; k < kSphereStatusCount; ++k)
+            if (c[std::size_t(k)] > 0) j[toString(SphereStatus(k))] = c[std::size_t(k)];
+        return j;
+    };
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [valence, c] : b.nearEvOfValence) j[std::to_string(valence)] = counts(c);
+    j["6"] = counts(b.awayFromEvs);
+    return j;
+}
+
+nlohmann::json sphereStatsJson(const PipelineResult& r) {
+    const MedialSpheres& s = *r.spheres;
+    const MedialAxis& a = *r.axis;
+    auto side = [&r](const std::vector<MedialSphere>& v, const MedialSoup& soup) {
         nlohmann::json st = nlohmann::json::object();
         long calls = 0, iters = 0;
         for (const auto& m : v) {
@@ -121,7 +153,8 @@ nlohmann::json sphereStatsJson(const MedialSpheres& s, const MedialAxis& a) {
                               {"triangles", soup.triangles.size()},
                               {"triangles_left_out_unbounded", soup.droppedTriangles},
                               {"closest_point_calls_per_sphere", v.empty() ? 0.0 : double(calls) / v.size()},
-                              {"radius_steps_per_sphere", v.empty() ? 0.0 : double(iters) / v.size()}};
+                              {"radius_steps_per_sphere", v.empty() ? 0.0 : double(iters) / v.size()},
+                              {"status_by_corner_valence", statusByValenceJson(*r.surface, *r.foot, v)}};
     };
     return {{"tau_mesh", s.tauMesh}, {"inner", side(s.inner, a.inner)}, {"outer", side(s.outer, a.outer)}};
 }

@@ -11,12 +11,15 @@ struct PipelineArgs {
     bool noCache = false;
     std::string search = "shrinking";
     std::string evaluator = "bfr";
+    bool force = false;  // --force: run even above the size limit (SizeGuard.h)
 };
 
 void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps);
 
-// Runs the pipeline with a progress bar; throws InputError with the stage's message.
-std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g);
+// Runs the pipeline with a progress bar, reusing the stages of PREVIOUS (then the mesh's
+// warnings, already printed, are not repeated); throws InputError with the stage's message.
+std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g,
+                                                      std::shared_ptr<const PipelineResult> previous = nullptr);
 
 // Before any computation: InputError unless DIR can be created or written (not a file, an
 // existing ancestor is a writable directory), so a bad --out fails at once.
@@ -27,7 +30,7 @@ void prepareOutDir(const std::string& dir);
 
 nlohmann::json paramsJson(const PipelineParams& p);
 nlohmann::json timingsJson(const PipelineResult& r);
-nlohmann::json sphereStatsJson(const MedialSpheres& s, const MedialAxis& a);
+nlohmann::json sphereStatsJson(const PipelineResult& r);
 double peakMemoryMiB();
 
 }  // namespace medialoop::cli
