@@ -82,7 +82,7 @@ TEST(GregoryFootprint, BfrEqualsExactOutsideAndDiffersInside) {
     for (const auto& [name, mesh] : meshes()) {
         LimitSurface exact(mesh, options(LimitSurface::Evaluator::Exact, 6));
         const double D = exact.diameter();
-        for (int a : {1, 2, 4, 6}) {
+        for (int a : {1, 2, 4, 6, 8, 10}) {
             LimitSurface bfr(mesh, options(LimitSurface::Evaluator::Bfr, a));
             double worstOutP = 0, worstOut1 = 0, weakestCap = 1e300, worstIn1Rel = 0, worstInP = 0;
             int outside = 0, inside = 0;
