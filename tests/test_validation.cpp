@@ -95,6 +95,13 @@ const std::vector<BadCase> kBadCases = {
     {"huge_list_count.ply", "face 0 has a 'vertex_indices' list of 4000000000 values, more than the"},
     {"negative_list_count_binary.ply", "face 1 has a 'vertex_indices' list of 18446744073709551615 values"},
     {"integer_coordinate.ply", "vertex property 'z' has type int, expected float or double"},  // CGAL: null deref
+    // CGAL's COFF colour parsing reads past a line's numbers (heap overflow) on these lines.
+    {"two_colour_entries.off", "vertex 0 has 2 colour entries (0, 1, 3 or 4)"},
+    {"short_coloured_vertex.off", "vertex 1 has 1 numbers, fewer than 3"},
+    // CGAL reads on from an ended stream and resizes a face to the uninitialised count it got.
+    {"no_end_header.ply", "no end_header line"},
+    {"truncated_faces_binary.off", "the file ends in face 3"},
+    {"truncated_faces_binary.ply", "face 3 of 4 is cut off or unreadable at 'vertex_indices'"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};

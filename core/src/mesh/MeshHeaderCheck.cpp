@@ -25,9 +25,95 @@ static std::uintmax_t bytesAfter(std::ifstream& in, std::uintmax_t fileSize) {
 
 // The counts as CGAL stores them (a negative int header value becomes a huge size_t), shown
 // as the header had them.
+static std::string formatCount(double n) {
+    std::ostringstream o;
+    o.precision(17);
+    o << n;
+    return o.str();
+}
+
 static std::string headerCount(std::size_t n) {
     return n > std::size_t(std::numeric_limits<std::int32_t>::max()) ? std::to_string(std::int32_t(std::uint32_t(n)))
                                                                      : std::to_string(n);
+}
+
+static std::string offError(const std::string& path, const std::string& what) {
+    return "corrupt or unreadable off file: " + path + " (" + what + ")";
+}
+
+// A face of N vertices needs N indices of at least 2 bytes each (4 in binary).
+static void checkOffFaceSize(const std::string& path, std::uintmax_t fileSize, std::size_t face, double size) {
+    if (size < 0) throw InputError(offError(path, "face " + std::to_string(face) + " has a negative vertex count"));
+    if (size > double(fileSize / 2))
+        throw InputError(offError(path, "face " + std::to_string(face) + " declares " + formatCount(size) +
+                                            " vertices, more than the file's " + std::to_string(fileSize) +
+                                            " bytes can hold"));
+}
+
+// Binary OFF: the reads of CGAL::IO::internal::read_OFF, without the storage (binary files
+// never get CGAL's per-line colour entries).
+static void checkOffBinaryFaces(CGAL::File_scanner_OFF& scanner, std::istream& in, const std::string& path,
+                                std::uintmax_t fileSize, std::size_t vertices, std::size_t faces) {
+    for (std::size_t i = 0; i < vertices; ++i) {
+        double x, y, z, w;
+        scanner.scan_vertex(x, y, z, w);
+        if (scanner.has_normals()) scanner.scan_normal(x, y, z);
+        if (!in.good()) return;
+    }
+    for (std::size_t f = 0; f < faces; ++f) {
+        std::size_t size = std::size_t(-1);
+        scanner.scan_facet(size, f);
+        // At the end of the file CGAL's reader goes on with the uninitialised size it read.
+        if (!in.good()) throw InputError(offError(path, "the file ends in face " + std::to_string(f)));
+        checkOffFaceSize(path, fileSize, f, double(std::int32_t(std::uint32_t(size))));
+        for (std::size_t j = 0; j < size; ++j) {
+            std::size_t index = 0;
+            scanner.scan_facet_vertex_index(index, j + 1, f);
+            if (!in) return;
+        }
+    }
+}
+
+// The numbers on one element line as CGAL's scanner reads them: comments skipped, the line
+// up to '#'.
+static std::vector<double> offLineNumbers(std::istream& in) {
+    in >> CGAL::skip_comment_OFF;
+    std::string line;
+    std::getline(in, line);
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    std::vector<double> numbers;
+    for (double d; words >> CGAL::IO::iformat(d);) numbers.push_back(d);
+    return numbers;
+}
+
+// ASCII OFF, line by line as CGAL's scanner reads it. Its colour parsing indexes the line's
+// numbers without bounds checks: the numbers after the coordinates (and normals, texture)
+// are taken as 1 or 3 colour entries, so a line that is too short or has 2 extra numbers
+// makes it read past the end; such lines are refused.
+static void checkOffAsciiLines(const CGAL::File_scanner_OFF& scanner, std::istream& in, const std::string& path,
+                               std::uintmax_t fileSize, std::size_t vertices, std::size_t faces) {
+    const std::size_t h = scanner.is_homogeneous() ? 1 : 0;
+    const std::size_t perVertex = (3 + h) + (scanner.has_normals() ? 3 + h : 0) + (scanner.has_textures() ? 2 + h : 0);
+    for (std::size_t i = 0; i < vertices; ++i) {
+        const std::size_t n = offLineNumbers(in).size();
+        if (!in.good() && !in.eof()) return;
+        if (n < perVertex)
+            throw InputError(offError(path, "vertex " + std::to_string(i) + " has " + std::to_string(n) +
+                                                " numbers, fewer than " + std::to_string(perVertex)));
+        if (scanner.has_colors() && n - perVertex == 2)
+            throw InputError(offError(path, "vertex " + std::to_string(i) + " has 2 colour entries (0, 1, 3 or 4)"));
+        if (!in.good()) return;
+    }
+    for (std::size_t f = 0; f < faces; ++f) {
+        const std::vector<double> numbers = offLineNumbers(in);
+        if (numbers.empty()) return;
+        checkOffFaceSize(path, fileSize, f, numbers[0]);
+        const std::size_t size = std::size_t(numbers[0]);
+        if (numbers.size() < size + 1) return;  // CGAL stops at the missing index
+        if (scanner.has_colors() && numbers.size() - size - 1 == 2)
+            throw InputError(offError(path, "face " + std::to_string(f) + " has 2 colour entries (0, 1, 3 or 4)"));
+    }
 }
 
 // Walks the file with CGAL's own OFF scanner (the parser read_polygon_soup uses), storing
@@ -54,37 +140,8 @@ void checkOffHeader(const std::string& path, std::uintmax_t fileSize) {
                          " vertices and " + std::to_string(faces) + " faces, more than the " + std::to_string(after) +
                          " bytes after it can hold)");
 
-    // The same reads as CGAL::IO::internal::read_OFF, without the storage.
-    for (std::size_t i = 0; i < vertices; ++i) {
-        double x, y, z, w;
-        scanner.scan_vertex(x, y, z, w);
-        if (scanner.has_normals()) scanner.scan_normal(x, y, z);
-        if (scanner.has_vcolors()) {
-            unsigned char r, g, b;
-            scanner.scan_color(r, g, b);
-        }
-        if (scanner.has_textures()) scanner.scan_texture(x, y);
-        if (!in.good()) return;
-    }
-    // A face of N vertices needs N indices of at least 2 bytes each (4 in binary).
-    for (std::size_t f = 0; f < faces; ++f) {
-        std::size_t size = std::size_t(-1);
-        scanner.scan_facet(size, f);
-        if ((!in.eof() && !in.good()) || size == std::size_t(-1)) return;
-        if (size > fileSize / 2)
-            throw InputError("corrupt or unreadable off file: " + path + " (face " + std::to_string(f) + " declares " +
-                             std::to_string(size) + " vertices, more than the file's " + std::to_string(fileSize) +
-                             " bytes can hold)");
-        for (std::size_t j = 0; j < size; ++j) {
-            std::size_t index = 0;
-            scanner.scan_facet_vertex_index(index, j + 1, f);
-            if (!in) return;
-        }
-        if (scanner.has_fcolors()) {
-            unsigned char r, g, b;
-            scanner.scan_color(r, g, b);
-        }
-    }
+    if (scanner.binary()) checkOffBinaryFaces(scanner, in, path, fileSize, vertices, faces);
+    else checkOffAsciiLines(scanner, in, path, fileSize, vertices, faces);
 }
 
 // ---- PLY ------------------------------------------------------------------------------
@@ -145,24 +202,28 @@ static bool readPlyListCount(std::istream& in, PlyFormat format, const std::stri
 
 // Walks the items the way CGAL's reader reads them and refuses a list whose count is more
 // than the bytes left can hold: CGAL resizes its buffer to that count before reading it.
+// A read that fails here fails in CGAL too, but there a list count read from a failed stream
+// is uninitialised and the list is resized to it first: refuse.
 static void checkPlyData(std::ifstream& in, const std::string& path, std::uintmax_t fileSize, PlyFormat format,
                          const std::vector<PlyElement>& elements) {
     for (const PlyElement& e : elements)
         for (std::uint64_t item = 0; item < e.count; ++item)
             for (const PlyProperty& p : e.properties) {
                 if (!p.read) continue;
+                const auto cutOff = [&] {
+                    return InputError("corrupt or unreadable ply file: " + path + " (" + e.name + " " +
+                                      std::to_string(item) + " of " + std::to_string(e.count) +
+                                      " is cut off or unreadable at '" + p.name + "')");
+                };
                 const std::uint64_t itemSize = plyTypeSize(p.type);
                 if (p.sizeType.empty()) {
-                    if (format == PlyFormat::Ascii) {
-                        std::string token;
-                        if (!(in >> token)) return;
-                    } else if (!in.ignore(std::streamsize(itemSize))) {
-                        return;
-                    }
+                    std::string token;
+                    if (format == PlyFormat::Ascii ? !(in >> token) : !in.ignore(std::streamsize(itemSize)) || in.eof())
+                        throw cutOff();
                     continue;
                 }
                 std::uint64_t count = 0;
-                if (!readPlyListCount(in, format, p.sizeType, count)) return;
+                if (!readPlyListCount(in, format, p.sizeType, count)) throw cutOff();
                 const std::uintmax_t left = bytesAfter(in, fileSize);
                 const std::uint64_t perValue = format == PlyFormat::Ascii ? 2 : itemSize;
                 if (count > (left + 1) / perValue)
@@ -172,9 +233,9 @@ static void checkPlyData(std::ifstream& in, const std::string& path, std::uintma
                 if (format == PlyFormat::Ascii) {
                     std::string token;
                     for (std::uint64_t i = 0; i < count; ++i)
-                        if (!(in >> token)) return;
-                } else if (!in.ignore(std::streamsize(count * itemSize))) {
-                    return;
+                        if (!(in >> token)) throw cutOff();
+                } else if (count > 0 && (!in.ignore(std::streamsize(count * itemSize)) || in.eof())) {
+                    throw cutOff();
                 }
             }
 }
@@ -203,7 +264,7 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
     PlyFormat format = PlyFormat::Ascii;
     std::vector<PlyElement> elements;
     std::string line;
-    for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
+    for (int n = 0; std::getline(in, line); ++n) {
         std::istringstream words(line);
         std::string keyword;
         words >> keyword;
@@ -261,6 +322,9 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
             return;
         }
     }
+    // CGAL takes a header without end_header as complete and reads elements from the ended
+    // stream (uninitialised list counts).
+    throw InputError("corrupt or unreadable ply file: " + path + " (no end_header line)");
 }
 
 }  // namespace medialoop
