@@ -1,19 +1,25 @@
 // "extraordinary": control vertices of valence != 6 as round markers coloured by valence,
 // and the EV panel section: every EV with its Loop eigenstructure (valence, bounded or
 // unbounded curvature, alpha) and the inner and outer maximal radius at it for the shown
-// evaluator and for the comparison run's (the spike inspector, issue 9). A row click frames
-// the camera on the EV and picks it. Alias "ev-panel" also opens (and scrolls to) the section.
+// evaluator and for the comparison run's (the spike inspector, issue 9), then the focal and
+// singular spheres per corner valence for both runs (core medial/SphereStatistics). A row click
+// frames the camera on the EV and picks it. Alias "ev-panel" also opens (and scrolls to) the
+// section.
 #include "layers/Layer.h"
+#include "layers/Scene.h"
 
 #include "Colormap.h"
 
 #include "medialoop/medial/MedialSpheres.h"
+#include "medialoop/medial/SphereStatistics.h"
 #include "medialoop/mesh/ExtraordinaryVertices.h"
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace explorer {
 
@@ -66,7 +72,9 @@ public:
     std::vector<std::string> aliases() const override { return {"ev-panel"}; }
     void applyAlias(const std::string&) override { openSection_ = true; }
 
-    void build(const PipelineResult& r, const Scene&) override {
+    void build(const PipelineResult& r, const Scene& scene) override {
+        countStatuses(&r, shownCounts_);
+        countStatuses(scene.comparison(), otherCounts_);
         if (r.mesh == last_) return;
         last_ = r.mesh;
         points_.clear();
@@ -127,8 +135,10 @@ public:
                                       ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollX;
         const int columns = other ? 8 : 6;
         ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(3.0f, 1.0f));
+        // Up to 16 rows visible (header included), the rest scrolls (meshes have ~100 EVs).
+        const float rows = float(std::min<std::size_t>(evs_.size() + 1, 16)) + 0.5f;
         const bool table =
-            ImGui::BeginTable("ev-table", columns, flags, ImVec2(0.0f, 16.0f * ImGui::GetTextLineHeightWithSpacing()));
+            ImGui::BeginTable("ev-table", columns, flags, ImVec2(0.0f, rows * ImGui::GetTextLineHeightWithSpacing()));
         ImGui::PopStyleVar();
         if (!table) return;
         ImGui::TableSetupScrollFreeze(0, 1);
@@ -172,6 +182,7 @@ public:
             }
         }
         ImGui::EndTable();
+        statusTable(otherCounts_.spheres != nullptr);
     }
 
 private:
@@ -187,6 +198,75 @@ private:
         ImGui::TextUnformatted("inf unbounded");
     }
 
+    // Inner plus outer spheres of one run by the corner valence of their foot point.
+    struct Counts {
+        std::shared_ptr<const MedialSpheres> spheres;  // what they were counted from
+        StatusCounts away{};
+        std::map<int, StatusCounts> byValence;
+    };
+    static void countStatuses(const PipelineResult* r, Counts& c) {
+        const auto spheres = r ? r->spheres : nullptr;
+        if (spheres == c.spheres) return;
+        c = Counts{};
+        if (!spheres || !r->surface || !r->foot) return;
+        c.spheres = spheres;
+        for (const auto* side : {&spheres->inner, &spheres->outer}) {
+            const StatusByValence s = statusByCornerValence(*r->surface, *r->foot, *side);
+            for (int i = 0; i < kSphereStatusCount; ++i) c.away[std::size_t(i)] += s.awayFromEvs[std::size_t(i)];
+            for (const auto& [n, counts] : s.nearEvOfValence)
+                for (int i = 0; i < kSphereStatusCount; ++i) c.byValence[n][std::size_t(i)] += counts[std::size_t(i)];
+        }
+    }
+
+    // Spheres (inner + outer) whose foot point is in an EV's corner sub-patch, per valence:
+    // all, focal, singular; starred columns the comparison run's (its feet may differ: the
+    // singular rings follow each evaluator's own surface).
+    void statusTable(bool withOther) const {
+        if (!shownCounts_.spheres) return;
+        ImGui::TextUnformatted("Spheres near EVs (inner + outer), by valence:");
+        const int columns = withOther ? 7 : 4;
+        ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(3.0f, 1.0f));
+        const bool table = ImGui::BeginTable("ev-status", columns, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersV |
+                                                                       ImGuiTableFlags_SizingFixedFit);
+        ImGui::PopStyleVar();
+        if (!table) return;
+        for (const char* h : {"n", "all", "focal", "sing"}) ImGui::TableSetupColumn(h);
+        if (withOther)
+            for (const char* h : {"all*", "focal*", "sing*"}) ImGui::TableSetupColumn(h);
+        ImGui::TableHeadersRow();
+        auto cells = [](const StatusCounts* c) {
+            int all = 0;
+            if (c)
+                for (int x : *c) all += x;
+            ImGui::TableNextColumn();
+            ImGui::Text("%d", all);
+            ImGui::TableNextColumn();
+            ImGui::Text("%d", c ? (*c)[std::size_t(SphereStatus::Focal)] : 0);
+            ImGui::TableNextColumn();
+            ImGui::Text("%d", c ? (*c)[std::size_t(SphereStatus::Singular)] : 0);
+        };
+        auto find = [](const Counts& c, int n) -> const StatusCounts* {
+            if (n == 6) return &c.away;
+            auto it = c.byValence.find(n);
+            return it == c.byValence.end() ? nullptr : &it->second;
+        };
+        std::vector<int> valences;
+        for (const auto& kv : shownCounts_.byValence) valences.push_back(kv.first);
+        valences.push_back(6);  // the row of foot points away from every EV
+        for (int n : valences) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            if (n == 6)
+                ImGui::TextUnformatted("away");
+            else
+                ImGui::Text("%d", n);
+            cells(find(shownCounts_, n));
+            if (withOther) cells(find(otherCounts_, n));
+        }
+        ImGui::EndTable();
+    }
+
+    Counts shownCounts_, otherCounts_;
     std::shared_ptr<const ValidatedMesh> last_;
     GpuMesh points_;
     std::vector<ExtraordinaryVertex> evs_;
