@@ -38,6 +38,7 @@ add_library(medialoop_explorer_lib STATIC
   Camera.cpp
   DataDirs.cpp
   Colormap.cpp
+  ColourBar.cpp
   ShaderProgram.cpp
   GpuMesh.cpp
   LfsDifference.cpp

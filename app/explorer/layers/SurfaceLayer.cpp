@@ -5,6 +5,7 @@
 // about 0). Aliases "patches", "ev-patches", "lfs" and "lfs-diff" switch it on in that colouring.
 #include "layers/Layer.h"
 
+#include "ColourBar.h"
 #include "Colormap.h"
 #include "LfsDifference.h"
 #include "layers/Scene.h"
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <unordered_map>
 
@@ -254,27 +256,17 @@ private:
 
     // The viridis bar with the range's ends and middle.
     void legend() const {
-        ImDrawList* dl = ImGui::GetWindowDrawList();
-        const ImVec2 p = ImGui::GetCursorScreenPos();
-        const float w = ImGui::GetContentRegionAvail().x, h = 14.0f;
-        const int n = 48;
-        for (int i = 0; i < n; ++i) {
-            const glm::vec3 a = viridis(float(i) / float(n)), b = viridis(float(i + 1) / float(n));
-            const ImU32 ca = ImGui::ColorConvertFloat4ToU32(ImVec4(a.r, a.g, a.b, 1.0f));
-            const ImU32 cb = ImGui::ColorConvertFloat4ToU32(ImVec4(b.r, b.g, b.b, 1.0f));
-            dl->AddRectFilledMultiColor(ImVec2(p.x + w * float(i) / float(n), p.y),
-                                        ImVec2(p.x + w * float(i + 1) / float(n), p.y + h), ca, cb, cb, ca);
-        }
-        ImGui::Dummy(ImVec2(w, h));
         auto value = [&](float t) {
             return lfsLog_ ? std::exp(std::log(lfsMin_) + t * (std::log(lfsMax_) - std::log(lfsMin_)))
                            : lfsMin_ + t * (lfsMax_ - lfsMin_);
         };
-        ImGui::Text("%.3g", double(value(0.0f)));
-        ImGui::SameLine(w * 0.5f - 20.0f);
-        ImGui::Text("%.3g", double(value(0.5f)));
-        ImGui::SameLine(std::max(w - 50.0f, 0.0f));
-        ImGui::Text("%.3g", double(value(1.0f)));
+        colourBar(viridis, number("%.3g", value(0.0f)), number("%.3g", value(0.5f)), number("%.3g", value(1.0f)));
+    }
+
+    static std::string number(const char* format, float x) {
+        char text[32];
+        std::snprintf(text, sizeof text, format, double(x));
+        return text;
     }
 
     // The diverging bar over [-range, range] (units of D) and what the map shows.
@@ -287,24 +279,8 @@ private:
             diffRange_ = std::max(diffRange_, 1e-12f);
             uploadColors();
         }
-        ImDrawList* dl = ImGui::GetWindowDrawList();
-        const ImVec2 p = ImGui::GetCursorScreenPos();
-        const float w = ImGui::GetContentRegionAvail().x, h = 14.0f;
-        const int n = 48;
-        for (int i = 0; i < n; ++i) {
-            const glm::vec3 a = diverging(2.0f * float(i) / float(n) - 1.0f),
-                            b = diverging(2.0f * float(i + 1) / float(n) - 1.0f);
-            const ImU32 ca = ImGui::ColorConvertFloat4ToU32(ImVec4(a.r, a.g, a.b, 1.0f));
-            const ImU32 cb = ImGui::ColorConvertFloat4ToU32(ImVec4(b.r, b.g, b.b, 1.0f));
-            dl->AddRectFilledMultiColor(ImVec2(p.x + w * float(i) / float(n), p.y),
-                                        ImVec2(p.x + w * float(i + 1) / float(n), p.y + h), ca, cb, cb, ca);
-        }
-        ImGui::Dummy(ImVec2(w, h));
-        ImGui::Text("%.2e", double(-diffRange_));
-        ImGui::SameLine(w * 0.5f - 4.0f);
-        ImGui::TextUnformatted("0");
-        ImGui::SameLine(std::max(w - 56.0f, 0.0f));
-        ImGui::Text("%.2e", double(diffRange_));
+        colourBar([](float t) { return diverging(2.0f * t - 1.0f); }, number("%.2e", -diffRange_), "0",
+                  number("%.2e", diffRange_));
         ImGui::TextWrapped("lfs(exact) - lfs(bfr) in D: red exact larger (%d vertices), blue smaller (%d); "
                            "max |diff| %.2e",
                            diff_.positive, diff_.negative, double(diff_.maxAbs));
