@@ -32,6 +32,7 @@ struct StudyArgs {
     int startLevel = 8;
     int tolExp = 12;    // the ray spheres: their radii go far below the default tau_mesh
     int maTolExp = 6;   // the pipeline's MA (lfs)
+    int singularRings = PipelineParams{}.singularRings;  // the MA's foot rings toward singular EVs
     int maxEvs = 200;  // all EVs of meshes up to 200 (hand480: 150 EVs, 42 s on 2 cores)
     int finestExp = 20;
     int fitOctaves = 10;
@@ -122,6 +123,7 @@ void runStudy(const StudyArgs& a, const GlobalOptions& g) {
         p.level = a.level;
         p.startLevel = a.startLevel;
         p.tolExp = a.maTolExp;
+        p.singularRings = a.singularRings;
         p.evaluator = ev.evaluator;
         if (ev.evaluator == LimitSurface::Evaluator::Bfr) p.approxLevelSmooth = ev.approxLevel;
         p.computeSampling = false;
@@ -224,6 +226,7 @@ void runStudy(const StudyArgs& a, const GlobalOptions& g) {
                           {"start_level", a.startLevel},
                           {"tol_exp", a.tolExp},
                           {"ma_tol_exp", a.maTolExp},
+                          {"singular_rings", a.singularRings},
                           {"max_evs", a.maxEvs},
                           {"rho_min", rhoLo},
                           {"rho_max", 0.5},
@@ -261,6 +264,9 @@ void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         ->capture_default_str();
     sub->add_option("-m,--tol-exp", a->tolExp, "Tolerance exponent of the ray spheres: tau = D 10^-m")
         ->check(rangeOf(kTolExp))
+        ->capture_default_str();
+    sub->add_option("--singular-rings", a->singularRings, "Foot-point rings of the MA toward singular EVs (0: uniform)")
+        ->check(rangeOf(kSingularRings))
         ->capture_default_str();
     sub->add_option("--ma-tol-exp", a->maTolExp, "Tolerance exponent of the MA (lfs)")
         ->check(rangeOf(kTolExp))
