@@ -7,6 +7,7 @@ add_executable(medialoop
   CommandTessellate.cpp
   CommandBench.cpp
   PipelineOptions.cpp
+  SizeGuard.cpp
   CommandAxis.cpp
   CommandSample.cpp
   CommandStudy.cpp

@@ -1,4 +1,5 @@
 #include "PipelineOptions.h"
+#include "SizeGuard.h"
 #include "medialoop/sampling/EpsAnalysis.h"
 #include "medialoop/sampling/TriangleBudget.h"
 #include "medialoop/base/Errors.h"
@@ -42,9 +43,18 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         ->excludes(sub->get_option("--eps"));
     cmds.add(sub, [=, &g] {
         nlohmann::json trace = nlohmann::json::array();
-        if (*triangles > 0) a->params.computeSampling = false;
+        // The budget's samplings and the uniform comparison mesh have about N triangles.
+        if (*triangles > 0) checkCountLimit("--triangles", std::to_string(*triangles), double(*triangles), "triangles", a->force);
         checkOutDir(a->outDir);
+        // The medial axis and lfs first; the eps-sampling only once its size is known.
+        a->params.computeSampling = false;
         auto r = runWithProgress(*a, g);
+        double estimate = 0;
+        if (*triangles == 0) {
+            estimate = checkEpsSamplingSize(*r, a->params.eps, a->force);
+            a->params.computeSampling = true;
+            r = runWithProgress(*a, g, r);
+        }
         std::optional<TriangleBudgetFit> fit;
         PipelineParams params = r->params;
         if (*triangles > 0) {
@@ -65,7 +75,9 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         writeEpsMesh(join(a->outDir, "eps_mesh.obj"), e);
         writeEpsDepthCsv(join(a->outDir, "eps_depth.csv"), e);
         writeEpsPoints(join(a->outDir, "eps_points.csv"), e);
-        nlohmann::json j = {{"parameters", paramsJson(params)}, {"control_mesh", controlMeshJson(*r->mesh)}, {"sampling", epsJson(e)},
+        nlohmann::json sampling = epsJson(e);
+        if (estimate > 0) sampling["estimated_triangles"] = estimate;
+        nlohmann::json j = {{"parameters", paramsJson(params)}, {"control_mesh", controlMeshJson(*r->mesh)}, {"sampling", sampling},
                             {"from_cache", r->axisFromCache},     {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
         std::string text = "eps = " + std::to_string(e.eps) + ": " + std::to_string(e.samples.size()) + " samples, " +
@@ -106,9 +118,19 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                     "Check the vertices of the uniform tessellation at this level instead of the eps-sampling")
         ->check(CLI::NonNegativeNumber);
     cmds.add(sub, [=, &g] {
-        if (*uniform > 0) a->params.computeSampling = false;
         checkOutDir(a->outDir);
+        a->params.computeSampling = false;
         auto r = runWithProgress(*a, g);
+        // The check tessellation's vertices are the points checked (about F L^2 / 2), and a
+        // uniform sample set has F U^2 triangles.
+        const double faces = double(r->mesh->mesh.faces.size());
+        checkCountLimit("--analysis-level", std::to_string(*level), 0.5 * faces * std::pow(*level, 2), "analysis points", a->force);
+        if (*uniform > 0) checkCountLimit("--uniform-level", std::to_string(*uniform), faces * std::pow(*uniform, 2), "triangles", a->force);
+        if (*uniform == 0) {
+            checkEpsSamplingSize(*r, a->params.eps, a->force);
+            a->params.computeSampling = true;
+            r = runWithProgress(*a, g, r);
+        }
         ProgressBar bar(!g.quiet);
         // The sample set under test: the eps-sampling, or a uniform tessellation's vertices.
         std::shared_ptr<const EpsSampling> q = r->eps;

@@ -6,12 +6,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -215,4 +218,47 @@ TEST(SampleCli, BadOutputFolderAndConflictingOptionsFailAtOnce) {
     }
     EXPECT_FALSE(fs::exists(t.path / "o"));
     EXPECT_FALSE(fs::exists(t.path / "cache"));
+}
+
+// Sizes that would run for hours are refused before the sampling, with the estimate in one
+// line; --triangles above the limit before any computation. Nothing is written, and the
+// refusal comes within seconds (the medial axis at l = 2, then the estimate).
+TEST(SampleCli, HugeSamplingsAreRefusedWithAnEstimateUnlessForced) {
+    TempDir t;
+    const fs::path err = t.path / "err.txt";
+    const std::regex refusal(
+        R"(medialoop: error: (--eps|--triangles|--analysis-level) (\S+) would need ~(\S+) (triangles|analysis points) )"
+        R"(\(limit 2e\+06\); use --force to run anyway)");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"sample", "--eps 1e-6"},
+        {"sample", "--eps 1e-300"},
+        {"sample", "--triangles 3000000000"},
+        {"analyze", "--eps 1e-6"},
+        {"analyze", "--eps 0.5 --analysis-level 512"}};
+    for (const auto& [cmd, args] : cases) {
+        const auto t0 = std::chrono::steady_clock::now();
+        EXPECT_EQ(runQuiet(cmd + " " + kEight + " -l 2 " + args + t.cache() + " -o " + t.str("o"), err), 2) << args;
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        EXPECT_LT(s, 20.0) << args;
+        const std::vector<std::string> msg = lines(slurp(err));
+        ASSERT_EQ(msg.size(), 1u) << slurp(err);
+        std::smatch m;
+        ASSERT_TRUE(std::regex_match(msg[0], m, refusal)) << msg[0];
+        EXPECT_NE(args.find(m[1].str() + " "), std::string::npos) << msg[0];
+        EXPECT_GT(std::stod(m[3].str()), 2e6) << msg[0];
+        EXPECT_FALSE(fs::exists(t.path / "o")) << args;
+    }
+    // --force skips the refusal: the run starts (and is stopped here by a 3 s timeout).
+    const std::string forced = "timeout --preserve-status -s TERM 3 " + shellQuote(MEDIALOOP_CLI) + " -q sample " + kEight +
+                               " -l 2 --eps 1e-6 --force" + t.cache() + " -o " + t.str("o") + " 2> " + err.string();
+    const int rc = std::system(forced.c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 130) << slurp(err);
+    EXPECT_NE(slurp(err).find("interrupted"), std::string::npos) << slurp(err);
+
+    // Below the limit the estimate is in the summary, near the sampling's count.
+    ASSERT_EQ(runQuiet("sample " + kEight + " -l 2 --eps 0.5" + t.cache() + " -o " + t.str("ok")), 0);
+    const nlohmann::json j = readJson(t.path / "ok" / "summary.json");
+    const double estimate = j.at("sampling").at("estimated_triangles"), n = j.at("sampling").at("triangles");
+    EXPECT_GT(estimate, 0.5 * n);
+    EXPECT_LT(estimate, 2 * n);
 }

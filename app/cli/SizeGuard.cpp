@@ -1,0 +1,33 @@
+#include "SizeGuard.h"
+#include "CliCommon.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/base/Parameters.h"
+#include "medialoop/sampling/EpsSizeEstimate.h"
+
+#include <cstdio>
+
+namespace medialoop::cli {
+
+static std::string approximately(double n) {
+    char text[32];
+    std::snprintf(text, sizeof text, n < 1e6 ? "%.0f" : "%.2g", n);
+    return text;
+}
+
+void checkCountLimit(const std::string& flag, const std::string& value, double count, const char* what, bool force) {
+    if (force || count <= kEpsTriangleLimit) return;
+    throw InputError(flag + " " + value + " would need ~" + approximately(count) + " " + what +
+                     " (limit " + approximately(kEpsTriangleLimit) + "); use --force to run anyway");
+}
+
+double checkEpsSamplingSize(const PipelineResult& r, double eps, bool force) {
+    EpsSamplingOptions o;
+    o.eps = eps;
+    o.tolExp = r.params.tolExp;
+    o.singularRadius = r.params.delta * r.surface->diameter();
+    const double estimate = estimateEpsTriangles(*r.surface, *r.lfs, o, &interruptToken());
+    checkCountLimit("--eps", formatNumber(eps), estimate, "triangles", force);
+    return estimate;
+}
+
+}  // namespace medialoop::cli
