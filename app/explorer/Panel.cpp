@@ -47,6 +47,9 @@ void Explorer::drawPanel(int w, int h) {
         }
         PipelineParams& p = opt.params;
         ImGui::SliderInt("level l", &p.level, 1, 32);
+        ImGui::SliderInt("singular rings", &p.singularRings, kSingularRings.lo, 10);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("foot-point rings toward valence-3 and >= 7 EVs (0: uniform foot points)");
         ImGui::SliderInt("start level l'", &p.startLevel, 1, 32);
         ImGui::SliderInt("tol exp m", &p.tolExp, 2, 12);
         float eps = float(p.eps);

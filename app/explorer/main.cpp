@@ -205,6 +205,10 @@ int main(int argc, char** argv) {
     cli.add_option("--level", opt.params.level, "l: foot-point tessellation level")
         ->check(rangeOf(medialoop::kFootLevel))
         ->capture_default_str();
+    cli.add_option("--singular-rings", opt.params.singularRings,
+                   "Foot-point rings toward singular EVs (valence 3, >= 7); 0: uniform foot points")
+        ->check(rangeOf(medialoop::kSingularRings))
+        ->capture_default_str();
     cli.add_option("--start-level", opt.params.startLevel, "l': Newton start values")
         ->check(rangeOf(medialoop::kStartLevel))
         ->capture_default_str();
