@@ -102,6 +102,9 @@ const std::vector<BadCase> kBadCases = {
     {"no_end_header.ply", "no end_header line"},
     {"truncated_faces_binary.off", "the file ends in face 3"},
     {"truncated_faces_binary.ply", "face 3 of 4 is cut off or unreadable at 'vertex_indices'"},
+    // Read by type as CGAL does: "-0.5-2" is the float -0.5, then the uint32 count -2 = 2^32 - 2.
+    {"negative_ascii_list_count.ply", "vertex 0 has a 'extra' list of 4294967294 values"},
+    {"cut_off_coloured_vertex.off", "the file ends in vertex 0"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};

@@ -2,6 +2,7 @@
 #include "medialoop/base/Errors.h"
 
 #include <CGAL/IO/OFF/File_scanner_OFF.h>
+#include <CGAL/IO/io.h>
 
 #include <algorithm>
 #include <cctype>
@@ -97,17 +98,17 @@ static void checkOffAsciiLines(const CGAL::File_scanner_OFF& scanner, std::istre
     const std::size_t perVertex = (3 + h) + (scanner.has_normals() ? 3 + h : 0) + (scanner.has_textures() ? 2 + h : 0);
     for (std::size_t i = 0; i < vertices; ++i) {
         const std::size_t n = offLineNumbers(in).size();
-        if (!in.good() && !in.eof()) return;
+        // CGAL reads a coloured vertex's colour even from a line it could not read.
+        if (in.fail()) throw InputError(offError(path, "the file ends in vertex " + std::to_string(i)));
         if (n < perVertex)
             throw InputError(offError(path, "vertex " + std::to_string(i) + " has " + std::to_string(n) +
                                                 " numbers, fewer than " + std::to_string(perVertex)));
         if (scanner.has_colors() && n - perVertex == 2)
             throw InputError(offError(path, "vertex " + std::to_string(i) + " has 2 colour entries (0, 1, 3 or 4)"));
-        if (!in.good()) return;
     }
     for (std::size_t f = 0; f < faces; ++f) {
         const std::vector<double> numbers = offLineNumbers(in);
-        if (numbers.empty()) return;
+        if (numbers.empty()) throw InputError(offError(path, "face " + std::to_string(f) + " is missing or unreadable"));
         checkOffFaceSize(path, fileSize, f, numbers[0]);
         const std::size_t size = std::size_t(numbers[0]);
         if (numbers.size() < size + 1) return;  // CGAL stops at the missing index
@@ -180,14 +181,41 @@ enum class PlyFormat { Ascii, LittleEndian, BigEndian };
 
 // A list's count as CGAL's reader gets it: the count type read raw (binary) or as a number
 // (ASCII), then converted to size_t (so a negative count is huge).
-static bool readPlyListCount(std::istream& in, PlyFormat format, const std::string& type, std::uint64_t& count) {
-    const std::uint64_t size = plyTypeSize(type);
-    if (format == PlyFormat::Ascii) {
-        long long v = 0;
-        if (!(in >> v)) return false;
-        count = isPlySigned(type) ? std::uint64_t(v) : std::uint64_t(v) & (size == 8 ? ~0ull : ((1ull << (8 * size)) - 1));
-        return true;
+// One ASCII value read as CGAL's PLY_read_number::read_ascii reads it for TYPE (chars through
+// short, the others directly), returned as the size_t CGAL would convert it to; false if the
+// read fails. Reading by type matters: "-0.5" is one float but "-0" and ".5" for an integer.
+template <typename Read, typename Stored = Read>
+static bool readAscii(std::istream& in, std::uint64_t& value) {
+    Read v{};
+    if (!(in >> v)) return false;
+    value = std::uint64_t(std::size_t(static_cast<Stored>(v)));
+    return true;
+}
+
+static bool readPlyAsciiValue(std::istream& in, const std::string& t, std::uint64_t& value) {
+    if (t == "char" || t == "int8") return readAscii<short, std::int8_t>(in, value);
+    if (t == "uchar" || t == "uint8") return readAscii<unsigned short, std::uint8_t>(in, value);
+    if (t == "short" || t == "int16") return readAscii<std::int16_t>(in, value);
+    if (t == "ushort" || t == "uint16") return readAscii<std::uint16_t>(in, value);
+    if (t == "int" || t == "int32") return readAscii<std::int32_t>(in, value);
+    if (t == "uint" || t == "uint32") return readAscii<std::uint32_t>(in, value);
+    double d;
+    if (t == "float" || t == "float32") {
+        float f;
+        if (!(in >> CGAL::IO::iformat(f))) return false;
+        d = f;
+    } else if (!(in >> CGAL::IO::iformat(d))) {
+        return false;
     }
+    value = 0;
+    return true;
+}
+
+// A list's count as CGAL's reader gets it: the count type read raw (binary) or as a number
+// (ASCII), then converted to size_t (so a negative count is huge).
+static bool readPlyListCount(std::istream& in, PlyFormat format, const std::string& type, std::uint64_t& count) {
+    if (format == PlyFormat::Ascii) return readPlyAsciiValue(in, type, count);
+    const std::uint64_t size = plyTypeSize(type);
     unsigned char b[4] = {0, 0, 0, 0};
     if (!in.read(reinterpret_cast<char*>(b), std::streamsize(size))) return false;
     std::uint64_t u = 0;
@@ -216,9 +244,10 @@ static void checkPlyData(std::ifstream& in, const std::string& path, std::uintma
                                       " is cut off or unreadable at '" + p.name + "')");
                 };
                 const std::uint64_t itemSize = plyTypeSize(p.type);
+                std::uint64_t value = 0;
                 if (p.sizeType.empty()) {
-                    std::string token;
-                    if (format == PlyFormat::Ascii ? !(in >> token) : !in.ignore(std::streamsize(itemSize)) || in.eof())
+                    if (format == PlyFormat::Ascii ? !readPlyAsciiValue(in, p.type, value)
+                                                   : !in.ignore(std::streamsize(itemSize)) || in.eof())
                         throw cutOff();
                     continue;
                 }
@@ -231,9 +260,8 @@ static void checkPlyData(std::ifstream& in, const std::string& path, std::uintma
                                      std::to_string(item) + " has a '" + p.name + "' list of " + std::to_string(count) +
                                      " values, more than the " + std::to_string(left) + " bytes left can hold)");
                 if (format == PlyFormat::Ascii) {
-                    std::string token;
                     for (std::uint64_t i = 0; i < count; ++i)
-                        if (!(in >> token)) throw cutOff();
+                        if (!readPlyAsciiValue(in, p.type, value)) throw cutOff();
                 } else if (count > 0 && (!in.ignore(std::streamsize(count * itemSize)) || in.eof())) {
                     throw cutOff();
                 }
