@@ -30,10 +30,11 @@ gtest_discover_tests(explorer_screenshot_tests
   DISCOVERY_TIMEOUT 60)
 
 # Unit tests of the explorer's non-GL pieces, on real pipeline runs (no context needed).
-add_executable(explorer_unit_tests LfsDifferenceTests.cpp)
+add_executable(explorer_unit_tests LfsDifferenceTests.cpp ModelCancelTests.cpp)
 target_link_libraries(explorer_unit_tests PRIVATE medialoop_explorer_lib GTest::gtest_main)
 target_compile_options(explorer_unit_tests PRIVATE ${MEDIALOOP_WARNINGS})
-target_compile_definitions(explorer_unit_tests PRIVATE SCREENSHOT_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+target_compile_definitions(explorer_unit_tests PRIVATE SCREENSHOT_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out"
+  MEDIALOOP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(explorer_unit_tests
   TEST_PREFIX "explorer."
   PROPERTIES LABELS explorer TIMEOUT 300
