@@ -29,4 +29,8 @@ render ma-outer,surface outer_ma "--opacity surface=0.4"
 render lfs lfs
 render eps eps_depth
 render surface,lfs ui "--ui"
+# The spike inspector: EV panel with both evaluators' radii, MA by sphere status, Bfr's
+# Gregory caps; and lfs(exact) - lfs(Bfr) on the surface.
+render ev-panel,ma-inner-status,surface,gregory ev_panel "--ui --compare --opacity surface=0.3"
+render lfs-diff,extraordinary lfs_diff
 echo "main job done: results in $OUT/ (axis/, sample/, *.png)"
