@@ -32,7 +32,7 @@ medialoop_layer(surface
   SOURCES src/surface/LimitSurface.cpp src/surface/BfrEvaluator.cpp src/surface/ExactLoopEvaluator.cpp src/surface/Tessellation.cpp
           src/surface/PatchSampleGrid.cpp src/surface/PatchClosestPoint.cpp src/surface/PatchBvh.cpp
           src/surface/TessellationLocator.cpp src/surface/GregoryFootprint.cpp
-          src/surface/SingularGrading.cpp
+          src/surface/SingularGrading.cpp src/surface/RateTessellation.cpp
   PUBLIC medialoop_mesh PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 
 medialoop_layer(medial
@@ -43,7 +43,7 @@ medialoop_layer(medial
 medialoop_layer(sampling
   SOURCES src/sampling/EnclosingSphere.cpp src/sampling/EpsSampling.cpp src/sampling/EpsTriangulation.cpp
           src/sampling/EpsAnalysis.cpp src/sampling/TriangleBudget.cpp
-          src/sampling/EpsSizeEstimate.cpp
+          src/sampling/EpsSizeEstimate.cpp src/sampling/TessellationRates.cpp
   PUBLIC medialoop_medial PRIVATE CGAL::CGAL)
 
 medialoop_layer(pipeline
