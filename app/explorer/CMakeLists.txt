@@ -55,9 +55,14 @@ add_library(medialoop_explorer_lib STATIC
   layers/SpheresLayer.cpp
   Renderer.cpp
   Panel.cpp
+  PanelText.cpp
   ImGuiGlue.cpp
   Screenshot.cpp
   Model.cpp
+  RunParameters.cpp
+  OutputNames.cpp
+  FrameTimes.cpp
+  PickAnchor.cpp
   HeadlessContext.cpp
   WindowContext.cpp
   Explorer.cpp

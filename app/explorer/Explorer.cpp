@@ -1,5 +1,6 @@
 #include "Explorer.h"
 
+#include "OutputNames.h"
 #include "Screenshot.h"
 
 #define GLFW_INCLUDE_NONE
@@ -38,10 +39,37 @@ void Explorer::scanAssets() {
 
 void Explorer::initGl() { renderer.init(opt.shaderDir); }
 
+PipelineParams Explorer::editedParams() const {
+    PipelineParams p = opt.params;
+    p.meshPath = meshPathBuf;
+    p.displayLevel = opt.displayLevel;
+    return p;
+}
+
+bool Explorer::parametersStale() const {
+    const PipelineParams edited = editedParams();
+    if (edited.meshPath.empty()) return false;  // nothing to run
+    return !shown || !sameRun(edited, shown->params);
+}
+
+void Explorer::tick() {
+    const auto now = AutoRun::Clock::now();
+    const PipelineParams edited = editedParams();
+    autoRun.observe(edited, now);
+    if (!edited.meshPath.empty() && autoRun.due(edited, requested.get(), now)) runPipeline(false);
+}
+
+bool Explorer::animating() const {
+    return model.busy() || comparison.busy() || model.generation() != shownGeneration ||
+           comparison.generation() != shownComparisonGeneration ||
+           (autoRun.pending(editedParams(), requested.get()) && meshPathBuf[0] != 0);
+}
+
 void Explorer::runPipeline(bool synchronous) {
     opt.meshPath = meshPathBuf;
     opt.params.meshPath = opt.meshPath;
     opt.params.displayLevel = opt.displayLevel;
+    requested = std::make_unique<PipelineParams>(opt.params);
     // In the window the pipeline leaves a core to the renderer (llvmpipe draws on the CPU), so
     // that frames keep coming while it computes; headless runs use every core.
     int threads = opt.threads;
@@ -95,6 +123,7 @@ void Explorer::setDisplayLevel(int level) {
     if (!shown) return;
     PipelineParams p = shown->params;  // not the panel's edited, not yet run parameters
     p.displayLevel = level;
+    requested = std::make_unique<PipelineParams>(p);
     model.run(p);
     if (comparisonWanted()) startComparison(p, false);
 }
@@ -131,14 +160,13 @@ void Explorer::pickAt(float px, float py, int w, int h) {
     const int x0 = sceneX(w);
     if (px < float(x0)) return;
     camera.ray(px - float(x0), py, w - x0, h, o, d);
-    const auto hit = scene.raycast(*shown, o, d);
+    // With the clipping plane on, the first hit the eye sees: clipped-away parts are skipped.
+    std::optional<glm::vec4> keep;
+    if (settings.clip.enabled) keep = Renderer::clipPlane(scene, settings.clip);
+    const auto hit = scene.raycast(*shown, o, d, keep);
     if (!hit) {
         scene.pick(*shown, -1);
         return;
-    }
-    if (settings.clip.enabled) {
-        const glm::vec4 pl = Renderer::clipPlane(scene, settings.clip);
-        if (glm::dot(glm::vec3(pl), *hit) + pl.w < 0) return;  // hit a clipped-away part
     }
     scene.pick(*shown, scene.nearestFootVertex(*shown, *hit));
 }
@@ -164,28 +192,59 @@ bool Explorer::focusVertex(int v) {
     return true;
 }
 
-void Explorer::notify(const std::string& msg) {
+void Explorer::notify(const std::string& msg, bool error) {
     status = msg;
+    statusIsError = error;
     std::printf("medialoop-explorer: %s\n", msg.c_str());
     std::fflush(stdout);
 }
 
 void Explorer::saveScreenshot(const std::string& path, int w, int h) {
     try {
-        writePng(path, w, h, readFramebuffer(w, h));
-        notify("wrote " + path);
+        const std::string file = path.empty() ? numberedPath(opt.outputDir, "medialoop-screenshot", ".png")
+                                              : fs::absolute(path).string();
+        writePng(file, w, h, readFramebuffer(w, h));
+        notify("wrote screenshot " + file);
     } catch (const std::exception& e) {
-        notify(std::string("screenshot failed: ") + e.what());
+        notify(std::string("screenshot failed: ") + e.what(), true);
     }
 }
 
 void Explorer::exportObj() {
     if (!shown) return;
     try {
-        const int n = scene.exportObj(opt.exportPrefix, *shown);
-        notify("exported " + std::to_string(n) + " OBJ file(s) to " + opt.exportPrefix + "-*.obj");
+        const std::string prefix = numberedPrefix(opt.outputDir, "medialoop-export");
+        const int n = scene.exportObj(prefix, *shown);
+        notify("exported " + std::to_string(n) + " OBJ file(s) " + prefix + "-*.obj");
     } catch (const std::exception& e) {
-        notify(std::string("export failed: ") + e.what());
+        notify(std::string("export failed: ") + e.what(), true);
+    }
+}
+
+void Explorer::saveCamera() {
+    try {
+        // A --camera file is the user's choice to overwrite; otherwise a new numbered file,
+        // which Load camera then reads back.
+        std::error_code ec;
+        const bool given = opt.cameraFromFile;
+        const std::string file = given ? fs::absolute(opt.cameraPath).string()
+                                       : numberedPath(opt.outputDir, "medialoop-camera", ".json");
+        const bool replaced = fs::exists(file, ec);
+        camera.save(file);
+        opt.cameraPath = file;
+        notify(std::string(replaced ? "replaced camera file " : "saved camera to ") + file);
+    } catch (const std::exception& e) {
+        notify(e.what(), true);
+    }
+}
+
+void Explorer::loadCamera() {
+    try {
+        const std::string file = fs::absolute(opt.cameraPath).string();
+        camera.load(file);
+        notify("loaded camera from " + file);
+    } catch (const std::exception& e) {
+        notify(e.what(), true);
     }
 }
 
@@ -225,45 +284,21 @@ void Explorer::onKey(int key, bool ctrl) {
         case GLFW_KEY_P: wantsScreenshot = true; break;
         case GLFW_KEY_U: showUi = !showUi; break;
         case GLFW_KEY_S:
-            if (ctrl) {
-                try {
-                    camera.save(opt.cameraPath);
-                    notify("saved camera to " + opt.cameraPath);
-                } catch (const std::exception& e) {
-                    notify(e.what());
-                }
-            }
+            if (ctrl) saveCamera();
             break;
         case GLFW_KEY_L:
-            if (ctrl) {
-                try {
-                    camera.load(opt.cameraPath);
-                    notify("loaded camera from " + opt.cameraPath);
-                } catch (const std::exception& e) {
-                    notify(e.what());
-                }
-            }
+            if (ctrl) loadCamera();
             break;
         default: break;
     }
 }
 
-void Explorer::recordFrame(double frameMs, double renderMs) {
-    frames_.emplace_back(frameMs, renderMs);
-    while (frames_.size() > 120) frames_.pop_front();
+void Explorer::recordFrame(double workMs, double renderMs) {
+    (void)renderMs;  // lastRenderMs is shown as it is
+    frames_.record(workMs, FrameTimes::Clock::now());
 }
 
-double Explorer::avgFrameMs() const {
-    if (frames_.empty()) return 0;
-    double s = 0;
-    for (const auto& f : frames_) s += f.first;
-    return s / double(frames_.size());
-}
-
-double Explorer::maxFrameMs() const {
-    double m = 0;
-    for (const auto& f : frames_) m = std::max(m, f.first);
-    return m;
-}
+double Explorer::avgFrameMs() const { return frames_.averageMs(FrameTimes::Clock::now()); }
+double Explorer::maxFrameMs() const { return frames_.maxMs(FrameTimes::Clock::now()); }
 
 }  // namespace explorer

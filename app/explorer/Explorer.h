@@ -3,12 +3,13 @@
 // (layers), renderer, camera, panel state, input handling.
 #include "Camera.h"
 #include "DataDirs.h"
+#include "FrameTimes.h"
 #include "Model.h"
+#include "RunParameters.h"
 #include "Renderer.h"
 #include "layers/Scene.h"
 
 #include <chrono>
-#include <deque>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,8 @@ struct ExplorerOptions {
     bool cameraFromFile = false;
     std::string shaderDir = defaultShaderDir();  // installed share/ first, then the source tree
     std::string assetsDir = defaultAssetsDir();
-    std::string screenshotPath = "medialoop-screenshot.png";
-    std::string exportPrefix = "medialoop-export";
+    // Window: P, Export OBJ and Save camera write numbered files (OutputNames.h) here.
+    std::string outputDir = ".";
     int displayLevel = 8;
     medialoop::PipelineParams params;
     int threads = 0;
@@ -52,6 +53,16 @@ public:
     // Display tessellation level: recomputed (with its lfs) by the worker from the shown
     // result's parameters.
     void setDisplayLevel(int level);
+    // The panel's parameters as a run would use them (mesh field, display level).
+    medialoop::PipelineParams editedParams() const;
+    // The panel's parameters differ from those of the shown result (or nothing was run yet):
+    // the view is out of date until Run.
+    bool parametersStale() const;
+    // Once a frame in the window: auto-run (debounced) when the parameters changed.
+    void tick();
+    // Something will change without input (a run, a debounced auto-run, a new snapshot):
+    // the window keeps drawing instead of waiting for events.
+    bool animating() const;
     // Re-uploads layers when the model's generation changed; true if it did.
     bool syncWithModel();
     // Renders the scene (and the panel when UI is on: the caller wraps the ImGui frame).
@@ -67,9 +78,12 @@ public:
     // direction, and picks it; the home view (R) stays the scene's. False if V is no vertex.
     bool focusVertex(int v);
     static constexpr float kFocusFraction = 0.03f;
+    // PATH empty: the next free OutputNames name in opt.outputDir.
     void saveScreenshot(const std::string& path, int w, int h);
     void exportObj();
-    void notify(const std::string& msg);
+    void saveCamera();
+    void loadCamera();
+    void notify(const std::string& msg, bool error = false);
 
     // Input (window mode), in window pixels.
     void onMouseButton(int button, bool down, float x, float y, bool shift);
@@ -79,8 +93,9 @@ public:
     bool wantsScreenshot = false;
 
     // Frame timing.
-    void recordFrame(double frameMs, double renderMs);
-    double avgFrameMs() const;
+    // WORK_MS: the frame's time on the main thread, without waiting for events or vsync.
+    void recordFrame(double workMs, double renderMs);
+    double avgFrameMs() const;  // over the last second (FrameTimes)
     double maxFrameMs() const;
     double lastRenderMs = 0;
 
@@ -96,9 +111,12 @@ public:
     std::shared_ptr<const medialoop::PipelineResult> shownComparison;
     std::uint64_t shownComparisonGeneration = ~0ull;
     std::unique_ptr<medialoop::PipelineParams> requestedComparison;  // last comparison started
+    std::unique_ptr<medialoop::PipelineParams> requested;  // last run started (Run, auto-run, display level)
+    AutoRun autoRun;
     bool framedOnce = false;
     bool showUi = true;
     std::string status;  // last message shown in the panel
+    bool statusIsError = false;
     std::vector<std::string> assets;
     void scanAssets();
     char meshPathBuf[1024] = {};
@@ -106,7 +124,7 @@ public:
 private:
     bool dragging_[3] = {false, false, false};
     float lastX_ = 0, lastY_ = 0;
-    std::deque<std::pair<double, double>> frames_;
+    FrameTimes frames_;
     void startComparison(const medialoop::PipelineParams& params, bool synchronous);
 };
 

@@ -1,5 +1,6 @@
 // The ImGui panel (Explorer::drawPanel).
 #include "Explorer.h"
+#include "PanelText.h"
 
 #include "medialoop/base/Parameters.h"
 
@@ -14,6 +15,26 @@
 namespace explorer {
 
 using namespace medialoop;
+
+namespace {
+
+const ImVec4 kStaleColour(1.0f, 0.75f, 0.3f, 1.0f), kErrorColour(1.0f, 0.35f, 0.3f, 1.0f),
+    kNoteColour(0.55f, 0.85f, 0.55f, 1.0f);
+// The progress rows take this many rows always (a full run has six stages), so that nothing
+// below them moves as stages start; more stages scroll inside.
+constexpr int kProgressRows = 6;
+
+// An integer parameter: +/- buttons step by one, typing is clamped to RANGE (a slider of
+// 1..128 jumped several levels per pixel).
+bool intParameter(const char* label, int& value, const IntRange& range, int hi = 0) {
+    const int top = hi > 0 ? hi : range.hi;
+    const int before = value;
+    ImGui::InputInt(label, &value, 1, 1);
+    value = std::clamp(value, range.lo, top);
+    return value != before;
+}
+
+}  // namespace
 
 void Explorer::drawPanel(int w, int h) {
     (void)w;
@@ -31,6 +52,7 @@ void Explorer::drawPanel(int w, int h) {
     // --- mesh and run -------------------------------------------------------------------
     if (ImGui::CollapsingHeader("Mesh and pipeline", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::InputText("mesh", meshPathBuf, sizeof meshPathBuf);
+        if (ImGui::IsItemHovered() && meshPathBuf[0]) ImGui::SetTooltip("%s", meshPathBuf);
         if (!assets.empty()) {
             const std::string cur = meshPathBuf;
             const std::string preview = cur.empty() ? "(assets)" : std::filesystem::path(cur).filename().string();
@@ -43,15 +65,15 @@ void Explorer::drawPanel(int w, int h) {
                 ImGui::EndCombo();
             }
         } else {
-            ImGui::TextDisabled("no meshes in %s", opt.assetsDir.c_str());
+            textWrapped("no meshes in " + opt.assetsDir);
         }
         PipelineParams& p = opt.params;
-        ImGui::SliderInt("level l", &p.level, 1, 32);
-        ImGui::SliderInt("singular rings", &p.singularRings, kSingularRings.lo, 10);
+        intParameter("level l", p.level, kFootLevel, 32);
+        intParameter("singular rings", p.singularRings, kSingularRings, 10);
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("foot-point rings toward valence-3 and >= 7 EVs (0: uniform foot points)");
-        ImGui::SliderInt("start level l'", &p.startLevel, 1, 32);
-        ImGui::SliderInt("tol exp m", &p.tolExp, 2, 12);
+        intParameter("start level l'", p.startLevel, kStartLevel, 64);
+        intParameter("tol exp m", p.tolExp, kTolExp);
         float eps = float(p.eps);
         if (ImGui::SliderFloat("eps", &eps, 0.05f, 1.0f, "%.2f")) p.eps = eps;
         int evaluator = p.evaluator == LimitSurface::Evaluator::Exact ? 1 : 0;
@@ -59,10 +81,14 @@ void Explorer::drawPanel(int w, int h) {
                                     LimitSurface::toString(LimitSurface::Evaluator::Exact)};
         if (ImGui::Combo("evaluator", &evaluator, evaluators, 2))
             p.evaluator = evaluator == 1 ? LimitSurface::Evaluator::Exact : LimitSurface::Evaluator::Bfr;
-        ImGui::SliderInt("approx level", &p.approxLevelSmooth, kApproxLevel.lo, kApproxLevel.hi);
+        intParameter("approx level", p.approxLevelSmooth, kApproxLevel);
         ImGui::Checkbox("comparison run (other evaluator)", &opt.compareEvaluators);
-        ImGui::SliderInt("threads (0=auto)", &opt.threads, 0, int(std::max(1u, std::thread::hardware_concurrency())));
+        const IntRange threadRange{"threads", 0, int(std::max(1u, std::thread::hardware_concurrency()))};
+        intParameter("threads (0=auto)", opt.threads, threadRange);
         ImGui::Checkbox("cache", &p.useCache);
+        ImGui::SameLine();
+        ImGui::Checkbox("auto-run", &autoRun.enabled);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("rerun in the background when a parameter changes");
         if (ImGui::Button("Run")) runPipeline(false);
         ImGui::SameLine();
         if (ImGui::Button("Cancel")) {
@@ -71,29 +97,34 @@ void Explorer::drawPanel(int w, int h) {
         }
         ImGui::SameLine();
         ImGui::TextUnformatted(model.busy() ? "running..." : "idle");
+        // One line, always there: is the view of the panel's parameters?
+        if (parametersStale())
+            textLine(autoRun.enabled ? "parameters changed - auto-run soon" : "parameters changed - Run", &kStaleColour);
+        else if (shown && shown->axisFromCache)
+            textLine("medial axis from the cache (uncheck cache to recompute)", &kNoteColour);
+        else
+            ImGui::TextDisabled("%s", shown ? "view is of these parameters" : "no run yet");
 
-        for (const StageState& s : model.stages()) {
+        const std::vector<StageState> stages = model.stages();
+        const float rowHeight = ImGui::GetFrameHeightWithSpacing();
+        ImGui::BeginChild("##progress", ImVec2(0.0f, rowHeight * (kProgressRows + 1)), false);
+        for (const StageState& st : stages) {
             char overlay[128];
             if (opt.hideTimings)
-                std::snprintf(overlay, sizeof overlay, "%s  %.0f%%", s.name.c_str(), s.fraction * 100.0);
+                std::snprintf(overlay, sizeof overlay, "%s  %.0f%%", st.name.c_str(), st.fraction * 100.0);
             else
-                std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.2f s%s", s.name.c_str(), s.fraction * 100.0,
-                              s.seconds, s.done ? "" : " ...");
-            ImGui::ProgressBar(float(s.fraction), ImVec2(-1.0f, 0.0f), overlay);
+                std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.2f s%s", st.name.c_str(), st.fraction * 100.0,
+                              st.seconds, st.done ? "" : " ...");
+            ImGui::ProgressBar(float(st.fraction), ImVec2(-1.0f, 0.0f), overlay);
         }
         if (comparisonWanted() && comparison.busy()) ImGui::TextDisabled("comparison run: running...");
+        ImGui::EndChild();
         if (shown && shown->mesh && !shown->mesh->warnings.empty()) {
             // Repairs validation made to the control mesh (MeshValidation.h): the surface shown is
             // of the repaired mesh, not of the file as written.
-            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1.0f));
-            for (const std::string& w : shown->mesh->warnings) ImGui::TextWrapped("warning: %s", w.c_str());
-            ImGui::PopStyleColor();
+            for (const std::string& w : shown->mesh->warnings) textWrapped("warning: " + w, &kStaleColour);
         }
-        if (shown && !shown->error.empty()) {
-            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
-            ImGui::TextWrapped("error: %s", shown->error.c_str());
-            ImGui::PopStyleColor();
-        }
+        if (shown && !shown->error.empty()) textWrapped("error: " + shown->error, &kErrorColour);
     }
 
     // --- layers: the registry's list, then each layer's settings ----------------------
@@ -135,7 +166,7 @@ void Explorer::drawPanel(int w, int h) {
                 renderer.reloadShaders();
                 notify("shaders reloaded from " + renderer.shaderDir());
             } catch (const std::exception& e) {
-                notify(e.what());
+                notify(e.what(), true);
             }
         }
     }
@@ -147,11 +178,11 @@ void Explorer::drawPanel(int w, int h) {
     if (ImGui::CollapsingHeader("Statistics")) {
         if (shown && shown->mesh) {
             const MeshStatistics& s = shown->mesh->stats;
-            ImGui::Text("control: V %d  E %d  F %d  genus %d", s.vertices, s.edges, s.faces, s.genus);
-            ImGui::Text("extraordinary vertices %d, D = %.4g", s.extraordinaryVertices, s.diameter);
+            textWrapped(format("control: V %d  E %d  F %d  genus %d", s.vertices, s.edges, s.faces, s.genus));
+            textWrapped(format("extraordinary vertices %d, D = %.4g", s.extraordinaryVertices, s.diameter));
         }
         if (shown && shown->foot)
-            ImGui::Text("foot points: %zu (level %d)", shown->foot->vertices.size(), shown->foot->level);
+            textWrapped(format("foot points: %zu (level %d)", shown->foot->vertices.size(), shown->foot->level));
         for (const auto& l : scene.layers()) l->panelStatistics(ctx);
         if (shown && shown->axisFromCache) ImGui::TextUnformatted("medial axis from cache");
         if (!opt.hideTimings) ImGui::Text("layer upload %.1f ms", scene.rebuildSeconds * 1000.0);
@@ -159,23 +190,9 @@ void Explorer::drawPanel(int w, int h) {
 
     // --- camera, export -----------------------------------------------------------------
     if (ImGui::CollapsingHeader("Camera and export", ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (ImGui::Button("Save camera")) {
-            try {
-                camera.save(opt.cameraPath);
-                notify("saved camera to " + opt.cameraPath);
-            } catch (const std::exception& e) {
-                notify(e.what());
-            }
-        }
+        if (ImGui::Button("Save camera")) saveCamera();
         ImGui::SameLine();
-        if (ImGui::Button("Load camera")) {
-            try {
-                camera.load(opt.cameraPath);
-                notify("loaded camera from " + opt.cameraPath);
-            } catch (const std::exception& e) {
-                notify(e.what());
-            }
-        }
+        if (ImGui::Button("Load camera")) loadCamera();
         ImGui::SameLine();
         if (ImGui::Button("Frame (F)")) onKey('F', false);
         if (ImGui::Button("Export OBJ")) exportObj();
@@ -183,7 +200,7 @@ void Explorer::drawPanel(int w, int h) {
         if (ImGui::Button("Screenshot (P)")) wantsScreenshot = true;
         ImGui::TextDisabled("drag: orbit, right/middle: pan, wheel: zoom");
         ImGui::TextDisabled("F frame, R reset, arrows orbit, U hide panel");
-        if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
+        if (!status.empty()) textWrapped(status, statusIsError ? &kErrorColour : &kNoteColour);
     }
     ImGui::PopItemWidth();
     ImGui::End();

@@ -14,6 +14,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -46,11 +47,19 @@ void parseClip(const std::string& s, ClipPlaneSettings& c) {
 }
 
 Explorer* g_app = nullptr;
+// Set by every input callback: the window draws a few frames after input, none when idle.
+bool g_inputSeen = true;
+
+void cbAnyInput(GLFWwindow*) { g_inputSeen = true; }
+void cbWindowSize(GLFWwindow*, int, int) { g_inputSeen = true; }
+void cbChar(GLFWwindow*, unsigned int) { g_inputSeen = true; }
+void cbFocus(GLFWwindow*, int) { g_inputSeen = true; }
 
 void cbMouseButton(GLFWwindow* w, int button, int action, int mods) {
     double x, y;
     glfwGetCursorPos(w, &x, &y);
     const bool down = action == GLFW_PRESS;
+    g_inputSeen = true;
     if (down && ImGui::GetIO().WantCaptureMouse) return;
     // A left click without drag picks a foot point.
     static double downX = 0, downY = 0;
@@ -65,25 +74,26 @@ void cbMouseButton(GLFWwindow* w, int button, int action, int mods) {
 }
 
 void cbCursor(GLFWwindow* w, double x, double y) {
+    g_inputSeen = true;
     int ww, wh;
     glfwGetWindowSize(w, &ww, &wh);
     g_app->onCursor(float(x), float(y), wh);
 }
 
 void cbScroll(GLFWwindow*, double, double dy) {
+    g_inputSeen = true;
     if (ImGui::GetIO().WantCaptureMouse) return;
     g_app->onScroll(float(dy));
 }
 
 void cbKey(GLFWwindow*, int key, int, int action, int mods) {
+    g_inputSeen = true;
     if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
     g_app->onKey(key, (mods & GLFW_MOD_CONTROL) != 0);
 }
 
-int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex, int focusVertex,
-                const std::string& layerList) {
+int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex, int focusVertex) {
     HeadlessContext ctx(w, h);
-    if (!layerList.empty()) app.scene.applyLayerList(layerList);
     app.initGl();
     const auto t0 = std::chrono::steady_clock::now();
     app.runPipeline(true);
@@ -129,23 +139,44 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
     return 0;
 }
 
-int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, const std::string& screenshot) {
+// Draws on events: after input a few frames (ImGui settles hover and layout over two or
+// three), while a run or an auto-run is under way every frame, else it waits for events (with
+// a timeout, to pick up a finished run) and uses no CPU. ALWAYS_REDRAW: every frame, as for
+// frame-time measurements.
+int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, const std::string& screenshot,
+              bool alwaysRedraw) {
     WindowContext win(w, h, "medialoop explorer", vsync, msaa);
     g_app = &app;
     glfwSetMouseButtonCallback(win.window(), cbMouseButton);
     glfwSetCursorPosCallback(win.window(), cbCursor);
     glfwSetScrollCallback(win.window(), cbScroll);
     glfwSetKeyCallback(win.window(), cbKey);
+    glfwSetCharCallback(win.window(), cbChar);
+    glfwSetWindowFocusCallback(win.window(), cbFocus);
+    glfwSetCursorEnterCallback(win.window(), cbFocus);
+    glfwSetWindowSizeCallback(win.window(), cbWindowSize);
+    glfwSetFramebufferSizeCallback(win.window(), cbWindowSize);
+    glfwSetWindowRefreshCallback(win.window(), cbAnyInput);
     imguiInit(win.window());  // chains to the callbacks above
     app.initGl();
     if (app.opt.printFrameTimes) std::printf("medialoop-explorer: %s\n", win.glInfo().c_str());
     if (!app.opt.meshPath.empty()) app.runPipeline(false);
 
-    auto last = std::chrono::steady_clock::now();
-    auto lastPrint = last;
-    int frame = 0;
+    constexpr int kFramesAfterInput = 3;
+    constexpr double kIdleTimeoutS = 0.25;
+    auto lastPrint = std::chrono::steady_clock::now();
+    int frame = 0, framesWanted = kFramesAfterInput;
     while (!win.shouldClose()) {
-        glfwPollEvents();
+        const bool drawAnyway = alwaysRedraw || maxFrames > 0 || framesWanted > 0 || app.animating();
+        if (drawAnyway)
+            glfwPollEvents();
+        else
+            glfwWaitEventsTimeout(kIdleTimeoutS);
+        if (g_inputSeen) framesWanted = kFramesAfterInput;
+        g_inputSeen = false;
+        if (!drawAnyway && framesWanted == 0 && !app.animating()) continue;  // woke by the timeout
+        const auto workStart = std::chrono::steady_clock::now();
+        app.tick();
         app.syncWithModel();
         app.ensureComparison();
         int fw, fh;
@@ -161,15 +192,16 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
             imguiRender();
         }
         ++frame;
+        framesWanted = std::max(0, framesWanted - 1);
         const bool lastFrame = maxFrames > 0 && frame >= maxFrames;
         if (app.wantsScreenshot || (lastFrame && !screenshot.empty())) {
-            app.saveScreenshot(lastFrame && !screenshot.empty() ? screenshot : app.opt.screenshotPath, fw, fh);
+            app.saveScreenshot(lastFrame && !screenshot.empty() ? screenshot : std::string(), fw, fh);
             app.wantsScreenshot = false;
+            framesWanted = kFramesAfterInput;  // the panel shows where the file went
         }
         win.swap();
         const auto now = std::chrono::steady_clock::now();
-        app.recordFrame(std::chrono::duration<double, std::milli>(now - last).count(), app.lastRenderMs);
-        last = now;
+        app.recordFrame(std::chrono::duration<double, std::milli>(now - workStart).count(), app.lastRenderMs);
         if (app.opt.printFrameTimes && now - lastPrint > std::chrono::seconds(1)) {
             lastPrint = now;
             std::string stage = "idle";
@@ -242,6 +274,11 @@ int main(int argc, char** argv) {
     cli.add_option("--opacity", opacities, "Layer opacity LAYER=F, e.g. --opacity surface=0.4 (repeatable)");
     cli.add_flag("!--no-vsync", vsync, "Window: do not wait for vertical sync");
     cli.add_option("--msaa", msaa, "Window: multisample anti-aliasing samples (0: off)")->capture_default_str();
+    bool alwaysRedraw = false;
+    cli.add_flag("--always-redraw", alwaysRedraw,
+                 "Window: draw every frame even when nothing changes (frame-time measurements)");
+    cli.add_option("--output-dir", opt.outputDir, "Window: folder of P screenshots, OBJ exports, saved cameras")
+        ->capture_default_str();
     cli.add_option("--frames", frames, "Window: exit after this many frames (0: run until closed)");
     cli.add_option("--shader-dir", opt.shaderDir, "GLSL folder")->capture_default_str();
     cli.add_option("--assets-dir", opt.assetsDir, "Folder listed in the panel's asset list")->capture_default_str();
@@ -267,6 +304,7 @@ int main(int argc, char** argv) {
         if (!clip.empty()) parseClip(clip, app.settings.clip);
         if (!(outerBox >= 1.0f)) throw InputError("--outer-box must be >= 1");
         app.settings.outerBoxScale = outerBox;
+        if (!layerList.empty()) app.scene.applyLayerList(layerList);  // before --opacity
         for (const std::string& o : opacities) {
             const auto eq = o.find('=');
             bool ok = false;
@@ -286,10 +324,9 @@ int main(int argc, char** argv) {
         if (headless) {
             if (opt.meshPath.empty()) throw InputError("--headless needs a mesh (--mesh M)");
             if (screenshot.empty()) throw InputError("--headless needs --screenshot out.png");
-            return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, layerList);
+            return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex);
         }
-        if (!layerList.empty()) app.scene.applyLayerList(layerList);
-        return runWindow(app, w, h, vsync, msaa, frames, screenshot);
+        return runWindow(app, w, h, vsync, msaa, frames, screenshot, alwaysRedraw);
     } catch (const InputError& e) {
         fail(e.what());
     } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 // deepest corner (depth 0 = control vertex; viridis steps over 0..max depth), with its
 // edges, and a depth legend under its row in the panel.
 #include "layers/Layer.h"
+#include "PanelText.h"
 
 #include "Colormap.h"
 
@@ -91,7 +92,7 @@ public:
     }
 
     void panelStatistics(PanelContext&) override {
-        ImGui::Text("eps sampling: %d samples, %d tris, max depth %d", samples_, triangles_, maxDepth_);
+        textWrapped(format("eps sampling: %d samples, %d tris, max depth %d", samples_, triangles_, maxDepth_));
     }
 
 private:

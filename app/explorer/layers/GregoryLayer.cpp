@@ -3,6 +3,7 @@
 // extraordinary vertex the ring where Bfr stops evaluating the exact Loop surface. With the
 // exact evaluator it shows where a Bfr run at that level would cap.
 #include "layers/Layer.h"
+#include "PanelText.h"
 
 #include "medialoop/surface/GregoryFootprint.h"
 
@@ -51,7 +52,7 @@ public:
     }
 
     void panelStatistics(PanelContext&) override {
-        ImGui::Text("Gregory caps: %d corner sub-triangles of size 2^-%d", caps_, level_);
+        textWrapped(format("Gregory caps: %d corner sub-triangles of size 2^-%d", caps_, level_));
     }
 
 private:

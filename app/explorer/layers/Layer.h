@@ -24,7 +24,8 @@ struct LayerSpec {
     const char* label;  // panel label
     bool visible;
     glm::vec3 color;
-    float opacity;
+    float opacity;        // the first look (no --layers)
+    float listedOpacity;  // when named in --layers
 };
 
 // The renderer's passes, in this order; within a pass the visible layers draw in registry
@@ -76,7 +77,12 @@ struct PanelContext {
 class Layer {
 public:
     explicit Layer(const LayerSpec& spec)
-        : visible(spec.visible), color(spec.color), opacity(spec.opacity), key_(spec.key), label_(spec.label) {}
+        : visible(spec.visible),
+          color(spec.color),
+          opacity(spec.opacity),
+          listedOpacity(spec.listedOpacity),
+          key_(spec.key),
+          label_(spec.label) {}
     virtual ~Layer() = default;
     Layer(const Layer&) = delete;
     Layer& operator=(const Layer&) = delete;
@@ -88,6 +94,7 @@ public:
     bool visible;
     glm::vec3 color;
     float opacity;
+    const float listedOpacity;  // Scene::applyLayerList's opacity (the registry's column)
     bool available = false;  // has data (the panel greys it out otherwise)
 
     // --- command line ---------------------------------------------------------------

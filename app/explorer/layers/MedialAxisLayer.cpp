@@ -4,6 +4,7 @@
 // soup vertex by its sphere's SphereStatus and marks the medial points of focal and singular
 // spheres, the ones to distrust near extraordinary vertices.
 #include "layers/Layer.h"
+#include "PanelText.h"
 
 #include "Colormap.h"
 
@@ -98,9 +99,9 @@ public:
     }
 
     void panelStatistics(PanelContext&) override {
-        ImGui::Text("%s MA: %d tris (%d dropped)", name(), triangles_, dropped_);
-        ImGui::Text("%s spheres: conv %d unb %d focal %d sing %d cap %d", name(), status_[0], status_[1], status_[2],
-                    status_[4], status_[3]);
+        textWrapped(format("%s MA: %d tris (%d dropped)", name(), triangles_, dropped_));
+        textWrapped(format("%s spheres: conv %d unb %d focal %d sing %d cap %d", name(), status_[0], status_[1], status_[2],
+                    status_[4], status_[3]));
     }
 
 private:

@@ -1,7 +1,9 @@
 #include "layers/Scene.h"
 
 #include "medialoop/base/Errors.h"
+#include "medialoop/mesh/MeshValidation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <sstream>
@@ -31,7 +33,7 @@ std::string Scene::knownLayerNames() {
 }
 
 void Scene::applyLayerList(const std::string& list) {
-    for (auto& l : layers_) l->visible = false;
+    for (auto& l : layers_) l->visible = false, l->opacity = l->listedOpacity;
     std::stringstream ss(list);
     std::string item;
     bool any = false;
@@ -71,8 +73,21 @@ bool matches(const PipelineResult& r, const PipelineResult& c) {
 
 void Scene::rebuild(const PipelineResult& r, std::shared_ptr<const PipelineResult> comparison) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (r.mesh.get() != lastMesh_) picked_ = -1;
-    lastMesh_ = r.mesh.get();
+    // Another control mesh clears the pick; the same one loaded again (another run of the same
+    // file) keeps it.
+    if (r.mesh != lastMesh_) {
+        const bool same = r.mesh && lastMesh_ && r.mesh->mesh.points == lastMesh_->mesh.points &&
+                          r.mesh->mesh.faces == lastMesh_->mesh.faces;
+        if (!same) picked_ = -1, anchor_ = PickAnchor{};
+    }
+    lastMesh_ = r.mesh;
+    if (r.foot && anchor_.valid() && (r.foot != lastFoot_ || picked_ < 0)) {
+        // Another foot tessellation of the same surface (or the first after a snapshot without
+        // one): the pick follows its surface position, not its vertex index.
+        const TessellationLocator* loc = locator(r.foot, 1);
+        picked_ = loc ? vertexAt(*r.foot, *loc, anchor_) : -1;
+    }
+    if (r.foot) lastFoot_ = r.foot;
     comparison_ = comparison && matches(r, *comparison) ? std::move(comparison) : nullptr;
     for (auto& l : layers_) l->build(r, *this);
     glm::vec3 blo(std::numeric_limits<float>::max()), bhi(-std::numeric_limits<float>::max());
@@ -87,12 +102,15 @@ void Scene::rebuild(const PipelineResult& r, std::shared_ptr<const PipelineResul
     hasGeometry = any;
     if (any) lo = blo, hi = bhi;
     if (picked_ >= 0 && (!r.foot || picked_ >= int(r.foot->vertices.size()))) picked_ = -1;
+    // anchor_ stays: a run without foot points yet (the mesh stage) keeps the place for later.
     for (auto& l : layers_) l->picked(r, *this);
     rebuildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Scene::pick(const PipelineResult& r, int v) {
     picked_ = v >= 0 && r.foot && v < int(r.foot->vertices.size()) ? v : -1;
+    anchor_ = picked_ >= 0 ? anchorOf(*r.foot, picked_) : PickAnchor{};
+    if (r.foot) lastFoot_ = r.foot;
     for (auto& l : layers_) l->picked(r, *this);
 }
 
@@ -106,12 +124,23 @@ const TessellationLocator* Scene::locator(const std::shared_ptr<const Tessellati
     return c.locator.get();
 }
 
-std::optional<glm::vec3> Scene::raycast(const PipelineResult& r, const glm::vec3& o, const glm::vec3& d) const {
+std::optional<glm::vec3> Scene::raycast(const PipelineResult& r, const glm::vec3& o, const glm::vec3& d,
+                                        const std::optional<glm::vec4>& keep) const {
     const TessellationLocator* loc = locator(r.display, 0);
-    if (!loc) return std::nullopt;
-    const auto hit = loc->raycast(Vec3(o.x, o.y, o.z), Vec3(d.x, d.y, d.z));
-    if (!hit) return std::nullopt;
-    return toGlm(hit->point);
+    if (!loc || !(glm::length(d) > 0)) return std::nullopt;
+    const glm::vec3 dir = glm::normalize(d);
+    // Past a clipped-away hit by a small step (relative to the scene), so that the next cast
+    // does not find the same triangle again; a ray crosses the surface a few times at most.
+    const float step = 1e-5f * std::max(size(), 1e-6f);
+    Vec3 origin(o.x, o.y, o.z);
+    for (int crossings = 0; crossings < 256; ++crossings) {
+        const auto hit = loc->raycast(origin, Vec3(dir.x, dir.y, dir.z));
+        if (!hit) return std::nullopt;
+        const glm::vec3 p = toGlm(hit->point);
+        if (!keep || glm::dot(glm::vec3(*keep), p) + keep->w >= 0) return p;
+        origin = hit->point + double(step) * Vec3(dir.x, dir.y, dir.z);
+    }
+    return std::nullopt;
 }
 
 int Scene::nearestFootVertex(const PipelineResult& r, const glm::vec3& p) const {

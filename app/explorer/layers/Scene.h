@@ -3,6 +3,7 @@
 // the scene box, the picked foot point, cached spatial locators of the pipeline's
 // tessellations. Explorer, Renderer and Panel see layers only through this class and the
 // Layer interface.
+#include "PickAnchor.h"
 #include "layers/Layer.h"
 
 #include "medialoop/surface/TessellationLocator.h"
@@ -28,7 +29,8 @@ public:
 
     // Every --layers name, in registry order ("control, extraordinary, surface, patches, ...").
     static std::string knownLayerNames();
-    // Applies a comma-separated --layers list: the named layers on, all others off (aliases
+    // Applies a comma-separated --layers list: the named layers on at their listed opacity
+    // (before --opacity), all others off (aliases
     // such as "lfs" also set their layer's mode). Throws InputError for unknown names.
     void applyLayerList(const std::string& list);
 
@@ -49,11 +51,17 @@ public:
     float size() const { return glm::length(hi - lo); }  // for unbounded-sphere lines
 
     // The picked foot-point vertex of R.foot, -1 for none; pick() validates and tells the layers.
+    // The pick is kept as a place on the surface (PickAnchor): when a rebuild brings another
+    // foot tessellation, the picked vertex becomes the new one at (or nearest to) that place.
     int pickedVertex() const { return picked_; }
+    const PickAnchor& pickedAnchor() const { return anchor_; }
     void pick(const medialoop::PipelineResult& r, int footVertex);
-    // First hit of the ray with R's display tessellation.
+    // First hit of the ray with R's display tessellation; with KEEP (a clipping plane, kept
+    // side dot(n, p) + w >= 0) the first hit on the kept side: the ray goes on through the
+    // clipped-away parts, as the eye sees through the cut.
     std::optional<glm::vec3> raycast(const medialoop::PipelineResult& r, const glm::vec3& origin,
-                                     const glm::vec3& dir) const;
+                                     const glm::vec3& dir,
+                                     const std::optional<glm::vec4>& keep = std::nullopt) const;
     // Foot-point vertex of R nearest to P, -1 without foot points.
     int nearestFootVertex(const medialoop::PipelineResult& r, const glm::vec3& p) const;
 
@@ -66,7 +74,9 @@ private:
                                                   int slot) const;
     std::vector<std::unique_ptr<Layer>> layers_;
     int picked_ = -1;
-    const void* lastMesh_ = nullptr;
+    PickAnchor anchor_;
+    std::shared_ptr<const medialoop::ValidatedMesh> lastMesh_;
+    std::shared_ptr<const medialoop::Tessellation> lastFoot_;  // the foot tessellation anchor_ was last mapped to
     std::shared_ptr<const medialoop::PipelineResult> comparison_;
     struct CachedLocator {
         std::shared_ptr<const medialoop::Tessellation> tessellation;

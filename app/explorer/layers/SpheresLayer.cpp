@@ -3,6 +3,7 @@
 // centres, the second touch points; and the "Medial spheres" readout in the panel.
 #include "layers/Layer.h"
 #include "layers/Scene.h"
+#include "PanelText.h"
 
 #include "medialoop/medial/MedialSpheres.h"
 #include "medialoop/mesh/ShapeGenerators.h"
@@ -22,6 +23,8 @@ namespace {
 struct PickInfo {
     bool valid = false;
     int vertex = -1;  // foot-point tessellation vertex
+    int patch = -1;   // its place on the surface, which a rerun keeps (Scene::pickedAnchor)
+    double u = 0, v = 0;
     glm::vec3 foot{0.0f}, normal{0.0f};
     bool hasSpheres = false;
     MedialSphere inner, outer;
@@ -80,6 +83,9 @@ public:
         pick_.valid = true;
         pick_.vertex = v;
         const SurfaceSample& s = r.foot->vertices[std::size_t(v)];
+        pick_.patch = s.patch;
+        pick_.u = s.u;
+        pick_.v = s.v;
         pick_.foot = toGlm(s.geom.p);
         pick_.normal = toGlm(s.geom.normal());
         std::vector<Vertex> pts, lines;
@@ -164,24 +170,25 @@ public:
             ImGui::TextDisabled("no foot point picked");
             return;
         }
-        ImGui::Text("foot vertex %d", p.vertex);
-        ImGui::Text("foot   (%.4g, %.4g, %.4g)", double(p.foot.x), double(p.foot.y), double(p.foot.z));
-        ImGui::Text("normal (%.3f, %.3f, %.3f)", double(p.normal.x), double(p.normal.y), double(p.normal.z));
+        textWrapped(format("foot vertex %d on patch %d at (u, v) = (%.4g, %.4g)", p.vertex, p.patch, p.u, p.v));
+        textWrapped(format("foot (%.4g, %.4g, %.4g)", double(p.foot.x), double(p.foot.y), double(p.foot.z)));
+        textWrapped(format("normal (%.3f, %.3f, %.3f)", double(p.normal.x), double(p.normal.y), double(p.normal.z)));
         if (p.hasSpheres) {
             for (int side = 0; side < 2; ++side) {
                 const MedialSphere& s = side == 0 ? p.inner : p.outer;
                 if (s.status == SphereStatus::Unbounded) {
-                    ImGui::Text("%s: unbounded", side == 0 ? "inner" : "outer");
+                    textWrapped(format("%s: unbounded", side == 0 ? "inner" : "outer"));
                     continue;
                 }
-                ImGui::Text("%s: r = %.5g  (%s, %d it)", side == 0 ? "inner" : "outer", s.radius, toString(s.status),
-                            s.iterations);
-                ImGui::Text("   touch (%.4g, %.4g, %.4g) patch %d", s.touch.x(), s.touch.y(), s.touch.z(), s.touchPatch);
+                textWrapped(format("%s: r = %.5g (%s, %d it)", side == 0 ? "inner" : "outer", s.radius,
+                                   toString(s.status), s.iterations));
+                textWrapped(format("   touch (%.4g, %.4g, %.4g) on patch %d", s.touch.x(), s.touch.y(), s.touch.z(),
+                                   s.touchPatch));
             }
         } else {
             ImGui::TextDisabled("no spheres computed");
         }
-        if (p.hasLfs) ImGui::Text("lfs = %.5g", p.lfs);
+        if (p.hasLfs) textWrapped(format("lfs = %.5g", p.lfs));
     }
 
 private:

@@ -4,6 +4,7 @@
 // lfs(exact) - lfs(Bfr) against the comparison run (LfsDifference.h, diverging map symmetric
 // about 0). Aliases "patches", "ev-patches", "lfs" and "lfs-diff" switch it on in that colouring.
 #include "layers/Layer.h"
+#include "PanelText.h"
 
 #include "ColourBar.h"
 #include "Colormap.h"
@@ -120,8 +121,9 @@ public:
             uploadColors();
         }
         int dl = ctx.displayLevel;
-        if (ImGui::SliderInt("display level", &dl, 2, 16) && dl != ctx.displayLevel && ctx.setDisplayLevel)
-            ctx.setDisplayLevel(dl);
+        ImGui::InputInt("display level", &dl, 1, 1);  // +/- one level (a slider jumped several)
+        dl = std::clamp(dl, 2, 16);
+        if (dl != ctx.displayLevel && ctx.setDisplayLevel) ctx.setDisplayLevel(dl);
         if (hasLfs_ && coloring_ != Coloring::LfsDiff) {  // the difference map has its own range
             ImGui::Checkbox("log lfs", &lfsLog_);
             ImGui::DragFloatRange2("lfs range", &lfsMin_, &lfsMax_, (lfsDataMax_ - lfsDataMin_) / 200.0f,
@@ -138,8 +140,8 @@ public:
     }
 
     void panelStatistics(PanelContext&) override {
-        ImGui::Text("display tessellation: %d triangles (level %d)", display_ ? int(display_->triangles.size()) : 0,
-                    display_ ? display_->level : 0);
+        textWrapped(format("display tessellation: %d triangles (level %d)", display_ ? int(display_->triangles.size()) : 0,
+                    display_ ? display_->level : 0));
     }
 
 private:
