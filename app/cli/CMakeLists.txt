@@ -11,8 +11,10 @@ add_executable(medialoop
   CommandAxis.cpp
   CommandSample.cpp
   CommandStudy.cpp
+  CommandEvaluate.cpp
 )
 target_link_libraries(medialoop PRIVATE medialoop_core medialoop_app_common CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(medialoop PRIVATE ${MEDIALOOP_WARNINGS})
-target_compile_definitions(medialoop PRIVATE MEDIALOOP_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_study.py")
+target_compile_definitions(medialoop PRIVATE MEDIALOOP_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_study.py"
+  MEDIALOOP_DISTANCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_distances.py")
 set_target_properties(medialoop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

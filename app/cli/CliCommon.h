@@ -81,5 +81,6 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 
 }  // namespace medialoop::cli

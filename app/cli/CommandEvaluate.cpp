@@ -1,0 +1,156 @@
+// medialoop evaluate MESH --candidate RECON --out DIR: how far a reconstruction (or any
+// triangle mesh) is from the limit surface, and its eps as a sampling (seed ch. 6.3).
+#include "PipelineOptions.h"
+#include "medialoop/base/AtomicFile.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/sampling/ReconstructionError.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+namespace medialoop::cli {
+namespace {
+
+// The candidate as a triangle mesh: any polygon other than a triangle, or an index out of
+// range, is an error naming the polygon.
+TriMesh readCandidate(const std::string& path) {
+    const PolygonSoup soup = readPolygonSoup(path);
+    TriMesh m;
+    m.points = soup.points;
+    for (std::size_t i = 0; i < soup.polygons.size(); ++i) {
+        const auto& p = soup.polygons[i];
+        if (p.size() != 3)
+            throw InputError(path + ": polygon " + std::to_string(i) + " has " + std::to_string(p.size()) +
+                             " vertices; the candidate must be a triangle mesh");
+        for (int v : p)
+            if (v < 0 || std::size_t(v) >= m.points.size())
+                throw InputError(path + ": polygon " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
+                                 " of " + std::to_string(m.points.size()));
+        m.faces.push_back({p[0], p[1], p[2]});
+    }
+    return m;
+}
+
+nlohmann::json statsJson(const DistanceStats& s, double D) {
+    return {{"samples", s.distances.size()},
+            {"hausdorff_over_D", s.hausdorff / D},
+            {"rms_over_D", s.rms / D},
+            {"mean_over_D", s.mean / D}};
+}
+
+std::string distancesCsv(const ReconstructionError& e, double D) {
+    std::ostringstream out;
+    out.precision(10);
+    out << "direction,distance_over_D\n";
+    for (double d : e.candidateToSurface.distances) out << "candidate_to_surface," << d / D << "\n";
+    for (double d : e.surfaceToCandidate.distances) out << "surface_to_candidate," << d / D << "\n";
+    return out.str();
+}
+
+// Histogram PNG through scripts/plot_distances.py (python3-matplotlib); false and WHY if not.
+bool plotHistogram(const std::string& dir, std::string& why) {
+    const char* env = std::getenv("MEDIALOOP_DISTANCE_PLOT_SCRIPT");
+    const std::string script = env && *env ? env : MEDIALOOP_DISTANCE_PLOT_SCRIPT;
+    if (!std::filesystem::exists(script)) {
+        why = "plot script not found: " + script;
+        return false;
+    }
+    // No shell: the paths go to python as they are, whatever characters they hold.
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        why = "cannot start python3";
+        return false;
+    }
+    if (pid == 0) {
+        const int devnull = ::open("/dev/null", O_WRONLY);
+        if (devnull >= 0) ::dup2(devnull, 1), ::dup2(devnull, 2);
+        ::execl("/usr/bin/python3", "python3", script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+    why = WIFEXITED(status) && WEXITSTATUS(status) == 3 ? "python3-matplotlib not found (apt-get install python3-matplotlib)"
+          : WIFEXITED(status) && WEXITSTATUS(status) == 127 ? "/usr/bin/python3 not found"
+                                                              : "the plot script failed: " + script;
+    return false;
+}
+
+}  // namespace
+
+void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
+    auto a = std::make_shared<PipelineArgs>();
+    auto candidate = std::make_shared<std::string>();
+    auto o = std::make_shared<ReconstructionErrorOptions>();
+    auto noPlots = std::make_shared<bool>(false);
+    auto* sub = app.add_subcommand(
+        "evaluate", "Distances between a candidate mesh (e.g. a reconstruction) and the limit surface, both ways, "
+                    "and the candidate's vertices' eps as a sampling");
+    addPipelineOptions(sub, *a, false);
+    sub->add_option("--candidate", *candidate, "Candidate triangle mesh (.obj, .off, .ply, .stl)")->required();
+    sub->add_option("--samples", o->candidateSamples, "Points sampled on the candidate, uniform by area")
+        ->check(CLI::Range(std::size_t(1), std::size_t(20000000)))
+        ->capture_default_str();
+    sub->add_option("--surface-level", o->surfaceLevel,
+                    "Tessellation level of the limit surface for the surface-to-candidate direction and the eps")
+        ->check(rangeOf(kTessellationLevel))
+        ->capture_default_str();
+    sub->add_flag("--no-plots", *noPlots, "Write the CSV and summary only");
+    cmds.add(sub, [=, &g] {
+        a->params.computeSampling = false;
+        checkOutDir(a->outDir);
+        const TriMesh cand = readCandidate(*candidate);  // before the pipeline: a bad file fails at once
+        auto r = runWithProgress(*a, g);
+        const double D = r->surface->diameter();
+        ReconstructionErrorOptions opts = *o;
+        opts.tauMesh = r->spheres->tauMesh;
+        ProgressBar bar(!g.quiet);
+        // A medial axis from the cache comes without the patch BVH the closest points need.
+        std::shared_ptr<const PatchBvh> bvh = r->bvh;
+        if (!bvh) bvh = std::make_shared<PatchBvh>(*r->surface, r->params.startLevel, bar.callback(), &interruptToken());
+        const ReconstructionError e =
+            measureReconstructionError(*bvh, r->lfs.get(), cand, opts, bar.callback(), &interruptToken());
+        bar.done();
+
+        StagedOutputFolder staged = stageOutDir(a->outDir);
+        writeTextFile(staged.path("distances.csv"), distancesCsv(e, D));
+        std::string why;
+        const bool plotted = !*noPlots && plotHistogram(staged.staging(), why);
+        if (!*noPlots && !plotted && !g.quiet) std::fprintf(stderr, "medialoop: warning: plot skipped: %s\n", why.c_str());
+        nlohmann::json j = {{"parameters", paramsJson(r->params)},
+                            {"candidate", *candidate},
+                            {"candidate_vertices", cand.points.size()},
+                            {"candidate_triangles", cand.faces.size()},
+                            {"surface_level", opts.surfaceLevel},
+                            {"sample_seed", opts.seed},
+                            {"units", "distances in D (bounding-box diagonal of the control mesh)"},
+                            {"diameter", D},
+                            {"candidate_to_surface", statsJson(e.candidateToSurface, D)},
+                            {"surface_to_candidate", statsJson(e.surfaceToCandidate, D)},
+                            {"vertex_eps", e.vertexEps},
+                            {"vertex_eps_at", {e.vertexEpsAt[0], e.vertexEpsAt[1], e.vertexEpsAt[2]}},
+                            {"histogram_png", plotted},
+                            {"timings_s", timingsJson(*r)},
+                            {"peak_memory_mib", peakMemoryMiB()}};
+        writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+        publishOutDir(staged);
+        std::ostringstream text;
+        text.precision(4);
+        text << "candidate " << *candidate << " vs the limit surface of " << a->params.meshPath << " (units of D):\n"
+             << "  candidate -> surface: hausdorff " << e.candidateToSurface.hausdorff / D << ", rms "
+             << e.candidateToSurface.rms / D << ", mean " << e.candidateToSurface.mean / D << "\n"
+             << "  surface -> candidate: hausdorff " << e.surfaceToCandidate.hausdorff / D << ", rms "
+             << e.surfaceToCandidate.rms / D << ", mean " << e.surfaceToCandidate.mean / D << "\n"
+             << "  vertices as a sampling: eps = " << e.vertexEps << "\n"
+             << "wrote " << a->outDir << "/{summary.json, distances.csv" << (plotted ? ", distances.png" : "") << "}\n";
+        report(g, text.str(), j);
+    });
+}
+
+}  // namespace medialoop::cli

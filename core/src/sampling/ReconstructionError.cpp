@@ -1,0 +1,139 @@
+#include "medialoop/sampling/ReconstructionError.h"
+#include "base/CgalKernel.h"
+#include "medialoop/base/Errors.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/point_generators_3.h>
+
+#include <boost/iterator/counting_iterator.hpp>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace medialoop {
+namespace {
+using cgal::Kernel;
+using cgal::toPoint;
+using cgal::toVec3;
+using Triangle = Kernel::Triangle_3;
+using TriangleIt = std::vector<Triangle>::const_iterator;
+using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIt>>>;
+
+// Kd-tree over a point array for nearest-point queries (const, thread-safe after build).
+struct NearestPoint {
+    std::vector<cgal::Point> points;
+    cgal::IndexedTree tree;
+    explicit NearestPoint(const std::vector<Vec3>& pts)
+        : tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(pts.size()),
+               cgal::IndexedTree::Splitter(), cgal::IndexedTraits(cgal::IndexedPointMap{&points})) {
+        points.reserve(pts.size());
+        for (const Vec3& p : pts) points.push_back(toPoint(p));
+        tree.build();  // now: concurrent searches only read
+    }
+    double distance(const Vec3& q) const {
+        cgal::IndexedSearch search(tree, toPoint(q), 1, 0, true,
+                                   cgal::IndexedDistance(cgal::IndexedPointMap{&points}));
+        return std::sqrt(search.begin()->second);
+    }
+};
+
+DistanceStats summarise(std::vector<double> d) {
+    DistanceStats s;
+    double sum = 0, sum2 = 0;
+    for (double x : d) {
+        s.hausdorff = std::max(s.hausdorff, x);
+        sum += x;
+        sum2 += x * x;
+    }
+    if (!d.empty()) {
+        s.mean = sum / double(d.size());
+        s.rms = std::sqrt(sum2 / double(d.size()));
+    }
+    s.distances = std::move(d);
+    return s;
+}
+
+}  // namespace
+
+ReconstructionError measureReconstructionError(const PatchBvh& bvh, const LfsOracle* lfs, const TriMesh& candidate,
+                                               const ReconstructionErrorOptions& options,
+                                               const ProgressCallback& progress, const CancelToken* cancel) {
+    if (candidate.faces.empty()) throw InputError("candidate mesh has no triangles");
+    for (const Vec3& p : candidate.points)
+        if (!p.allFinite()) throw InputError("candidate mesh has a non-finite vertex coordinate");
+    if (options.candidateSamples == 0) throw InputError("number of candidate samples must be positive");
+    const LimitSurface& surface = bvh.surface();
+
+    std::vector<Triangle> triangles;
+    triangles.reserve(candidate.faces.size());
+    double area = 0;
+    for (const Tri& t : candidate.faces) {
+        triangles.emplace_back(toPoint(candidate.points[std::size_t(t[0])]), toPoint(candidate.points[std::size_t(t[1])]),
+                               toPoint(candidate.points[std::size_t(t[2])]));
+        area += std::sqrt(triangles.back().squared_area());
+    }
+    if (!(area > 0)) throw InputError("candidate mesh has zero area");
+
+    // The limit surface, sampled by a uniform tessellation: the reverse direction's points
+    // and, through a kd-tree, an upper bound that keeps each closest-point search local.
+    const Tessellation fine = tessellate(surface, options.surfaceLevel, {}, cancel);
+    std::vector<Vec3> surfacePoints;
+    surfacePoints.reserve(fine.vertices.size());
+    for (const SurfaceSample& s : fine.vertices) surfacePoints.push_back(s.geom.p);
+    const NearestPoint nearestSurfaceSample(surfacePoints);
+
+    // Candidate -> surface: area samples (CGAL's generator, seeded: reproducible).
+    std::vector<Vec3> samples;
+    samples.reserve(options.candidateSamples);
+    {
+        CGAL::Random random(options.seed);
+        CGAL::Random_points_in_triangles_3<cgal::Point> generator(triangles, random);
+        for (std::size_t i = 0; i < options.candidateSamples; ++i, ++generator) samples.push_back(toVec3(*generator));
+    }
+    const std::size_t n1 = samples.size(), n2 = surfacePoints.size();
+    StageProgress stage("reconstruction error", long(n1 + n2), progress, cancel);
+    ClosestPointOptions cpo;
+    cpo.tauMesh = options.tauMesh;
+    std::vector<double> toSurface(n1);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n1, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            const double bound = nearestSurfaceSample.distance(samples[i]);
+            const SurfaceHit hit = bvh.nearest(samples[i], bound + 2 * options.tauMesh, cpo);
+            toSurface[i] = hit.patch >= 0 ? hit.distance : bound;
+        }
+        stage.step(long(r.size()));
+    });
+
+    // Surface -> candidate, and the candidate's vertices as a sampling.
+    TriangleTree tree(triangles.cbegin(), triangles.cend());
+    tree.accelerate_distance_queries();
+    const NearestPoint nearestVertex(candidate.points);
+    std::vector<double> toCandidate(n2), ratio(n2, 0.0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n2, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            toCandidate[i] = std::sqrt(tree.squared_distance(toPoint(surfacePoints[i])));
+            if (lfs) {
+                const double f = lfs->lfs(surfacePoints[i]);
+                ratio[i] = f > 0 ? nearestVertex.distance(surfacePoints[i]) / f : 0.0;
+            }
+        }
+        stage.step(long(r.size()));
+    });
+    stage.finish();
+
+    ReconstructionError e;
+    e.candidateToSurface = summarise(std::move(toSurface));
+    e.surfaceToCandidate = summarise(std::move(toCandidate));
+    if (lfs) {
+        const auto worst = std::max_element(ratio.begin(), ratio.end());  // first of equals: deterministic
+        e.vertexEps = *worst;
+        const Vec3& p = surfacePoints[std::size_t(worst - ratio.begin())];
+        for (int k = 0; k < 3; ++k) e.vertexEpsAt[k] = p[k];
+    }
+    return e;
+}
+
+}  // namespace medialoop
