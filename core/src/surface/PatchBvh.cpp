@@ -1,20 +1,17 @@
 #include "medialoop/surface/PatchBvh.h"
 #include "base/CgalKernel.h"
+#include "medialoop/surface/Tessellation.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/Euclidean_distance.h>
-#include <boost/iterator/counting_iterator.hpp>
-#include <boost/property_map/function_property_map.hpp>
+#include <CGAL/squared_distance_3.h>
+#include <Eigen/LU>
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 
 namespace medialoop {
@@ -42,14 +39,6 @@ private:
 };
 
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, HullBoxPrimitive>>;
-// Kd-tree over the grid samples (indices into a flat array of their positions).
-using SamplePointMap = cgal::IndexedPointMap;
-using SampleTraits = cgal::IndexedTraits;
-using SampleDistance = cgal::IndexedDistance;
-using SampleSearch = cgal::IndexedSearch;
-using SampleTree = cgal::IndexedTree;
-using GridTriangleIt = std::vector<Kernel::Triangle_3>::const_iterator;
-using GridTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, GridTriangleIt>>>;
 
 // Outward hull planes n.x <= d.
 struct HullPlanes {
@@ -57,20 +46,65 @@ struct HullPlanes {
     std::vector<double> offsets;
 };
 
+
+// A coarser level of a patch's bound hierarchy: the patch's piecewise-linear interpolant over
+// the domain tessellation of LEVEL (a divisor of l', so that its vertices are grid samples and
+// every grid triangle lies inside one of its triangles).
+struct CoarseLevel {
+    int level = 1;
+    std::vector<int> vertices;  // grid sample index of each coarse vertex
+    std::vector<Tri> triangles;  // over coarse vertex indices
+};
+
+// Best-first queue entry: a lower bound on patch K's distance from the query, from the bound
+// of STAGE (0 surface box, 1..coarse levels, then the grid itself).
+struct PendingPatch {
+    double lb;
+    int patch;
+    int stage;
+    bool operator>(const PendingPatch& o) const {
+        return lb != o.lb ? lb > o.lb : (patch != o.patch ? patch > o.patch : stage > o.stage);
+    }
+};
+
+double triangleSquaredDistance(const Kernel::Point_3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+    return CGAL::squared_distance(q, Kernel::Triangle_3({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()},
+                                                        {c.x(), c.y(), c.z()}));
+}
+
 }  // namespace
 
 struct PatchBvh::Impl {
     std::vector<HullBox> boxes;
     std::vector<HullPlanes> planes;
     Tree tree;
-    // The level-l' grid triangles of all patches, and per patch how far the surface strays
-    // from them: d(q, patch) >= d(q, its grid triangles) - sag[k].
-    std::vector<Kernel::Triangle_3> gridTriangles;
-    std::vector<double> sag;
-    double maxSag = 0;
-    GridTree gridTree;
-    std::vector<Kernel::Point_3> samplePoints;  // patch k's samples at [k * M, (k + 1) * M)
-    std::unique_ptr<SampleTree> sampleTree;
+    // Certification bounds, tightening from level to level: d(q, patch k) >= d(q, box of its
+    // grid samples grown by sag[k]) and >= d(q, interpolant at each level) - that level's sag.
+    // Most patches of a near-conforming sphere are decided by the box or the one-triangle level,
+    // so a certification no longer measures every grid triangle of the surface.
+    std::vector<HullBox> surfaceBoxes;
+    Tree surfaceTree;
+    std::vector<CoarseLevel> coarse;               // coarsest first
+    std::vector<std::vector<double>> coarseSag;    // [level][patch]
+    std::vector<double> sag;                       // of the grid itself
+
+    // Lower bound on the distance from Q to patch K at stage S >= 1 (see PendingPatch).
+    double stageBound(const PatchSampleGrid& g, int k, int s, const Kernel::Point_3& q) const {
+        const auto& P = g.positions[k];
+        double d2 = std::numeric_limits<double>::infinity();
+        double levelSag;
+        if (s <= int(coarse.size())) {
+            const CoarseLevel& c = coarse[s - 1];
+            for (const Tri& t : c.triangles)
+                d2 = std::min(d2, triangleSquaredDistance(q, P[c.vertices[t[0]]], P[c.vertices[t[1]]], P[c.vertices[t[2]]]));
+            levelSag = coarseSag[s - 1][k];
+        } else {
+            for (const Tri& t : g.triangles) d2 = std::min(d2, triangleSquaredDistance(q, P[t[0]], P[t[1]], P[t[2]]));
+            levelSag = sag[k];
+        }
+        return std::max(0.0, std::sqrt(d2) - levelSag);
+    }
+    int finalStage() const { return int(coarse.size()) + 1; }
 };
 
 PatchBvh::~PatchBvh() = default;
@@ -110,7 +144,6 @@ PatchBvh::PatchBvh(const LimitSurface& surface, int startLevel, const ProgressCa
     // midpoints; doubled for what the probes miss between them.
     const auto& g = grid_;
     const int T = int(g.triangles.size());
-    impl_->gridTriangles.resize(std::size_t(K) * T);
     impl_->sag.assign(K, 0.0);
     tbb::parallel_for(0, K, [&](int k) {
         const auto& P = g.positions[k];
@@ -118,8 +151,6 @@ PatchBvh::PatchBvh(const LimitSurface& surface, int startLevel, const ProgressCa
         for (int t = 0; t < T; ++t) {
             const Tri& tri = g.triangles[t];
             const Vec3 a = P[tri[0]], b = P[tri[1]], c = P[tri[2]];
-            impl_->gridTriangles[std::size_t(k) * T + t] =
-                Kernel::Triangle_3({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, {c.x(), c.y(), c.z()});
             const Vec2 ua = g.uv[tri[0]], ub = g.uv[tri[1]], uc = g.uv[tri[2]];
             const Vec2 probes[4] = {(ua + ub + uc) / 3, (ua + ub) / 2, (ub + uc) / 2, (uc + ua) / 2};
             const Vec3 lin[4] = {(a + b + c) / 3, (a + b) / 2, (b + c) / 2, (c + a) / 2};
@@ -128,23 +159,77 @@ PatchBvh::PatchBvh(const LimitSurface& surface, int startLevel, const ProgressCa
         }
         impl_->sag[k] = 2 * sag + 1e-9 * surface.diameter();
     });
-    for (double s : impl_->sag) impl_->maxSag = std::max(impl_->maxSag, s);
-    impl_->gridTree.insert(impl_->gridTriangles.cbegin(), impl_->gridTriangles.cend());
-    impl_->gridTree.build();
-    impl_->gridTree.accelerate_distance_queries();
+    buildCertificationBounds();
 
-    const std::size_t M = g.uv.size();
-    impl_->samplePoints.resize(std::size_t(K) * M);
-    for (int k = 0; k < K; ++k)
-        for (std::size_t i = 0; i < M; ++i) {
-            const Vec3& p = g.positions[k][i];
-            impl_->samplePoints[std::size_t(k) * M + i] = Kernel::Point_3(p.x(), p.y(), p.z());
+}
+
+void PatchBvh::buildCertificationBounds() {
+    const auto& g = grid_;
+    const int K = surface_.numPatches();
+    // Coarse levels: one triangle per patch, and a divisor of l' near its square root.
+    std::vector<int> levels{1};
+    int mid = 1;
+    for (int L = 2; L * L <= g.level; ++L)
+        if (g.level % L == 0) mid = L;
+    if (mid > 1) levels.push_back(mid);
+    for (int L : levels) {
+        if (L >= g.level) break;
+        CoarseLevel c;
+        c.level = L;
+        std::vector<Vec2> uv;
+        tessellateDomain(L, uv, c.triangles);
+        for (const Vec2& x : uv) {
+            int best = 0;
+            for (int i = 1; i < int(g.uv.size()); ++i)
+                if ((g.uv[i] - x).squaredNorm() < (g.uv[best] - x).squaredNorm()) best = i;
+            c.vertices.push_back(best);
         }
-    SamplePointMap map{&impl_->samplePoints};
-    impl_->sampleTree = std::make_unique<SampleTree>(boost::counting_iterator<std::size_t>(0),
-                                                     boost::counting_iterator<std::size_t>(impl_->samplePoints.size()),
-                                                     SampleTree::Splitter(), SampleTraits(map));
-    impl_->sampleTree->build();  // built now so that concurrent searches only read
+        // Each grid sample's coarse triangle and barycentric weights (in the shared domain).
+        std::vector<std::pair<int, Vec3>> where(g.uv.size(), {-1, Vec3::Zero()});
+        for (std::size_t i = 0; i < g.uv.size(); ++i) {
+            double bestOut = std::numeric_limits<double>::infinity();
+            for (int t = 0; t < int(c.triangles.size()); ++t) {
+                const Vec2 a = g.uv[c.vertices[c.triangles[t][0]]], b = g.uv[c.vertices[c.triangles[t][1]]],
+                           d = g.uv[c.vertices[c.triangles[t][2]]];
+                Eigen::Matrix2d A;
+                A << b - a, d - a;
+                const Vec2 w = A.inverse() * (g.uv[i] - a);
+                const Vec3 bary(1 - w.x() - w.y(), w.x(), w.y());
+                const double out = -std::min(0.0, bary.minCoeff());
+                if (out < bestOut) bestOut = out, where[i] = {t, bary};
+            }
+        }
+        // The grid interpolant minus this level's is linear on every grid triangle, so its largest
+        // norm is at a grid sample; the surface adds the grid's own sag.
+        std::vector<double> levelSag(K);
+        tbb::parallel_for(0, K, [&](int k) {
+            const auto& P = g.positions[k];
+            double s = 0;
+            for (std::size_t i = 0; i < P.size(); ++i) {
+                const Tri& t = c.triangles[where[i].first];
+                const Vec3& w = where[i].second;
+                const Vec3 lin = w[0] * P[c.vertices[t[0]]] + w[1] * P[c.vertices[t[1]]] + w[2] * P[c.vertices[t[2]]];
+                s = std::max(s, (P[i] - lin).norm());
+            }
+            levelSag[k] = s + impl_->sag[k] + 1e-9 * surface_.diameter();
+        });
+        impl_->coarse.push_back(std::move(c));
+        impl_->coarseSag.push_back(std::move(levelSag));
+    }
+    // The surface of patch k lies in the box of its grid samples grown by its sag.
+    impl_->surfaceBoxes.resize(K);
+    for (int k = 0; k < K; ++k) {
+        Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+        for (const Vec3& p : g.positions[k]) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        lo.array() -= impl_->sag[k];
+        hi.array() += impl_->sag[k];
+        impl_->surfaceBoxes[k] = {Kernel::Iso_cuboid_3(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()), k};
+    }
+    impl_->surfaceTree.insert(impl_->surfaceBoxes.cbegin(), impl_->surfaceBoxes.cend());
+    impl_->surfaceTree.build();
 }
 
 double PatchBvh::hullDistanceLowerBound(int k, const Vec3& q) const {
@@ -175,104 +260,68 @@ std::vector<std::pair<double, int>> PatchBvh::candidates(const Vec3& c, double r
     return out;
 }
 
-namespace {
-// AABB-tree traversal collecting every grid triangle within REACH of a point: nodes are
-// pruned by their box distance, so an almost empty ball visits few nodes.
-struct BallCollector {
-    Kernel::Point_3 c;
-    double reach2;
-    double radius;
-    const std::vector<Kernel::Triangle_3>* triangles;
-    const std::vector<double>* sag;
-    std::size_t trianglesPerPatch;
-    std::vector<std::pair<int, double>> lowerBounds;  // patch, lower bound on its distance
-    bool go_further() const { return true; }
-    template <class Primitive> void intersection(const Kernel::Point_3&, const Primitive& p) {
-        const int k = int(std::size_t(p.id() - triangles->cbegin()) / trianglesPerPatch);
-        const double d2 = CGAL::squared_distance(c, p.datum());
-        if (d2 > reach2) return;
-        const double lb = std::max(0.0, std::sqrt(d2) - (*sag)[k]);
-        if (!(lb < radius)) return;
-        for (auto& [kk, b] : lowerBounds)
-            if (kk == k) {
-                b = std::min(b, lb);
-                return;
-            }
-        lowerBounds.emplace_back(k, lb);
-    }
-    template <class Node> bool do_intersect(const Kernel::Point_3&, const Node& node) const {
-        const CGAL::Bbox_3& b = node.bbox();
-        double d2 = 0;
-        const double q[3] = {c.x(), c.y(), c.z()};
-        for (int i = 0; i < 3; ++i) {
-            const double d = std::max({b.min(i) - q[i], 0.0, q[i] - b.max(i)});
-            d2 += d * d;
-        }
-        return d2 <= reach2;
-    }
-};
-}  // namespace
-
-std::vector<std::pair<double, int>> PatchBvh::nearCandidates(const Vec3& q, double radius) const {
-    // Grid triangles within radius + maxSag can hide surface closer than RADIUS; a patch's
-    // lower bound is its nearest such triangle's distance less its own sag.
-    const double reach = radius + impl_->maxSag;
-    BallCollector col{Kernel::Point_3(q.x(), q.y(), q.z()), reach * reach, radius, &impl_->gridTriangles,
-                      &impl_->sag, grid_.triangles.size(), {}};
-    impl_->gridTree.traversal(col.c, col);
-    std::vector<std::pair<double, int>> out;
-    out.reserve(col.lowerBounds.size());
-    for (const auto& [k, lb] : col.lowerBounds) out.emplace_back(lb, k);
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
-SurfaceHit PatchBvh::pointInside(const Vec3& q, double radius, const ClosestPointOptions& options) const {
-    // Grid samples lie on the surface: if the nearest one is inside the ball, Newton on its
-    // patch from there gives a point inside, near the nearest point of the surface.
-    const Kernel::Point_3 c(q.x(), q.y(), q.z());
-    SampleSearch search(*impl_->sampleTree, c, 1, 0, true, SampleDistance(SamplePointMap{&impl_->samplePoints}));
-    if (search.begin() != search.end() && std::sqrt(search.begin()->second) < radius) {
-        const int k = int(search.begin()->first / grid_.uv.size());
-        PatchPoint pp = closestPointOnPatch(surface_, grid_, k, q, options);
-        if (pp.distance < radius) {
-            SurfaceHit h;
-            h.patch = k;
-            h.u = pp.u;
-            h.v = pp.v;
-            h.p = pp.p;
-            h.distance = pp.distance;
-            h.closestPointCalls = 1;
-            h.newtonIterations = pp.iterations;
-            h.candidates = 1;
-            return h;
-        }
-    }
-    return nearest(q, radius, options);
-}
-
-SurfaceHit PatchBvh::nearest(const Vec3& q, double radius, const ClosestPointOptions& options) const {
+SurfaceHit PatchBvh::search(const Vec3& q, double radius, const ClosestPointOptions& options, bool firstInside) const {
+    // Best-first branch and bound over the patches: pop the smallest lower bound; tighten it
+    // to the next stage's, or at the last stage run the closest-point search on the patch.
     SurfaceHit best;
     best.distance = radius;
-    const auto cands = nearCandidates(q, radius);
-    best.candidates = int(cands.size());
+    const Kernel::Point_3 c(q.x(), q.y(), q.z());
+    std::vector<int> ids;
+    impl_->surfaceTree.all_intersected_primitives(Kernel::Sphere_3(c, radius * radius), std::back_inserter(ids));
+    std::vector<PendingPatch> heap;
+    heap.reserve(ids.size());
+    for (int k : ids) {
+        const auto& box = impl_->surfaceBoxes[k].box;
+        double d2 = 0;
+        for (int i = 0; i < 3; ++i) {
+            const double d = std::max({box.min()[i] - q[i], 0.0, q[i] - box.max()[i]});
+            d2 += d * d;
+        }
+        const double lb = std::sqrt(d2);
+        if (lb < radius) heap.push_back({lb, k, 0});
+    }
+    const auto later = std::greater<PendingPatch>();
+    std::make_heap(heap.begin(), heap.end(), later);
     ClosestPointOptions certify = options;
     certify.multiStart = std::max(options.multiStart, 4);
-    for (const auto& [lb, k] : cands) {
-        if (lb >= best.distance) break;  // sorted: no later patch can be closer
-        PatchPoint pp = closestPointOnPatch(surface_, grid_, k, q, certify);
+    const int last = impl_->finalStage();
+    while (!heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end(), later);
+        const PendingPatch top = heap.back();
+        heap.pop_back();
+        if (top.lb >= best.distance) break;  // no patch left can be closer
+        if (top.stage < last) {
+            const double lb = std::max(top.lb, impl_->stageBound(grid_, top.patch, top.stage + 1, c));
+            if (lb < best.distance) {
+                heap.push_back({lb, top.patch, top.stage + 1});
+                std::push_heap(heap.begin(), heap.end(), later);
+            }
+            continue;
+        }
+        ++best.candidates;
+        PatchPoint pp = closestPointOnPatch(surface_, grid_, top.patch, q, certify);
         ++best.closestPointCalls;
         best.newtonIterations += pp.iterations;
         if (pp.distance < best.distance) {
-            best.patch = k;
+            best.patch = top.patch;
             best.u = pp.u;
             best.v = pp.v;
             best.p = pp.p;
             best.distance = pp.distance;
-            if (options.stopBelow > 0 && pp.distance < options.stopBelow) break;
+            if (firstInside || (options.stopBelow > 0 && pp.distance < options.stopBelow)) break;
         }
     }
     return best;
+}
+
+SurfaceHit PatchBvh::pointInside(const Vec3& q, double radius, const ClosestPointOptions& options) const {
+    // The first patch, in order of its lower bound, with a point inside: usually the one
+    // holding the nearest point, found without deciding every other patch.
+    return search(q, radius, options, true);
+}
+
+SurfaceHit PatchBvh::nearest(const Vec3& q, double radius, const ClosestPointOptions& options) const {
+    return search(q, radius, options, false);
 }
 
 }  // namespace medialoop

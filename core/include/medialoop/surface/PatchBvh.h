@@ -37,10 +37,6 @@ public:
     // A lower bound on the distance from Q to patch K (0 inside its hull).
     double hullDistanceLowerBound(int k, const Vec3& q) const;
 
-    // Patches that may hold a point closer than RADIUS to Q, by the level-l' grid triangles
-    // and each patch's measured sag off them; with lower bounds, sorted.
-    std::vector<std::pair<double, int>> nearCandidates(const Vec3& q, double radius) const;
-
     // Nearest point of the surface to Q among points closer than RADIUS. With
     // options.stopBelow > 0 it returns the first point found closer than that.
     SurfaceHit nearest(const Vec3& q, double radius, const ClosestPointOptions& options) const;
@@ -50,6 +46,11 @@ public:
     SurfaceHit pointInside(const Vec3& q, double radius, const ClosestPointOptions& options) const;
 
 private:
+    void buildCertificationBounds();
+    // Branch and bound over the patches' lower bounds; FIRST_INSIDE: stop at the first point
+    // closer than RADIUS.
+    SurfaceHit search(const Vec3& q, double radius, const ClosestPointOptions& options, bool firstInside) const;
+
     struct Impl;
     const LimitSurface& surface_;
     PatchSampleGrid grid_;
