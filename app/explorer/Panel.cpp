@@ -101,7 +101,7 @@ void Explorer::drawPanel(int w, int h) {
         if (parametersStale())
             textLine(autoRun.enabled ? "parameters changed - auto-run soon" : "parameters changed - Run", &kStaleColour);
         else if (shown && shown->axisFromCache)
-            textLine("medial axis from the cache (uncheck cache to recompute)", &kNoteColour);
+            textLine("medial axis from the cache", &kNoteColour);
         else
             ImGui::TextDisabled("%s", shown ? "view is of these parameters" : "no run yet");
 

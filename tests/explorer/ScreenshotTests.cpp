@@ -258,6 +258,32 @@ TEST_F(ExplorerScreenshots, LimitSurfacePatchColours) {
     });
 }
 
+// The first look, no --layers (issue 14: both MA layers were off and the surface opaque, so a
+// new user saw a grey blob): the inner MA in red through the translucent limit surface.
+TEST_F(ExplorerScreenshots, FirstLookShowsTheInnerMedialAxisThroughTheSurface) {
+    const Image img = render("first-look", "--mesh cuboid.obj --camera cam-cuboid-close.json");
+    compare("first-look", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.10) << "the surface";
+        EXPECT_GT(hueFraction(im, 350, 15, 0.3f), 0.02) << "the inner-MA red, seen through the surface";
+        // The translucent surface over a white background: light grey-blue, unsaturated.
+        long grey = 0;
+        for (int i = 0; i < im.pixels(); ++i) {
+            float h, s, v;
+            hsv(im.at(i), h, s, v);
+            if (s < 0.15f && v > 0.6f && v < 0.97f) ++grey;
+        }
+        EXPECT_GT(double(grey) / im.pixels(), 0.03) << "the translucent surface around the MA";
+    });
+}
+
+// --layers keeps its meaning: a listed surface is opaque (the registry's listed opacity), so
+// the inner MA inside it is hidden, as before the first look changed the defaults.
+TEST_F(ExplorerScreenshots, ListedLayersAreOpaqueAsBefore) {
+    const Image img = render("listed-opaque", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers surface,ma-inner");
+    EXPECT_GT(1.0 - backgroundFraction(img), 0.10);
+    EXPECT_LT(hueFraction(img, 350, 15, 0.3f), 0.001) << "the MA shows through a surface named in --layers";
+}
+
 TEST_F(ExplorerScreenshots, InnerMedialAxis) {
     const Image img = render("ma-inner", "--mesh cuboid.obj --camera cam-cuboid.json --layers ma-inner,control");
     compare("ma-inner", img, [](const Image& im) {

@@ -12,8 +12,8 @@ namespace explorer {
 
 //        factory                  --layers key     panel label                  visible  colour                    opacity listed
 #define EXPLORER_LAYER_TABLE(X)                                                                                                 \
-    X(makeControlLayer,         "control",       "Control mesh (wire)",       true,  (0.15f, 0.15f, 0.18f), 1.0f,   1.0f)  \
-    X(makeExtraordinaryLayer,   "extraordinary", "Extraordinary vertices",    true,  (1.0f, 0.5f, 0.1f),    1.0f,   1.0f)  \
+    X(makeControlLayer,         "control",       "Control mesh (wire)",       false, (0.15f, 0.15f, 0.18f), 1.0f,   1.0f)  \
+    X(makeExtraordinaryLayer,   "extraordinary", "Extraordinary vertices",    false, (1.0f, 0.5f, 0.1f),    1.0f,   1.0f)  \
     X(makeSurfaceLayer,         "surface",       "Limit surface",             true,  (0.72f, 0.76f, 0.82f), 0.35f,  1.0f)  \
     X(makeTessWireLayer,        "tess-wire",     "Tessellation wireframe",    false, (0.25f, 0.25f, 0.3f),  0.6f,   0.6f)  \
     X(makeGregoryLayer,         "gregory",       "Gregory cap footprint",     false, (0.0f, 0.9f, 0.35f),   1.0f,   1.0f)  \
