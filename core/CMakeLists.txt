@@ -13,7 +13,7 @@ function(medialoop_layer name)
 endfunction()
 
 medialoop_layer(base
-  SOURCES src/base/TriMesh.cpp src/base/Progress.cpp src/base/Colormap.cpp src/base/AtomicFile.cpp
+  SOURCES src/base/TriMesh.cpp src/base/Progress.cpp src/base/Colormap.cpp src/base/AtomicFile.cpp src/base/OutputFolder.cpp
           src/base/Parameters.cpp
   PUBLIC Eigen3::Eigen TBB::tbb Threads::Threads Boost::boost)
 # CGAL checks the FPU rounding mode at start-up, which valgrind does not emulate.

@@ -23,9 +23,8 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         a->params.computeSampling = false;
         checkOutDir(a->outDir);
         auto r = runWithProgress(*a, g);
-        prepareOutDir(a->outDir);
-        namespace fs = std::filesystem;
-        auto out = [&](const char* name) { return (fs::path(a->outDir) / name).string(); };
+        StagedOutputFolder staged = stageOutDir(a->outDir);
+        auto out = [&](const char* name) { return staged.path(name); };
         writeSpheresCsv(out("spheres_inner.csv"), *r->foot, r->spheres->inner);
         writeSpheresCsv(out("spheres_outer.csv"), *r->foot, r->spheres->outer);
         writeSoupObj(out("ma_inner.obj"), r->axis->inner);
@@ -55,6 +54,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"peak_memory_mib", peakMemoryMiB()}};
         if (*spheres > 0) j["sphere_meshes"] = sphereMeshes;
         writeTextFile(out("summary.json"), j.dump(2) + "\n");
+        publishOutDir(staged);
         const auto& ms = j["medial_axis"];
         report(g,
                "medial axis of " + a->params.meshPath + " at l=" + std::to_string(a->params.level) + ": " +

@@ -15,7 +15,6 @@ namespace medialoop::cli {
 namespace {
 namespace fs = std::filesystem;
 
-std::string join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
 
 nlohmann::json epsJson(const EpsSampling& e) {
     return {{"eps", e.eps},
@@ -70,11 +69,12 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             params.eps = fit->sampling.eps;
             for (const auto& [eps, n] : fit->probes) trace.push_back({{"eps", eps}, {"triangles", n}});
         }
-        prepareOutDir(a->outDir);
+        StagedOutputFolder staged = stageOutDir(a->outDir);
+        auto out = [&](const char* name) { return staged.path(name); };
         const EpsSampling& e = fit ? fit->sampling : *r->eps;
-        writeEpsMesh(join(a->outDir, "eps_mesh.obj"), e);
-        writeEpsDepthCsv(join(a->outDir, "eps_depth.csv"), e);
-        writeEpsPoints(join(a->outDir, "eps_points.csv"), e);
+        writeEpsMesh(out("eps_mesh.obj"), e);
+        writeEpsDepthCsv(out("eps_depth.csv"), e);
+        writeEpsPoints(out("eps_points.csv"), e);
         nlohmann::json sampling = epsJson(e);
         if (estimate > 0) sampling["estimated_triangles"] = estimate;
         nlohmann::json j = {{"parameters", paramsJson(params)}, {"control_mesh", controlMeshJson(*r->mesh)}, {"sampling", sampling},
@@ -86,17 +86,18 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         if (*triangles > 0) {
             // For comparison, the uniform tessellation nearest in triangle count (F l^2 triangles).
             const int level = uniformLevelForTriangles(int(r->mesh->mesh.faces.size()), *triangles);
-            Tessellation t = tessellate(*r->surface, level);
+            Tessellation t = tessellate(*r->surface, level, {}, &interruptToken());
             std::vector<Vec3> normals = t.normals();
             ObjWriteOptions w;
             w.normals = &normals;
-            writeObj(join(a->outDir, "uniform_mesh.obj"), t.mesh(), w);
+            writeObj(out("uniform_mesh.obj"), t.mesh(), w);
             j["triangle_budget"] = {{"target", *triangles}, {"bisection", trace},
                                     {"uniform_level", level}, {"uniform_triangles", t.triangles.size()}};
             text += "uniform tessellation for comparison: level " + std::to_string(level) + ", " +
                     std::to_string(t.triangles.size()) + " triangles (uniform_mesh.obj)\n";
         }
-        writeTextFile(join(a->outDir, "summary.json"), j.dump(2) + "\n");
+        writeTextFile(out("summary.json"), j.dump(2) + "\n");
+        publishOutDir(staged);
         report(g, text + "wrote " + a->outDir + "/{eps_mesh.obj, eps_points.csv, eps_depth.csv, summary.json}\n", j);
     });
 }
@@ -182,15 +183,17 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                     std::to_string(*refLevel) + ": " + std::to_string(rmse) + " D\n";
         }
         bar.done();
-        prepareOutDir(a->outDir);
+        StagedOutputFolder staged = stageOutDir(a->outDir);
+        auto out = [&](const char* name) { return staged.path(name); };
         std::ostringstream csv;
         csv.precision(17);
         csv << "x,y,z,d,lfs,ratio\n";
         for (std::size_t i = 0; i < an.points.size(); ++i)
             csv << an.points[i].x() << ',' << an.points[i].y() << ',' << an.points[i].z() << ',' << an.distance[i]
                 << ',' << an.lfs[i] << ',' << an.ratio[i] << '\n';
-        writeTextFile(join(a->outDir, "analysis.csv"), csv.str());
-        writeTextFile(join(a->outDir, "summary.json"), j.dump(2) + "\n");
+        writeTextFile(out("analysis.csv"), csv.str());
+        writeTextFile(out("summary.json"), j.dump(2) + "\n");
+        publishOutDir(staged);
         report(g, text + "wrote " + a->outDir + "/{analysis.csv, summary.json}\n", j);
     });
 }

@@ -208,14 +208,13 @@ void runStudy(const StudyArgs& a, const GlobalOptions& g) {
     std::vector<std::string> names;
     for (const auto& ev : evaluators) names.push_back(ev.name());
 
-    prepareOutDir(a.outDir);
-    namespace fs = std::filesystem;
-    auto out = [&](const char* f) { return (fs::path(a.outDir) / f).string(); };
+    StagedOutputFolder staged = stageOutDir(a.outDir);
+    auto out = [&](const char* f) { return staged.path(f); };
     writeTextFile(out("ev.csv"), csv.str());
     writeTextFile(out("ev_fit.csv"), fitCsv.str());
     const auto tp = Clock::now();
     std::string why;
-    const bool plotted = !a.noPlots && runPlots(a.outDir, why);
+    const bool plotted = !a.noPlots && runPlots(staged.staging(), why);
     if (!a.noPlots && !plotted) std::cerr << "medialoop: warning: plots skipped: " << why << "\n";
     timings["plots_s"] = std::chrono::duration<double>(Clock::now() - tp).count();
     timings["total_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -239,6 +238,7 @@ void runStudy(const StudyArgs& a, const GlobalOptions& g) {
                         {"plots", plotted},
                         {"timings_s", timings}};
     writeTextFile(out("summary.json"), j.dump(2) + "\n");
+    publishOutDir(staged);
     text << "wrote " << a.outDir << "/{ev.csv, ev_fit.csv, summary.json" << (plotted ? ", ev_valence_*.png" : "")
          << "}\n";
     report(g, text.str(), j);

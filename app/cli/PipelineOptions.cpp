@@ -97,6 +97,12 @@ void checkOutDir(const std::string& dir) {
         throw InputError("cannot write output folder " + dir + ": " + p.string() + " is not a writable directory");
 }
 
+StagedOutputFolder stageOutDir(const std::string& dir) {
+    checkInterrupted();
+    checkOutDir(dir);
+    return StagedOutputFolder(dir);
+}
+
 void prepareOutDir(const std::string& dir) {
     checkInterrupted();  // the last point at which an interrupt leaves no file behind
     checkOutDir(dir);
@@ -105,6 +111,11 @@ void prepareOutDir(const std::string& dir) {
         throw InputError("output folder is a file: " + dir);
     std::filesystem::create_directories(dir, ec);
     if (ec) throw InputError("cannot create output folder " + dir + ": " + ec.message());
+}
+
+void publishOutDir(StagedOutputFolder& out) {
+    checkInterrupted();  // the last point at which an interrupt leaves no file behind
+    out.publish();
 }
 
 nlohmann::json paramsJson(const PipelineParams& p) {

@@ -1,6 +1,7 @@
 #pragma once
 // Options shared by the commands that run the pipeline, named as in the seed.
 #include "CliCommon.h"
+#include "medialoop/base/OutputFolder.h"
 #include "medialoop/pipeline/Pipeline.h"
 
 namespace medialoop::cli {
@@ -25,7 +26,14 @@ std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const Glo
 // existing ancestor is a writable directory), so a bad --out fails at once.
 void checkOutDir(const std::string& dir);
 
-// Creates the output folder (error if it is a file).
+// The output files as one set (base/OutputFolder.h): write each to stageOutDir(DIR).path(name),
+// then publishOutDir moves them all into DIR. An error or a signal before publishing leaves DIR
+// as it was (the staging folder goes with the object).
+StagedOutputFolder stageOutDir(const std::string& dir);
+void publishOutDir(StagedOutputFolder& out);
+
+// Creates the output folder (error if it is a file) for commands that write their files in
+// place, one by one; prefer stageOutDir.
 void prepareOutDir(const std::string& dir);
 
 nlohmann::json paramsJson(const PipelineParams& p);

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -158,4 +159,63 @@ TEST(AxisCli, SignalStopsTheComputationAndWritesNothing) {
         EXPECT_NE(msg[0].find("interrupted"), std::string::npos) << msg[0];
         EXPECT_FALSE(fs::exists(out)) << sig;
     }
+}
+
+// The output files are published as a set (base/OutputFolder.h): SIGTERM at any moment of a
+// run, in the computation or while the files are written, leaves the folder either with every
+// new file or exactly as it was, and no staging folder or temporary anywhere.
+TEST(AxisCli, OutputsAppearAllOrNoneWhenASignalArrivesAnyTime) {
+    TempDir t;
+    const fs::path out = t.path / "out";
+    const std::string run = shellQuote(MEDIALOOP_CLI) + " -q axis " + shellQuote(kMesh) + " -l 4 --spheres 1000" +
+                            t.cache() + " -o " + shellQuote(out.string()) + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(run.c_str()), 0);  // fills the cache: every later run is load + write
+    const std::set<std::string> all = [&] {
+        std::set<std::string> names;
+        for (const auto& e : fs::directory_iterator(out)) names.insert(e.path().filename().string());
+        return names;
+    }();
+    ASSERT_TRUE(all.count("spheres_outer_mesh.obj") && all.count("summary.json"));
+    auto reset = [&] {
+        fs::remove_all(out);
+        fs::create_directories(out);
+        std::ofstream(out / "keep.txt") << "mine";
+        std::ofstream(out / "summary.json") << "old";
+    };
+    auto listing = [&](const fs::path& dir) {
+        std::set<std::string> names;
+        for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+        return names;
+    };
+    reset();
+    const auto t0 = std::chrono::steady_clock::now();
+    ASSERT_EQ(std::system(run.c_str()), 0);
+    const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    int stopped = 0, finished = 0;
+    for (double f : {0.2, 0.5, 0.8, 0.95}) {
+        reset();
+        char delay[32];
+        std::snprintf(delay, sizeof delay, "%.3f", f * full);
+        const int rc = std::system(("timeout --preserve-status -s TERM " + std::string(delay) + " " + run).c_str());
+        ASSERT_TRUE(WIFEXITED(rc)) << delay;
+        const std::set<std::string> now = listing(out);
+        if (WEXITSTATUS(rc) == 0) {
+            ++finished;
+            std::set<std::string> expected = all;
+            expected.insert("keep.txt");
+            EXPECT_EQ(now, expected) << "finished at " << delay << " s";
+            EXPECT_NE(slurp(out / "summary.json"), "old");
+        } else {
+            ++stopped;
+            EXPECT_EQ(WEXITSTATUS(rc), 130) << delay;
+            EXPECT_EQ(now, (std::set<std::string>{"keep.txt", "summary.json"})) << "stopped at " << delay << " s";
+            EXPECT_EQ(slurp(out / "summary.json"), "old");
+        }
+        for (const fs::path& dir : {out, t.path})
+            for (const std::string& name : listing(dir))
+                EXPECT_TRUE(name.rfind(".medialoop-tmp-", 0) != 0 && name.find(".tmp") == std::string::npos)
+                    << name << " left in " << dir << " (signal at " << delay << " s)";
+    }
+    std::printf("run of %.2f s: %d signals stopped it, %d came too late\n", full, stopped, finished);
+    EXPECT_GE(stopped, 2);
 }
