@@ -349,6 +349,32 @@ TEST_F(ExplorerScreenshots, UiPanel) {
     });
 }
 
+// The whole panel (a tall window) with a pick and a mesh in a deeply nested folder: the path
+// is shortened in the middle (full text in a tooltip), the pick readout (foot vertex, its
+// patch and (u, v), the spheres) wraps within the panel instead of running off its edge.
+TEST_F(ExplorerScreenshots, UiPanelWrapsLongTexts) {
+    const fs::path deep = out() / "a-rather-long-folder-name-for-meshes" / "and-another-level-below-it";
+    fs::create_directories(deep);
+    fs::copy_file(out() / "cuboid.obj", deep / "cuboid-with-a-long-file-name.obj", fs::copy_options::overwrite_existing);
+    const Image img = render("ui-long-texts",
+                             "--mesh '" + (deep / "cuboid-with-a-long-file-name.obj").string() +
+                                 "' --camera cam-cuboid.json --layers surface,spheres --opacity surface=0.4 "
+                                 "--ui --no-timings --assets-dir . --pick-vertex 20",
+                             1024, 1200);
+    compare("ui-long-texts", img, [](const Image& im) {
+        // Nothing is drawn between the panel's right edge and the scene: text cut off at the
+        // edge used to run under the window border. (Panel: x < 358; the scene starts at 366.)
+        long stray = 0;
+        for (int y = 20; y < im.h - 20; ++y)
+            for (int x = 359; x < 364; ++x) {
+                const unsigned char* p = im.at(y * im.w + x);
+                if (p[0] < 200) ++stray;
+            }
+        EXPECT_EQ(stray, 0) << "panel content beyond the panel";
+        EXPECT_GT(hueFraction(im, 340, 20, 0.25f), 0.005) << "the picked inner sphere";
+    });
+}
+
 // The spike inspector (issue 9): the EV panel with both evaluators' radii at every EV (the
 // comparison run), the Gregory-cap outlines around the EVs.
 TEST_F(ExplorerScreenshots, ExtraordinaryVertexPanel) {
