@@ -1,0 +1,123 @@
+// The point-based baselines (medial/PointBaselines.h) against their definitions and known
+// answers: on samples of a sphere every inner pole and every inner shrinking ball is the
+// sphere's centre and radius, the outer ones unbounded; on a real surface their balls are empty
+// of samples (the defining property, brute force) and their medial points lie near the smooth
+// method's, without being them.
+#include "AxisTestUtil.h"
+
+#include "medialoop/medial/PointBaselines.h"
+#include "medialoop/mesh/ShapeGenerators.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace medialoop;
+using namespace axistest;
+
+namespace {
+
+// The icosphere's vertices on a sphere of radius R about C (radially jittered by ~1e-11 R so
+// that no five samples are exactly cospherical), with exact outward normals.
+Tessellation sphereSamples(const Vec3& c, double R) {
+    const TriMesh ico = makeIcosphere(3);
+    Tessellation t;
+    t.triangles = ico.faces;
+    for (std::size_t i = 0; i < ico.points.size(); ++i) {
+        const Vec3 n = ico.points[i].normalized();
+        SurfaceSample s;
+        s.geom.p = c + R * (1 + 1e-11 * std::sin(37.0 * double(i))) * n;
+        // Tangents whose cross product points along n.
+        const Vec3 a = std::abs(n.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+        s.geom.du = n.cross(a).normalized();
+        s.geom.dv = n.cross(s.geom.du);
+        s.geom.duu = s.geom.duv = s.geom.dvv = Vec3::Zero();
+        t.vertices.push_back(s);
+    }
+    return t;
+}
+
+// Smallest distance from C to any sample other than EXCEPT.
+double nearestSample(const Tessellation& t, const Vec3& c, std::size_t except) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < t.vertices.size(); ++j)
+        if (j != except) d = std::min(d, (t.vertices[j].geom.p - c).norm());
+    return d;
+}
+
+}  // namespace
+
+TEST(PointBaselines, OnSphereSamplesTheInnerBallsAreTheSphereAndTheOuterOnesUnbounded) {
+    const Vec3 c(0.1, -0.2, 0.3);
+    const double R = 2.0;
+    const Tessellation t = sphereSamples(c, R);
+    ASSERT_EQ(t.vertices.front().geom.normal().dot(t.vertices.front().geom.p - c) > 0, true);
+    const MedialSpheres poles = voronoiPoles(t, 2 * R), balls = shrinkingBallOnPoints(t, 2 * R, 1e-9 * R);
+    // Near-cospherical samples make thin Delaunay tetrahedra, whose circumcentres amplify the
+    // jitter by ~1/angle^2 (1e-11 R -> ~1e-9 R); so does the tangent ball through a near sample.
+    struct Case {
+        const char* name;
+        const MedialSpheres* s;
+        double tolerance;
+    };
+    for (const Case& k : {Case{"poles", &poles, 1e-6 * R}, Case{"shrinking", &balls, 1e-6 * R}}) {
+        SCOPED_TRACE(k.name);
+        double worst = 0;
+        for (std::size_t i = 0; i < t.vertices.size(); ++i) {
+            ASSERT_NE(k.s->inner[i].status, SphereStatus::Unbounded) << i;
+            worst = std::max(worst, (k.s->inner[i].centre - c).norm());
+            EXPECT_LT((k.s->inner[i].centre - c).norm(), k.tolerance) << i;
+            EXPECT_NEAR(k.s->inner[i].radius, R, k.tolerance) << i;
+            EXPECT_EQ(k.s->outer[i].status, SphereStatus::Unbounded) << i;
+        }
+        std::printf("%s: inner centres within %.3g R of the sphere's centre\n", k.name, worst / R);
+    }
+}
+
+TEST(PointBaselines, BallsAreEmptyOfSamplesAndNearTheSmoothMethodsOnARealMesh) {
+    const AxisRun run = runAxis(loadControlMesh(asset("hand480.off")).mesh, 4);
+    const double D = run.surface->diameter(), tau = 1e-9 * D;
+    const MedialSpheres poles = voronoiPoles(run.foot, D), balls = shrinkingBallOnPoints(run.foot, D, tau);
+    struct Named {
+        const char* name;
+        const MedialSpheres* s;
+    };
+    for (const Named& m : {Named{"poles", &poles}, Named{"shrinking", &balls}}) {
+        SCOPED_TRACE(m.name);
+        std::vector<double> offset;
+        int checked = 0;
+        for (std::size_t i = 0; i < run.foot.vertices.size(); i += 7) {
+            for (const auto* side : {&m.s->inner, &m.s->outer}) {
+                const MedialSphere& b = (*side)[i];
+                if (b.status == SphereStatus::Unbounded) continue;
+                // The defining property: no sample strictly inside the ball.
+                EXPECT_GE(nearestSample(run.foot, b.centre, i), b.radius * (1 - 1e-9) - tau) << "foot point " << i;
+                ++checked;
+            }
+            const MedialSphere& smooth = run.spheres.inner[i];
+            if (smooth.status == SphereStatus::Converged && m.s->inner[i].status != SphereStatus::Unbounded)
+                offset.push_back((m.s->inner[i].centre - smooth.centre).norm() / D);
+        }
+        EXPECT_GT(checked, 500);
+        ASSERT_GT(offset.size(), 200u);
+        std::sort(offset.begin(), offset.end());
+        const double median = offset[offset.size() / 2];
+        std::printf("%s: inner medial points vs the smooth method's: median %.3g D, 90%% %.3g D\n", m.name, median,
+                    offset[offset.size() * 9 / 10]);
+        EXPECT_LT(median, 0.02);   // the same medial axis, approximately
+        EXPECT_GT(median, 1e-7);   // but not the smooth method's spheres
+    }
+}
+
+TEST(PointBaselines, SameResultTwice) {
+    const AxisRun run = runAxis(makeTorus(3.0, 1.0, 16, 8), 3);
+    const double D = run.surface->diameter();
+    const MedialSpheres a = voronoiPoles(run.foot, D), b = voronoiPoles(run.foot, D);
+    const MedialSpheres c = shrinkingBallOnPoints(run.foot, D, 1e-9 * D), d = shrinkingBallOnPoints(run.foot, D, 1e-9 * D);
+    for (std::size_t i = 0; i < run.foot.vertices.size(); ++i) {
+        EXPECT_EQ(a.inner[i].centre, b.inner[i].centre);
+        EXPECT_EQ(c.inner[i].centre, d.inner[i].centre);
+        EXPECT_EQ(c.outer[i].radius, d.outer[i].radius);
+    }
+}
