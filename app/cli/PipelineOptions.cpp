@@ -35,6 +35,12 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
         ->check(CLI::IsMember({"shrinking", "bisection"}))
         ->capture_default_str();
     addEvaluatorOption(sub, a.evaluator);
+    sub->add_option("--method", a.method,
+                    "Medial spheres: smooth (this project: the limit surface's maximal empty tangent balls), or a "
+                    "baseline on the same foot points: poles (Voronoi poles, as power crust) or shrinking-points "
+                    "(shrinking ball on the points, Ma et al. 2012)")
+        ->check(CLI::IsMember({"smooth", "poles", "shrinking-points"}))
+        ->capture_default_str();
     sub->add_flag("--no-cache", a.noCache, "Recompute the medial axis even if cached");
     sub->add_option("--cache-dir", p.cacheDir, "Medial-axis cache folder (default: ~/.cache/medialoop)");
     sub->add_option("-o,--out", a.outDir, "Output folder")->required();
@@ -56,6 +62,7 @@ std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const Glo
     a.params.useCache = !a.noCache;
     a.params.search = a.search == "bisection" ? RadiusSearch::Bisection : RadiusSearch::ShrinkingBall;
     a.params.evaluator = LimitSurface::parseEvaluator(a.evaluator);
+    a.params.method = parseMedialMethod(a.method);
     ProgressBar bar(!g.quiet);
     const bool first = previous == nullptr;
     const auto earlierTimings = first ? std::vector<std::pair<std::string, double>>{} : previous->timings;
@@ -122,7 +129,7 @@ nlohmann::json paramsJson(const PipelineParams& p) {
     return {{"mesh", p.meshPath},   {"level", p.level},   {"singular_rings", p.singularRings}, {"start_level", p.startLevel},
             {"tol_exp", p.tolExp},  {"eps", p.eps}, {"delta_over_D", p.delta},       {"approx_level_smooth", p.approxLevelSmooth},
             {"search", p.search == RadiusSearch::Bisection ? "bisection" : "shrinking"},
-            {"evaluator", LimitSurface::toString(p.evaluator)}};
+            {"evaluator", LimitSurface::toString(p.evaluator)}, {"method", toString(p.method)}};
 }
 
 nlohmann::json timingsJson(const PipelineResult& r) {

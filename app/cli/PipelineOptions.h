@@ -12,6 +12,7 @@ struct PipelineArgs {
     bool noCache = false;
     std::string search = "shrinking";
     std::string evaluator = "bfr";
+    std::string method = "smooth";  // --method (Pipeline.h's MedialMethod)
     bool force = false;  // --force: run even above the size limit (SizeGuard.h)
 };
 

@@ -5,16 +5,20 @@
 // method's, without being them.
 #include "AxisTestUtil.h"
 
+#include "medialoop/base/Errors.h"
 #include "medialoop/medial/PointBaselines.h"
+#include "medialoop/pipeline/Pipeline.h"
 #include "medialoop/mesh/ShapeGenerators.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 using namespace medialoop;
 using namespace axistest;
+using mltest::TempDir;
 
 namespace {
 
@@ -120,4 +124,26 @@ TEST(PointBaselines, SameResultTwice) {
         EXPECT_EQ(c.inner[i].centre, d.inner[i].centre);
         EXPECT_EQ(c.outer[i].radius, d.outer[i].radius);
     }
+}
+
+// `--method`: the pipeline runs a baseline in place of the smooth search, and everything after
+// it (soups, lfs) is built on the baseline's spheres.
+TEST(PointBaselines, PipelineMethodRunsTheBaselineOnTheSameFootPoints) {
+    TempDir tmp;
+    PipelineParams p;
+    p.meshPath = asset("hand480.off");
+    p.level = 2;
+    p.computeSampling = false;
+    p.cacheDir = tmp.str("cache");
+    p.method = MedialMethod::VoronoiPoles;
+    const auto r = runPipeline(p, nullptr, {}, nullptr);
+    ASSERT_TRUE(r->error.empty()) << r->error;
+    const MedialSpheres direct = voronoiPoles(*r->foot, r->surface->diameter());
+    ASSERT_EQ(r->spheres->inner.size(), direct.inner.size());
+    for (std::size_t i = 0; i < direct.inner.size(); ++i) EXPECT_EQ(r->spheres->inner[i].centre, direct.inner[i].centre);
+    ASSERT_TRUE(r->lfs);
+    EXPECT_GT(r->axis->inner.triangles.size(), 0u);
+    EXPECT_EQ(parseMedialMethod("shrinking-points"), MedialMethod::ShrinkingPoints);
+    EXPECT_THROW(parseMedialMethod("power-crust"), InputError);
+    EXPECT_FALSE(std::filesystem::exists(tmp.str("cache"))) << "baselines are not cached";
 }

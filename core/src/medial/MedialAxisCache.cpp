@@ -70,8 +70,8 @@ std::uint64_t MedialAxisKey::hash() const {
     Fnv1a f;
     f.add(kMagic, sizeof kMagic);
     f.add(meshHash);
-    const std::int32_t v[7] = {level, startLevel, tolExp, approxLevelSmooth, std::int32_t(search),
-                               std::int32_t(evaluator), singularRings};
+    const std::int32_t v[8] = {level, startLevel, tolExp, approxLevelSmooth, std::int32_t(search),
+                               std::int32_t(evaluator), singularRings, method};
     f.add(v, sizeof v);
     return f.h;
 }

@@ -1,10 +1,12 @@
 #include "medialoop/pipeline/Pipeline.h"
 #include "medialoop/base/Parameters.h"
+#include "medialoop/base/Geometry.h"
 #include "medialoop/sampling/EpsSampling.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/medial/MedialAxisCache.h"
 #include "medialoop/surface/PatchBvh.h"
 #include "medialoop/surface/SingularGrading.h"
+#include "medialoop/medial/PointBaselines.h"
 
 #include <chrono>
 
@@ -23,6 +25,20 @@ void checkParams(const PipelineParams& p) {
 }
 
 }  // namespace
+
+const char* toString(MedialMethod m) {
+    switch (m) {
+        case MedialMethod::VoronoiPoles: return "poles";
+        case MedialMethod::ShrinkingPoints: return "shrinking-points";
+        default: return "smooth";
+    }
+}
+
+MedialMethod parseMedialMethod(const std::string& name) {
+    for (MedialMethod m : {MedialMethod::Smooth, MedialMethod::VoronoiPoles, MedialMethod::ShrinkingPoints})
+        if (name == toString(m)) return m;
+    throw InputError("unknown medial-axis method '" + name + "' (smooth, poles or shrinking-points)");
+}
 
 std::shared_ptr<const PipelineResult> runPipeline(
     const PipelineParams& params, std::shared_ptr<const PipelineResult> prev, const ProgressCallback& progress,
@@ -73,7 +89,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
         }
         const bool sameAxis = sameFoot && prev->spheres &&
                               pp->startLevel == params.startLevel && pp->tolExp == params.tolExp &&
-                              pp->search == params.search;
+                              pp->search == params.search && pp->method == params.method;
         if (sameSurface && prev->bvh && pp->startLevel == params.startLevel) res->bvh = prev->bvh;
         if (sameAxis) {
             res->spheres = prev->spheres;
@@ -82,9 +98,22 @@ std::shared_ptr<const PipelineResult> runPipeline(
             res->axisFromCache = prev->axisFromCache;
         } else {
             MedialAxisKey key{hashMesh(res->mesh->mesh), params.level, params.startLevel, params.tolExp,
-                              params.approxLevelSmooth, params.search, params.evaluator, params.singularRings};
+                              params.approxLevelSmooth, params.search, params.evaluator, params.singularRings,
+                              int(params.method)};
             const std::string dir = params.cacheDir.empty() ? defaultCacheDir() : params.cacheDir;
-            if (params.useCache) {
+            // The baselines take seconds where the smooth method takes minutes: never cached.
+            const bool cacheable = params.useCache && params.method == MedialMethod::Smooth;
+            if (params.method != MedialMethod::Smooth) {
+                timed("medial spheres", [&] {
+                    const double D = res->surface->diameter();
+                    MedialSpheres s = params.method == MedialMethod::VoronoiPoles
+                                          ? voronoiPoles(*res->foot, D, progress, cancel)
+                                          : shrinkingBallOnPoints(*res->foot, D, tauMesh(D, params.tolExp), progress, cancel);
+                    s.tauMesh = tauMesh(D, params.tolExp);
+                    res->spheres = std::make_shared<MedialSpheres>(std::move(s));
+                });
+            }
+            if (cacheable && !res->spheres) {
                 if (auto cached = loadCachedSpheres(dir, key, res->foot->vertices.size())) {
                     res->spheres = std::make_shared<MedialSpheres>(std::move(*cached));
                     res->axisFromCache = true;
@@ -101,7 +130,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
                     res->spheres = std::make_shared<MedialSpheres>(
                         computeMedialSpheres(*res->surface, *res->bvh, *res->foot, o, progress, cancel));
                 });
-                if (params.useCache) storeCachedSpheres(dir, key, *res->spheres);
+                if (cacheable) storeCachedSpheres(dir, key, *res->spheres);
             }
             timed("ma soups", [&] { res->axis = std::make_shared<MedialAxis>(buildMedialAxis(*res->foot, *res->spheres)); });
             timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis); });

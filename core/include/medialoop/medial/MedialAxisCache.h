@@ -14,6 +14,7 @@ struct MedialAxisKey {
     RadiusSearch search = RadiusSearch::ShrinkingBall;
     LimitSurface::Evaluator evaluator = LimitSurface::Evaluator::Bfr;
     int singularRings = 0;  // foot points graded toward singular EVs (SingularGrading.h)
+    int method = 0;         // pipeline's MedialMethod (only the smooth one, 0, is cached today)
     std::uint64_t hash() const;
 };
 

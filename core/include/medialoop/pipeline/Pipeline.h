@@ -14,6 +14,12 @@ namespace medialoop {
 class PatchBvh;
 struct EpsSampling;
 
+// How the medial spheres are found: the project's smooth method (maximal empty tangent balls
+// of the limit surface) or a baseline on the same foot points (medial/PointBaselines.h).
+enum class MedialMethod { Smooth, VoronoiPoles, ShrinkingPoints };
+const char* toString(MedialMethod m);  // "smooth", "poles", "shrinking-points"
+MedialMethod parseMedialMethod(const std::string& name);  // throws InputError
+
 struct PipelineParams {
     std::string meshPath;
     int level = 4;            // l: foot-point tessellation level
@@ -29,6 +35,7 @@ struct PipelineParams {
     bool useCache = true;
     std::string cacheDir;     // empty: default cache folder
     RadiusSearch search = RadiusSearch::ShrinkingBall;
+    MedialMethod method = MedialMethod::Smooth;
     int displayLevel = 0;     // > 0: also a tessellation at this level and lfs at its vertices
 };
 
