@@ -320,6 +320,28 @@ TEST_F(ExplorerScreenshots, EpsSamplingDepth) {
     });
 }
 
+// The eps mesh over the opaque limit surface (hand480, its default view): the sampled mesh's
+// triangles coincide with the surface at their corners and z-fought with it in grey speckles
+// (2.1% of the shape's pixels before); the limit surface's larger polygon offset (pushed
+// back, SurfaceLayer) makes the eps mesh win.
+TEST_F(ExplorerScreenshots, EpsMeshOverTheSurfaceDoesNotZFight) {
+    const std::string hand = (fs::path(SCREENSHOT_DIR).parent_path() / "assets" / "hand480.off").string();
+    const Image img = render("eps-over-surface", "--mesh '" + hand + "' --layers surface,eps --eps 1", 900, 700);
+    compare("eps-over-surface", img, [](const Image& im) {
+        long shape = 0, grey = 0;
+        for (int i = 0; i < im.pixels(); ++i) {
+            const unsigned char* p = im.at(i);
+            if (p[0] >= 250 && p[1] >= 250 && p[2] >= 250) continue;
+            ++shape;
+            float h, s, v;
+            hsv(p, h, s, v);
+            if (s < 0.15f && v > 0.6f && v < 0.97f) ++grey;  // the surface's light grey
+        }
+        ASSERT_GT(shape, im.pixels() / 10);
+        EXPECT_LT(double(grey) / double(shape), 0.005) << "the grey surface shows through the eps mesh";
+    });
+}
+
 TEST_F(ExplorerScreenshots, MedialSphereAtFootPoint) {
     const Image img = render("sphere", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers surface,spheres "
                                        "--opacity surface=0.3 --pick-vertex 20");

@@ -83,7 +83,12 @@ public:
         s.scalarMin = lfsMin_;
         s.scalarMax = lfsMax_;
         s.scalarLog = lfsLog_;
+        // The eps-sampled mesh lies on this surface at its corners and within a sag inside it:
+        // at the Surfaces pass's common offset the two z-fought in grey speckles. The limit
+        // surface, the base the other layers sit on, is pushed farther back.
+        glPolygonOffset(3.0f, 8.0f);
         ctx.mesh(mesh3_, color, opacity, s);
+        glPolygonOffset(1.0f, 1.0f);  // the Surfaces pass's offset (Renderer.cpp)
     }
 
     int exportObj(const std::string& prefix, const PipelineResult&) const override {
