@@ -1,0 +1,77 @@
+// The panel's "parameters changed - Run" line (Explorer::parametersStale) on real runs: the
+// view is of the panel's parameters right after a run, out of date after an edit (level, mesh
+// field), in date again when the edit is undone; and the cache flag the panel reports.
+#include "Contexts.h"
+#include "Explorer.h"
+
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/mesh/ShapeGenerators.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+using namespace medialoop;
+namespace fs = std::filesystem;
+
+namespace {
+
+explorer::ExplorerOptions smallRun(const fs::path& cacheDir, bool useCache) {
+    const fs::path dir = fs::path(SCREENSHOT_OUT_DIR);
+    fs::create_directories(dir);
+    const fs::path mesh = dir / "stale-cuboid.obj";
+    writeObj(mesh.string(), makeCuboid(2, 1, 1));
+    explorer::ExplorerOptions o;
+    o.meshPath = mesh.string();
+    o.params.level = 3;
+    o.params.computeSampling = false;
+    o.params.useCache = useCache;
+    o.params.cacheDir = cacheDir.string();
+    o.displayLevel = 4;
+    return o;
+}
+
+}  // namespace
+
+TEST(StaleParameters, AnEditMarksTheViewOutOfDateUntilUndoneOrRun) {
+    explorer::HeadlessContext gl(64, 64);  // Scene::rebuild uploads to GL
+    explorer::Explorer app(smallRun("", false));
+    EXPECT_TRUE(app.parametersStale()) << "nothing run yet";
+    app.runPipeline(true);
+    app.syncWithModel();
+    ASSERT_TRUE(app.shown && app.shown->error.empty());
+    EXPECT_FALSE(app.parametersStale());
+    app.opt.params.level = 5;
+    EXPECT_TRUE(app.parametersStale()) << "level edited";
+    app.opt.params.level = 3;
+    EXPECT_FALSE(app.parametersStale()) << "edit undone";
+    app.opt.threads = 1;
+    EXPECT_FALSE(app.parametersStale()) << "threads change only the speed";
+    std::snprintf(app.meshPathBuf, sizeof app.meshPathBuf, "%s", "other.obj");
+    EXPECT_TRUE(app.parametersStale()) << "mesh field edited";
+    std::snprintf(app.meshPathBuf, sizeof app.meshPathBuf, "%s", app.opt.meshPath.c_str());
+    app.opt.params.eps = 0.25;
+    app.runPipeline(true);
+    app.syncWithModel();
+    EXPECT_FALSE(app.parametersStale()) << "run with the edited parameters";
+}
+
+TEST(StaleParameters, ASecondSessionOnTheSameParametersReadsTheMedialAxisFromTheCache) {
+    const fs::path cache = fs::path(SCREENSHOT_OUT_DIR) / "stale-cache";
+    fs::remove_all(cache);
+    explorer::HeadlessContext gl(64, 64);
+    {
+        explorer::Explorer first(smallRun(cache, true));
+        first.runPipeline(true);
+        first.syncWithModel();
+        ASSERT_TRUE(first.shown && first.shown->error.empty());
+        EXPECT_FALSE(first.shown->axisFromCache);
+    }
+    explorer::Explorer second(smallRun(cache, true));
+    second.runPipeline(true);
+    second.syncWithModel();
+    ASSERT_TRUE(second.shown);
+    EXPECT_TRUE(second.shown->axisFromCache) << "the panel's green 'medial axis from the cache' line";
+    EXPECT_FALSE(second.parametersStale());
+}
