@@ -293,8 +293,7 @@ void Explorer::onKey(int key, bool ctrl) {
     }
 }
 
-void Explorer::recordFrame(double workMs, double renderMs) {
-    (void)renderMs;  // lastRenderMs is shown as it is
+void Explorer::recordFrame(double workMs) {
     frames_.record(workMs, FrameTimes::Clock::now());
 }
 

@@ -93,8 +93,8 @@ public:
     bool wantsScreenshot = false;
 
     // Frame timing.
-    // WORK_MS: the frame's time on the main thread, without waiting for events or vsync.
-    void recordFrame(double workMs, double renderMs);
+    // WORK_MS: the frame's time on the main thread, without the wait for events.
+    void recordFrame(double workMs);
     double avgFrameMs() const;  // over the last second (FrameTimes)
     double maxFrameMs() const;
     double lastRenderMs = 0;

@@ -18,7 +18,7 @@ using namespace medialoop;
 
 namespace {
 
-const ImVec4 kStaleColour(1.0f, 0.75f, 0.3f, 1.0f), kErrorColour(1.0f, 0.35f, 0.3f, 1.0f),
+const ImVec4 kWarningColour(1.0f, 0.75f, 0.3f, 1.0f), kErrorColour(1.0f, 0.35f, 0.3f, 1.0f),
     kNoteColour(0.55f, 0.85f, 0.55f, 1.0f);
 // The progress rows take this many rows always (a full run has six stages), so that nothing
 // below them moves as stages start; more stages scroll inside.
@@ -99,7 +99,7 @@ void Explorer::drawPanel(int w, int h) {
         ImGui::TextUnformatted(model.busy() ? "running..." : "idle");
         // One line, always there: is the view of the panel's parameters?
         if (parametersStale())
-            textLine(autoRun.enabled ? "parameters changed - auto-run soon" : "parameters changed - Run", &kStaleColour);
+            textLine(autoRun.enabled ? "parameters changed - auto-run soon" : "parameters changed - Run", &kWarningColour);
         else if (shown && shown->axisFromCache)
             textLine("medial axis from the cache", &kNoteColour);
         else
@@ -122,7 +122,7 @@ void Explorer::drawPanel(int w, int h) {
         if (shown && shown->mesh && !shown->mesh->warnings.empty()) {
             // Repairs validation made to the control mesh (MeshValidation.h): the surface shown is
             // of the repaired mesh, not of the file as written.
-            for (const std::string& w : shown->mesh->warnings) textWrapped("warning: " + w, &kStaleColour);
+            for (const std::string& w : shown->mesh->warnings) textWrapped("warning: " + w, &kWarningColour);
         }
         if (shown && !shown->error.empty()) textWrapped("error: " + shown->error, &kErrorColour);
     }

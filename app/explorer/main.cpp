@@ -122,8 +122,7 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
             imguiRender();
         }
         glFinish();
-        app.recordFrame(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - fs).count(),
-                        app.lastRenderMs);
+        app.recordFrame(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - fs).count());
     }
     if (app.opt.printFrameTimes)
         std::printf("medialoop-explorer: %s; pipeline %.2f s, layers %.1f ms, frame %.1f ms\n", ctx.glInfo().c_str(),
@@ -201,7 +200,7 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
         }
         win.swap();
         const auto now = std::chrono::steady_clock::now();
-        app.recordFrame(std::chrono::duration<double, std::milli>(now - workStart).count(), app.lastRenderMs);
+        app.recordFrame(std::chrono::duration<double, std::milli>(now - workStart).count());
         if (app.opt.printFrameTimes && now - lastPrint > std::chrono::seconds(1)) {
             lastPrint = now;
             std::string stage = "idle";
