@@ -7,6 +7,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/squared_distance_3.h>
 #include <Eigen/LU>
+#include <boost/iterator/counting_iterator.hpp>
 
 #include <tbb/parallel_for.h>
 
@@ -87,6 +88,10 @@ struct PatchBvh::Impl {
     std::vector<CoarseLevel> coarse;               // coarsest first
     std::vector<std::vector<double>> coarseSag;    // [level][patch]
     std::vector<double> sag;                       // of the grid itself
+    // One grid sample per patch (nearest the domain centre) in a kd-tree: a surface point
+    // inside a ball that is far from empty, without deciding every patch in it.
+    std::vector<Kernel::Point_3> patchCentres;
+    std::unique_ptr<cgal::IndexedTree> centreTree;
 
     // Lower bound on the distance from Q to patch K at stage S >= 1 (see PendingPatch).
     double stageBound(const PatchSampleGrid& g, int k, int s, const Kernel::Point_3& q) const {
@@ -166,12 +171,15 @@ PatchBvh::PatchBvh(const LimitSurface& surface, int startLevel, const ProgressCa
 void PatchBvh::buildCertificationBounds() {
     const auto& g = grid_;
     const int K = surface_.numPatches();
-    // Coarse levels: one triangle per patch, and a divisor of l' near its square root.
-    std::vector<int> levels{1};
-    int mid = 1;
-    for (int L = 2; L * L <= g.level; ++L)
-        if (g.level % L == 0) mid = L;
-    if (mid > 1) levels.push_back(mid);
+    // Coarse levels: l' halved (or divided by its smallest factor) down to one triangle per
+    // patch, so that each stage's bound costs a fraction of the next one's.
+    std::vector<int> levels;
+    for (int L = g.level; L > 1;) {
+        int f = 2;
+        while (L % f != 0) ++f;
+        L /= f;
+        levels.insert(levels.begin(), L);
+    }
     for (int L : levels) {
         if (L >= g.level) break;
         CoarseLevel c;
@@ -230,6 +238,15 @@ void PatchBvh::buildCertificationBounds() {
     }
     impl_->surfaceTree.insert(impl_->surfaceBoxes.cbegin(), impl_->surfaceBoxes.cend());
     impl_->surfaceTree.build();
+
+    int centreSample = 0;
+    for (int i = 1; i < int(g.uv.size()); ++i)
+        if ((g.uv[i] - Vec2(1, 1) / 3).squaredNorm() < (g.uv[centreSample] - Vec2(1, 1) / 3).squaredNorm()) centreSample = i;
+    for (int k = 0; k < K; ++k) impl_->patchCentres.push_back(cgal::toPoint(g.positions[k][centreSample]));
+    impl_->centreTree = std::make_unique<cgal::IndexedTree>(
+        boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(impl_->patchCentres.size()),
+        cgal::IndexedTree::Splitter(), cgal::IndexedTraits(cgal::IndexedPointMap{&impl_->patchCentres}));
+    impl_->centreTree->build();  // built now so that concurrent searches only read
 }
 
 double PatchBvh::hullDistanceLowerBound(int k, const Vec3& q) const {
@@ -260,26 +277,54 @@ std::vector<std::pair<double, int>> PatchBvh::candidates(const Vec3& c, double r
     return out;
 }
 
+namespace {
+// Surface-box tree traversal in plain doubles: nodes and patch boxes farther than RADIUS are
+// pruned; the survivors get their first interpolant bound at once (most patches of a
+// near-conforming ball are decided there, so they never enter the queue).
+template <class Impl>
+struct BallCollector {
+    const Impl& impl;
+    const PatchSampleGrid& grid;
+    Vec3 q;
+    Kernel::Point_3 c;
+    double radius;
+    std::vector<PendingPatch>& out;
+    bool go_further() const { return true; }
+    static double boxDistance2(const Vec3& q, const double* lo, const double* hi) {
+        double d2 = 0;
+        for (int i = 0; i < 3; ++i) {
+            const double d = std::max({lo[i] - q[i], 0.0, q[i] - hi[i]});
+            d2 += d * d;
+        }
+        return d2;
+    }
+    template <class Primitive> void intersection(const Kernel::Point_3&, const Primitive& p) {
+        const auto& box = p.datum();
+        const double lo[3] = {box.xmin(), box.ymin(), box.zmin()}, hi[3] = {box.xmax(), box.ymax(), box.zmax()};
+        const double lbBox = std::sqrt(boxDistance2(q, lo, hi));
+        if (!(lbBox < radius)) return;
+        const int k = p.id();
+        const int stage = impl.finalStage() > 1 ? 1 : 0;
+        const double lb = stage ? std::max(lbBox, impl.stageBound(grid, k, 1, c)) : lbBox;
+        if (lb < radius) out.push_back({lb, k, stage});
+    }
+    template <class Node> bool do_intersect(const Kernel::Point_3&, const Node& node) const {
+        const CGAL::Bbox_3& b = node.bbox();
+        const double lo[3] = {b.xmin(), b.ymin(), b.zmin()}, hi[3] = {b.xmax(), b.ymax(), b.zmax()};
+        return boxDistance2(q, lo, hi) < radius * radius;
+    }
+};
+}  // namespace
+
 SurfaceHit PatchBvh::search(const Vec3& q, double radius, const ClosestPointOptions& options, bool firstInside) const {
     // Best-first branch and bound over the patches: pop the smallest lower bound; tighten it
     // to the next stage's, or at the last stage run the closest-point search on the patch.
     SurfaceHit best;
     best.distance = radius;
     const Kernel::Point_3 c(q.x(), q.y(), q.z());
-    std::vector<int> ids;
-    impl_->surfaceTree.all_intersected_primitives(Kernel::Sphere_3(c, radius * radius), std::back_inserter(ids));
     std::vector<PendingPatch> heap;
-    heap.reserve(ids.size());
-    for (int k : ids) {
-        const auto& box = impl_->surfaceBoxes[k].box;
-        double d2 = 0;
-        for (int i = 0; i < 3; ++i) {
-            const double d = std::max({box.min()[i] - q[i], 0.0, q[i] - box.max()[i]});
-            d2 += d * d;
-        }
-        const double lb = std::sqrt(d2);
-        if (lb < radius) heap.push_back({lb, k, 0});
-    }
+    BallCollector<Impl> collect{*impl_, grid_, q, c, radius, heap};
+    if (impl_->surfaceTree.size() > 0) impl_->surfaceTree.traversal(c, collect);
     const auto later = std::greater<PendingPatch>();
     std::make_heap(heap.begin(), heap.end(), later);
     ClosestPointOptions certify = options;
@@ -315,8 +360,27 @@ SurfaceHit PatchBvh::search(const Vec3& q, double radius, const ClosestPointOpti
 }
 
 SurfaceHit PatchBvh::pointInside(const Vec3& q, double radius, const ClosestPointOptions& options) const {
-    // The first patch, in order of its lower bound, with a point inside: usually the one
-    // holding the nearest point, found without deciding every other patch.
+    // While the ball is far from empty the patch of the nearest patch centre holds a point
+    // inside, near the nearest point of the surface; else the first patch, in order of its
+    // lower bound, with a point inside.
+    const cgal::Point c = cgal::toPoint(q);
+    cgal::IndexedSearch nn(*impl_->centreTree, c, 1, 0, true, cgal::IndexedDistance(cgal::IndexedPointMap{&impl_->patchCentres}));
+    if (nn.begin() != nn.end() && std::sqrt(nn.begin()->second) < radius) {
+        const int k = int(nn.begin()->first);
+        const PatchPoint pp = closestPointOnPatch(surface_, grid_, k, q, options);
+        if (pp.distance < radius) {
+            SurfaceHit h;
+            h.patch = k;
+            h.u = pp.u;
+            h.v = pp.v;
+            h.p = pp.p;
+            h.distance = pp.distance;
+            h.closestPointCalls = 1;
+            h.newtonIterations = pp.iterations;
+            h.candidates = 1;
+            return h;
+        }
+    }
     return search(q, radius, options, true);
 }
 
