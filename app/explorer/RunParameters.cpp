@@ -10,7 +10,7 @@ namespace {
 auto runKey(const PipelineParams& p) {
     return std::make_tuple(p.meshPath, p.level, p.singularRings, p.startLevel, p.tolExp, p.eps, p.delta,
                            p.approxLevelSmooth, int(p.evaluator), p.computeAxis, p.computeSampling, p.useCache,
-                           int(p.search), p.displayLevel);
+                           int(p.search), int(p.method), p.displayLevel);
 }
 }  // namespace
 

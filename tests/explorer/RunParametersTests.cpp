@@ -19,7 +19,8 @@ TEST(RunParameters, EditsThatChangeTheResultAreStaleThreadsAndCacheFolderAreNot)
                       +[](PipelineParams& p) { p.meshPath = "n.obj"; }, +[](PipelineParams& p) { p.tolExp = 8; },
                       +[](PipelineParams& p) { p.approxLevelSmooth = 2; }, +[](PipelineParams& p) { p.singularRings = 0; },
                       +[](PipelineParams& p) { p.displayLevel = 7; },
-                      +[](PipelineParams& p) { p.evaluator = medialoop::LimitSurface::Evaluator::Exact; }}) {
+                      +[](PipelineParams& p) { p.evaluator = medialoop::LimitSurface::Evaluator::Exact; },
+                      +[](PipelineParams& p) { p.method = medialoop::MedialMethod::VoronoiPoles; }}) {
         PipelineParams c = a;
         edit(c);
         EXPECT_FALSE(explorer::sameRun(a, c));
