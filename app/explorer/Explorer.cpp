@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <numeric>
-#include <tuple>
 
 namespace explorer {
 
@@ -86,14 +85,6 @@ void Explorer::runPipeline(bool synchronous) {
     }
 }
 
-namespace {
-// The parameters a comparison run depends on (not eps: it computes no sampling).
-auto runKey(const PipelineParams& p) {
-    return std::make_tuple(p.meshPath, p.level, p.startLevel, p.tolExp, p.approxLevelSmooth, int(p.evaluator),
-                           p.displayLevel, int(p.search), p.useCache, p.cacheDir);
-}
-}  // namespace
-
 void Explorer::startComparison(const PipelineParams& params, bool synchronous) {
     const PipelineParams p = comparisonParams(params);
     requestedComparison = std::make_unique<PipelineParams>(p);
@@ -106,7 +97,7 @@ void Explorer::startComparison(const PipelineParams& params, bool synchronous) {
 void Explorer::ensureComparison() {
     if (!comparisonWanted() || !shown || !shown->mesh || !shown->error.empty()) return;
     const PipelineParams p = comparisonParams(shown->params);
-    if (requestedComparison && runKey(*requestedComparison) == runKey(p)) return;
+    if (requestedComparison && sameRun(*requestedComparison, p)) return;
     startComparison(shown->params, false);  // under the thread limit model.setThreads() set
 }
 

@@ -1,5 +1,7 @@
 #include "layers/Scene.h"
 
+#include "RunParameters.h"
+
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshValidation.h"
 
@@ -64,10 +66,12 @@ namespace {
 // A comparison run goes with R when it is of the same mesh file and parameters except the
 // evaluator (the worker may still be on an older run).
 bool matches(const PipelineResult& r, const PipelineResult& c) {
-    const PipelineParams &a = r.params, &b = c.params;
-    return a.meshPath == b.meshPath && a.level == b.level && a.startLevel == b.startLevel && a.tolExp == b.tolExp &&
-           a.approxLevelSmooth == b.approxLevelSmooth && a.displayLevel == b.displayLevel &&
-           a.evaluator != b.evaluator && r.mesh && c.mesh && r.mesh->mesh.points == c.mesh->mesh.points;
+    PipelineParams b = c.params;  // c's parameters with r's evaluator and sampling
+    b.evaluator = r.params.evaluator;
+    b.eps = r.params.eps;
+    b.computeSampling = r.params.computeSampling;
+    return sameRun(r.params, b) && r.params.evaluator != c.params.evaluator && r.mesh && c.mesh &&
+           r.mesh->mesh.points == c.mesh->mesh.points;
 }
 }  // namespace
 
