@@ -244,6 +244,7 @@ MedialSpheres computeMedialSpheres(const LimitSurface& surface, const PatchBvh& 
     // Gather/scatter: every foot point writes only its own two slots.
     tbb::parallel_for(tbb::blocked_range<int>(0, n, 16), [&](const tbb::blocked_range<int>& range) {
         for (int i = range.begin(); i != range.end(); ++i) {
+            stage.checkCancelled();  // per foot point: a chunk of 16 can take seconds
             out.inner[i] = growMedialSphere(surface, bvh, foot.vertices[i], -1, options);
             out.outer[i] = growMedialSphere(surface, bvh, foot.vertices[i], +1, options);
         }

@@ -6,6 +6,7 @@
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/ExtraordinaryVertices.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -159,6 +160,7 @@ EpsSampling computeEpsSampling(const LimitSurface& s, const LfsOracle& lfs,
         stage.finish();
     }
 
+    if (cancel && cancel->cancelled()) throw Cancelled();
     // 2. The union of both sides' samples on every control edge, canonical from the lower vertex.
     std::map<std::uint64_t, std::map<std::int64_t, int>> edgeSamples;  // edge -> fraction -> depth
     for (int k = 0; k < K; ++k) {
@@ -193,6 +195,7 @@ EpsSampling computeEpsSampling(const LimitSurface& s, const LfsOracle& lfs,
     std::vector<std::vector<int>> patchIds(K);
     std::vector<std::array<std::vector<int>, 3>> patchBoundary(K);
     for (int k = 0; k < K; ++k) {
+        if (cancel && (k & 15) == 0 && cancel->cancelled()) throw Cancelled();
         const Tri& f = ctrl.faces[k];
         auto& uv = patchUV[k];
         auto& ids = patchIds[k];
@@ -252,11 +255,16 @@ EpsSampling computeEpsSampling(const LimitSurface& s, const LfsOracle& lfs,
     std::vector<std::vector<Tri>> patchTris(K);
     {
         StageProgress stage("triangulation", K, progress, cancel);
-        tbb::parallel_for(std::size_t(0), out.samples.size(), [&](std::size_t i) {
-            EpsSample& smp = out.samples[i];
-            smp.p = s.position(smp.patch, smp.u, smp.v);
-            smp.lfs = lfs.lfs(smp.p);
-        });
+        // Millions of lfs queries at small eps: checked per block, not only per patch below.
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.samples.size(), 1024),
+                          [&](const tbb::blocked_range<std::size_t>& range) {
+                              stage.checkCancelled();
+                              for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                                  EpsSample& smp = out.samples[i];
+                                  smp.p = s.position(smp.patch, smp.u, smp.v);
+                                  smp.lfs = lfs.lfs(smp.p);
+                              }
+                          });
         tbb::parallel_for(0, K, [&](int k) {
             for (const Tri& t : triangulatePatchSamples(patchUV[k], patchBoundary[k]))
                 patchTris[k].push_back({patchIds[k][t[0]], patchIds[k][t[1]], patchIds[k][t[2]]});
