@@ -13,6 +13,7 @@ PACKAGES=(
   libglfw3-dev libimgui-dev libglm-dev libosmesa6-dev libgl-dev libstb-dev python3-glad python3-matplotlib
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcgal-demo xvfb xdotool x11-apps imagemagick
+  parallel  # docs/BATCH.md: batch runs over a folder of meshes
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer (libclang_rt.fuzzer) and clang's sanitizers
 )
 missing=()

@@ -20,3 +20,6 @@ target_compile_definitions(test_evaluate_cli PRIVATE MEDIALOOP_CLI="$<TARGET_FIL
 add_dependencies(test_evaluate_cli medialoop)
 target_compile_definitions(test_ev_study PRIVATE MEDIALOOP_CLI="$<TARGET_FILE:medialoop>")
 add_dependencies(test_ev_study medialoop)
+medialoop_add_test(test_cache_race)
+target_compile_definitions(test_cache_race PRIVATE MEDIALOOP_CLI="$<TARGET_FILE:medialoop>")
+add_dependencies(test_cache_race medialoop)

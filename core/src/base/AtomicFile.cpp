@@ -1,6 +1,8 @@
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -8,8 +10,11 @@ namespace medialoop {
 namespace fs = std::filesystem;
 
 std::string temporaryPathFor(const std::string& path) {
+    // The process id in the name: two processes writing the same file (batch runs sharing
+    // one cache folder) each fill their own temporary, and the last rename wins whole.
     const fs::path p(path);
-    return (p.parent_path() / ("." + p.filename().string() + ".tmp" + p.extension().string())).string();
+    return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string()))
+        .string();
 }
 
 void writeFileAtomically(const std::string& path, const std::function<bool(const std::string& tmp)>& write) {
