@@ -38,7 +38,7 @@ medialoop_layer(surface
 medialoop_layer(medial
   SOURCES src/medial/MedialSpheres.cpp src/medial/MedialAxis.cpp src/medial/LfsOracle.cpp
           src/medial/MedialAxisCache.cpp src/medial/EvStudy.cpp src/medial/SphereStatistics.cpp
-          src/medial/PointBaselines.cpp
+          src/medial/PointBaselines.cpp src/medial/SoupDistance.cpp
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
 
 medialoop_layer(sampling

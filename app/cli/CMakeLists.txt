@@ -12,9 +12,12 @@ add_executable(medialoop
   CommandSample.cpp
   CommandStudy.cpp
   CommandEvaluate.cpp
+  CommandStudyCompare.cpp
+  PlotScript.cpp
 )
 target_link_libraries(medialoop PRIVATE medialoop_core medialoop_app_common CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(medialoop PRIVATE ${MEDIALOOP_WARNINGS})
 target_compile_definitions(medialoop PRIVATE MEDIALOOP_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_study.py"
-  MEDIALOOP_DISTANCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_distances.py")
+  MEDIALOOP_DISTANCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_distances.py"
+  MEDIALOOP_COMPARE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_compare.py")
 set_target_properties(medialoop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,16 +1,12 @@
 // medialoop evaluate MESH --candidate RECON --out DIR: how far a reconstruction (or any
 // triangle mesh) is from the limit surface, and its eps as a sampling (seed ch. 6.3).
 #include "PipelineOptions.h"
+#include "PlotScript.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshIO.h"
 #include "medialoop/sampling/ReconstructionError.h"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -53,35 +49,6 @@ std::string distancesCsv(const ReconstructionError& e, double D) {
     return out.str();
 }
 
-// Histogram PNG through scripts/plot_distances.py (python3-matplotlib); false and WHY if not.
-bool plotHistogram(const std::string& dir, std::string& why) {
-    const char* env = std::getenv("MEDIALOOP_DISTANCE_PLOT_SCRIPT");
-    const std::string script = env && *env ? env : MEDIALOOP_DISTANCE_PLOT_SCRIPT;
-    if (!std::filesystem::exists(script)) {
-        why = "plot script not found: " + script;
-        return false;
-    }
-    // No shell: the paths go to python as they are, whatever characters they hold.
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-        why = "cannot start python3";
-        return false;
-    }
-    if (pid == 0) {
-        const int devnull = ::open("/dev/null", O_WRONLY);
-        if (devnull >= 0) ::dup2(devnull, 1), ::dup2(devnull, 2);
-        ::execl("/usr/bin/python3", "python3", script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
-        ::_exit(127);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
-    why = WIFEXITED(status) && WEXITSTATUS(status) == 3 ? "python3-matplotlib not found (apt-get install python3-matplotlib)"
-          : WIFEXITED(status) && WEXITSTATUS(status) == 127 ? "/usr/bin/python3 not found"
-                                                              : "the plot script failed: " + script;
-    return false;
-}
-
 }  // namespace
 
 void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
@@ -121,7 +88,7 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         StagedOutputFolder staged = stageOutDir(a->outDir);
         writeTextFile(staged.path("distances.csv"), distancesCsv(e, D));
         std::string why;
-        const bool plotted = !*noPlots && plotHistogram(staged.staging(), why);
+        const bool plotted = !*noPlots && runPlotScript(MEDIALOOP_DISTANCE_PLOT_SCRIPT, "MEDIALOOP_DISTANCE_PLOT_SCRIPT", staged.staging(), why);
         if (!*noPlots && !plotted && !g.quiet) std::fprintf(stderr, "medialoop: warning: plot skipped: %s\n", why.c_str());
         nlohmann::json j = {{"parameters", paramsJson(r->params)},
                             {"candidate", *candidate},

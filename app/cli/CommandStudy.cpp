@@ -1,6 +1,7 @@
 // medialoop study ev: maximal radii and lfs on rays toward every extraordinary vertex, per
 // evaluator, with log-log fits against Loop's eigen-analysis (core: medial/EvStudy.h).
 #include "PipelineOptions.h"
+#include "PlotScript.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/medial/EvStudy.h"
@@ -49,38 +50,12 @@ std::string num(double x) {
     return buf;
 }
 
-std::string shellQuote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
 double median(std::vector<double> v) {
     v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
     if (v.empty()) return std::nan("");
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// Runs the plot script with the first python3 that has matplotlib; false (and WHY) if none.
-bool runPlots(const std::string& dir, std::string& why) {
-    const char* env = std::getenv("MEDIALOOP_PLOT_SCRIPT");
-    const std::string script = env && *env ? env : MEDIALOOP_PLOT_SCRIPT;
-    if (!std::filesystem::exists(script)) {
-        why = "plot script not found: " + script;
-        return false;
-    }
-    for (const char* py : {"/usr/bin/python3", "python3"}) {
-        const std::string probe = std::string(py) + " -c 'import matplotlib' >/dev/null 2>&1";
-        if (std::system(probe.c_str()) != 0) continue;
-        const std::string cmd = std::string(py) + " " + shellQuote(script) + " " + shellQuote(dir) + " >/dev/null 2>&1";
-        if (std::system(cmd.c_str()) == 0) return true;
-        why = "the plot script failed: " + script;
-        return false;
-    }
-    why = "python3 with matplotlib not found (apt-get install python3-matplotlib)";
-    return false;
 }
 
 void runStudy(const StudyArgs& a, const GlobalOptions& g) {
@@ -214,7 +189,7 @@ void runStudy(const StudyArgs& a, const GlobalOptions& g) {
     writeTextFile(out("ev_fit.csv"), fitCsv.str());
     const auto tp = Clock::now();
     std::string why;
-    const bool plotted = !a.noPlots && runPlots(staged.staging(), why);
+    const bool plotted = !a.noPlots && runPlotScript(MEDIALOOP_PLOT_SCRIPT, "MEDIALOOP_PLOT_SCRIPT", staged.staging(), why);
     if (!a.noPlots && !plotted) std::cerr << "medialoop: warning: plots skipped: " << why << "\n";
     timings["plots_s"] = std::chrono::duration<double>(Clock::now() - tp).count();
     timings["total_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -280,6 +255,7 @@ void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     sub->add_flag("--no-cache", a->noCache, "Recompute the medial axis even if cached");
     sub->add_option("--cache-dir", a->cacheDir, "Medial-axis cache folder (default: ~/.cache/medialoop)");
     cmds.add(sub, [a, &g] { runStudy(*a, g); });
+    registerStudyCompare(study, g, cmds);
 }
 
 }  // namespace medialoop::cli

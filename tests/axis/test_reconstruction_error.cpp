@@ -44,6 +44,9 @@ TEST(ReconstructionError, RecoversAKnownNormalOffsetInBothDirections) {
         EXPECT_LT(e.candidateToSurface.hausdorff, 1.05 * std::abs(d));
         EXPECT_GT(e.candidateToSurface.hausdorff, std::abs(d));  // flat triangles bulge out or in
         EXPECT_EQ(e.candidateToSurface.distances.size(), o.candidateSamples);
+        // Seeded sampling: the same numbers again.
+        const ReconstructionError again = measureReconstructionError(*run.bvh, run.lfs.get(), offsetTessellation(t, d), o);
+        EXPECT_EQ(again.candidateToSurface.rms, e.candidateToSurface.rms);
     }
 }
 

@@ -89,7 +89,9 @@ ReconstructionError measureReconstructionError(const PatchBvh& bvh, const LfsOra
     std::vector<Vec3> samples;
     samples.reserve(options.candidateSamples);
     {
+        // CGAL 5.5 draws the point inside the chosen triangle from the default random: seed it too.
         CGAL::Random random(options.seed);
+        CGAL::get_default_random() = CGAL::Random(options.seed ^ 0x9e3779b9u);
         CGAL::Random_points_in_triangles_3<cgal::Point> generator(triangles, random);
         for (std::size_t i = 0; i < options.candidateSamples; ++i, ++generator) samples.push_back(toVec3(*generator));
     }
