@@ -7,6 +7,7 @@ target_compile_definitions(test_axis_cli PRIVATE MEDIALOOP_CLI="$<TARGET_FILE:me
 add_dependencies(test_axis_cli medialoop)
 medialoop_add_test(test_eps_sampling LIBS CGAL::CGAL)
 medialoop_add_test(test_eps_size_estimate LIBS CGAL::CGAL)
+medialoop_add_test(test_cancel_stages LIBS CGAL::CGAL)
 medialoop_add_test(test_sample_cli LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_sample_cli PRIVATE MEDIALOOP_CLI="$<TARGET_FILE:medialoop>")
 add_dependencies(test_sample_cli medialoop)
