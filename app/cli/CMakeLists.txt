@@ -11,6 +11,7 @@ add_executable(medialoop
   CommandAxis.cpp
   CommandSample.cpp
   CommandStudy.cpp
+  CommandRates.cpp
   CommandEvaluate.cpp
   CommandStudyCompare.cpp
   PlotScript.cpp

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     cli::registerAnalyze(app, g, cmds);
     cli::registerBench(app, g, cmds);
     cli::registerStudy(app, g, cmds);
+    cli::registerRates(app, g, cmds);
     cli::registerEvaluate(app, g, cmds);
 
     cli::installInterruptHandlers();
