@@ -2,6 +2,7 @@
 
 #include "medialoop/mesh/ExtraordinaryVertices.h"
 
+#include <atomic>
 #include <csignal>
 #include <unistd.h>
 
@@ -34,6 +35,9 @@ void checkInterrupted() {
     if (interruptToken().cancelled()) throw Interrupted();
 }
 
+static std::atomic<bool> progressLines{false};
+void setProgressLines(bool on) { progressLines = on; }
+
 ProgressBar::ProgressBar(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO)) {}
 ProgressBar::~ProgressBar() { done(); }
 
@@ -48,11 +52,22 @@ void ProgressBar::draw(const std::string& stage, double fraction) {
     if (stage != stage_) {
         if (drawn_ && tty_) std::fputc('\n', stderr);
         drawn_ = false;
+        lastTenth_ = -1;
         stage_ = stage;
         stageStart_ = now;
     }
     double elapsed = std::chrono::duration<double>(now - stageStart_).count();
     if (elapsed < 1.0) return;
+    if (!tty_ && progressLines) {
+        // Logs that asked for progress: a line per 10 % of a slow stage, its last at 100 %.
+        const int tenth = int(fraction * 10 + 1e-9);
+        if (tenth > lastTenth_) {
+            std::fprintf(stderr, "medialoop: %s %3d%% (%.1f s)\n", stage.c_str(), tenth * 10, elapsed);
+            lastTenth_ = tenth;
+        }
+        drawn_ = true;
+        return;
+    }
     if (!tty_) {
         // Logs get one line per stage that is slow enough to be worth a bar.
         if (!drawn_) std::fprintf(stderr, "%s ...\n", stage.c_str());

@@ -20,6 +20,7 @@ namespace medialoop::cli {
 struct GlobalOptions {
     bool json = false;
     bool quiet = false;
+    bool progress = false;  // --progress: percent lines on stderr even when it is not a terminal
     int threads = 0;  // 0: all cores
 };
 
@@ -33,7 +34,10 @@ struct Interrupted : std::runtime_error {
     Interrupted() : std::runtime_error("interrupted") {}
 };
 
-// Draws a one-line progress bar on stderr once a stage has run for a second.
+// Draws a one-line progress bar on stderr once a stage has run for a second. When stderr is
+// not a terminal it prints one "STAGE ..." line per slow stage, or, after
+// setProgressLines(true) (--progress), a line "medialoop: STAGE NN% (T s)" per 10 percent.
+void setProgressLines(bool on);
 class ProgressBar {
 public:
     explicit ProgressBar(bool enabled);
@@ -48,6 +52,7 @@ private:
     std::string stage_;
     std::chrono::steady_clock::time_point stageStart_;
     bool drawn_ = false;
+    int lastTenth_ = -1;  // progress lines: the last 10 % step printed
 };
 
 // Loads and validates a control mesh; prints repair warnings to stderr.

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
     app.fallthrough();
     app.add_flag("--json", g.json, "Print a machine-readable JSON summary on stdout");
     app.add_flag("-q,--quiet", g.quiet, "No progress bar, no warnings");
+    app.add_flag("--progress", g.progress,
+                 "Progress lines (stage and percent, every 10 %) on stderr even when it is not a terminal");
     app.add_option("-j,--threads", g.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
 
     cli::Commands cmds;
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     cli::installInterruptHandlers();
     try {
         app.parse(argc, argv);
+        cli::setProgressLines(g.progress);
         std::unique_ptr<tbb::global_control> threadLimit;
         if (g.threads > 0)
             threadLimit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -218,4 +219,29 @@ TEST(AxisCli, OutputsAppearAllOrNoneWhenASignalArrivesAnyTime) {
     }
     std::printf("run of %.2f s: %d signals stopped it, %d came too late\n", full, stopped, finished);
     EXPECT_GE(stopped, 2);
+}
+
+// --progress: with stderr not a terminal (a log), a slow stage prints "medialoop: STAGE NN%
+// (T s)" per 10 percent, in order, up to 100 %; stdout (here the JSON summary) is untouched.
+// Without it a log gets at most one "STAGE ..." line per slow stage and no percentages.
+TEST(AxisCli, ProgressLinesGoToStderrAndLeaveTheJsonAlone) {
+    TempDir t;
+    const CliResult r = runCli("--json --progress axis " + kMesh + " -l 6 --no-cache -o " + t.str("o"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json summary = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(summary.contains("medial_axis")) << r.out;
+    const std::regex line(R"(medialoop: medial spheres +(\d+)% \(\d+\.\d s\))");
+    std::vector<int> percents;
+    for (const std::string& l : lines(r.err)) {
+        std::smatch m;
+        if (std::regex_match(l, m, line)) percents.push_back(std::stoi(m[1].str()));
+    }
+    ASSERT_GE(percents.size(), 3u) << r.err;  // the l = 6 sphere search takes seconds
+    for (std::size_t i = 1; i < percents.size(); ++i) EXPECT_GT(percents[i], percents[i - 1]) << r.err;
+    EXPECT_EQ(percents.back(), 100) << r.err;
+    for (int p : percents) EXPECT_EQ(p % 10, 0) << r.err;
+
+    const CliResult quiet = runCli("--json axis " + kMesh + " -l 6 --no-cache -o " + t.str("o2"));
+    ASSERT_EQ(quiet.exitCode, 0) << quiet.err;
+    EXPECT_EQ(quiet.err.find('%'), std::string::npos) << quiet.err;
 }
