@@ -33,11 +33,13 @@ if(MEDIALOOP_FUZZ)
     message(FATAL_ERROR "MEDIALOOP_FUZZ=ON brings its own sanitizers: leave MEDIALOOP_SANITIZE empty")
   endif()
   # Coverage instrumentation everywhere; the fuzz executables link libFuzzer's main.
-  # float-cast-overflow stays recoverable only so that tests/fuzz/ubsan.supp can silence one
-  # known, harmless report inside Debian's CGAL (File_scanner_OFF.h casts a negative facet size
-  # read as double to size_t, then rejects the file); fuzz.sh halts on every other report.
+  # float-cast-overflow and signed-integer-overflow stay recoverable only so that
+  # tests/fuzz/ubsan.supp can silence two known, harmless reports inside Debian's CGAL
+  # (File_scanner_OFF.h casts a negative facet size read as double to size_t, then rejects the
+  # file; File_header_OFF_impl.h doubles the unused edge count in int); fuzz.sh halts on every
+  # other report (halt_on_error=1), recoverable or not.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fsanitize-recover=float-cast-overflow -fno-omit-frame-pointer)
+                      -fsanitize-recover=float-cast-overflow,signed-integer-overflow -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

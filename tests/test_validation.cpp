@@ -105,6 +105,7 @@ const std::vector<BadCase> kBadCases = {
     // Read by type as CGAL does: "-0.5-2" is the float -0.5, then the uint32 count -2 = 2^32 - 2.
     {"negative_ascii_list_count.ply", "vertex 0 has a 'extra' list of 4294967294 values"},
     {"cut_off_coloured_vertex.off", "the file ends in vertex 0"},
+    {"uncoloured_face_after_coloured.off", "face 1 has no colour after coloured ones"},  // CGAL's sticky flag
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};

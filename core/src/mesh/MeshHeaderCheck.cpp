@@ -88,6 +88,19 @@ static std::vector<double> offLineNumbers(std::istream& in) {
     return numbers;
 }
 
+// CGAL takes 1 extra number as a colour index and reads 3 otherwise, once any earlier element
+// had a colour even for an element without one: 2 extra numbers, or none after a coloured
+// element, make it read past the line's numbers.
+static void checkColourEntries(const std::string& path, const char* what, std::size_t index, std::size_t extra,
+                               bool colouredBefore) {
+    if (extra == 2)
+        throw InputError(offError(path, std::string(what) + " " + std::to_string(index) +
+                                            " has 2 colour entries (0, 1, 3 or 4)"));
+    if (extra == 0 && colouredBefore)
+        throw InputError(offError(path, std::string(what) + " " + std::to_string(index) +
+                                            " has no colour after coloured ones"));
+}
+
 // ASCII OFF, line by line as CGAL's scanner reads it. Its colour parsing indexes the line's
 // numbers without bounds checks: the numbers after the coordinates (and normals, texture)
 // are taken as 1 or 3 colour entries, so a line that is too short or has 2 extra numbers
@@ -96,6 +109,7 @@ static void checkOffAsciiLines(const CGAL::File_scanner_OFF& scanner, std::istre
                                std::uintmax_t fileSize, std::size_t vertices, std::size_t faces) {
     const std::size_t h = scanner.is_homogeneous() ? 1 : 0;
     const std::size_t perVertex = (3 + h) + (scanner.has_normals() ? 3 + h : 0) + (scanner.has_textures() ? 2 + h : 0);
+    bool vertexColoured = false, faceColoured = false;  // CGAL's flags: once set, set for good
     for (std::size_t i = 0; i < vertices; ++i) {
         const std::size_t n = offLineNumbers(in).size();
         // CGAL reads a coloured vertex's colour even from a line it could not read.
@@ -103,8 +117,10 @@ static void checkOffAsciiLines(const CGAL::File_scanner_OFF& scanner, std::istre
         if (n < perVertex)
             throw InputError(offError(path, "vertex " + std::to_string(i) + " has " + std::to_string(n) +
                                                 " numbers, fewer than " + std::to_string(perVertex)));
-        if (scanner.has_colors() && n - perVertex == 2)
-            throw InputError(offError(path, "vertex " + std::to_string(i) + " has 2 colour entries (0, 1, 3 or 4)"));
+        if (scanner.has_colors()) {
+            checkColourEntries(path, "vertex", i, n - perVertex, vertexColoured);
+            vertexColoured = vertexColoured || n > perVertex;
+        }
     }
     for (std::size_t f = 0; f < faces; ++f) {
         const std::vector<double> numbers = offLineNumbers(in);
@@ -112,8 +128,10 @@ static void checkOffAsciiLines(const CGAL::File_scanner_OFF& scanner, std::istre
         checkOffFaceSize(path, fileSize, f, numbers[0]);
         const std::size_t size = std::size_t(numbers[0]);
         if (numbers.size() < size + 1) return;  // CGAL stops at the missing index
-        if (scanner.has_colors() && numbers.size() - size - 1 == 2)
-            throw InputError(offError(path, "face " + std::to_string(f) + " has 2 colour entries (0, 1, 3 or 4)"));
+        if (scanner.has_colors()) {
+            checkColourEntries(path, "face", f, numbers.size() - size - 1, faceColoured);
+            faceColoured = faceColoured || numbers.size() > size + 1;
+        }
     }
 }
 
