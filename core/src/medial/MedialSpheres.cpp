@@ -146,8 +146,8 @@ bool tessellationPreCheck(const SearchContext& c, const Vec3& centre, double r, 
         for (std::size_t i = 0; i < pos.size(); ++i)
             if ((pos[i] - centre).squaredNorm() < lim2) {
                 hit.patch = int(k);
-                hit.u = g.uv[i].x();
-                hit.v = g.uv[i].y();
+                hit.u = g.domain(int(k)).uv[i].x();
+                hit.v = g.domain(int(k)).uv[i].y();
                 hit.p = pos[i];
                 hit.distance = (pos[i] - centre).norm();
                 return true;

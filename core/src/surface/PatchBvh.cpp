@@ -85,8 +85,8 @@ struct PatchBvh::Impl {
     // so a certification no longer measures every grid triangle of the surface.
     std::vector<HullBox> surfaceBoxes;
     Tree surfaceTree;
-    std::vector<CoarseLevel> coarse;               // coarsest first
-    std::vector<std::vector<double>> coarseSag;    // [level][patch]
+    std::vector<std::vector<CoarseLevel>> coarse;  // per sample domain, coarsest first
+    std::vector<std::vector<double>> coarseSag;    // per patch, per coarse level of its domain
     std::vector<double> sag;                       // of the grid itself
     // One grid sample per patch (nearest the domain centre) in a kd-tree: a surface point
     // inside a ball that is far from empty, without deciding every patch in it.
@@ -96,20 +96,22 @@ struct PatchBvh::Impl {
     // Lower bound on the distance from Q to patch K at stage S >= 1 (see PendingPatch).
     double stageBound(const PatchSampleGrid& g, int k, int s, const Kernel::Point_3& q) const {
         const auto& P = g.positions[k];
+        const auto& levels = coarse[g.patchDomain[k]];
         double d2 = std::numeric_limits<double>::infinity();
         double levelSag;
-        if (s <= int(coarse.size())) {
-            const CoarseLevel& c = coarse[s - 1];
+        if (s <= int(levels.size())) {
+            const CoarseLevel& c = levels[s - 1];
             for (const Tri& t : c.triangles)
                 d2 = std::min(d2, triangleSquaredDistance(q, P[c.vertices[t[0]]], P[c.vertices[t[1]]], P[c.vertices[t[2]]]));
-            levelSag = coarseSag[s - 1][k];
+            levelSag = coarseSag[k][s - 1];
         } else {
-            for (const Tri& t : g.triangles) d2 = std::min(d2, triangleSquaredDistance(q, P[t[0]], P[t[1]], P[t[2]]));
+            for (const Tri& t : g.domain(k).triangles)
+                d2 = std::min(d2, triangleSquaredDistance(q, P[t[0]], P[t[1]], P[t[2]]));
             levelSag = sag[k];
         }
         return std::max(0.0, std::sqrt(d2) - levelSag);
     }
-    int finalStage() const { return int(coarse.size()) + 1; }
+    int finalStage(const PatchSampleGrid& g, int k) const { return int(coarse[g.patchDomain[k]].size()) + 1; }
 };
 
 PatchBvh::~PatchBvh() = default;
@@ -148,15 +150,14 @@ PatchBvh::PatchBvh(const LimitSurface& surface, int startLevel, const ProgressCa
     // Sag of each patch off its grid, measured at the grid triangles' centroids and edge
     // midpoints; doubled for what the probes miss between them.
     const auto& g = grid_;
-    const int T = int(g.triangles.size());
     impl_->sag.assign(K, 0.0);
     tbb::parallel_for(0, K, [&](int k) {
+        const SampleDomain& dom = g.domain(k);
         const auto& P = g.positions[k];
         double sag = 0;
-        for (int t = 0; t < T; ++t) {
-            const Tri& tri = g.triangles[t];
+        for (const Tri& tri : dom.triangles) {
             const Vec3 a = P[tri[0]], b = P[tri[1]], c = P[tri[2]];
-            const Vec2 ua = g.uv[tri[0]], ub = g.uv[tri[1]], uc = g.uv[tri[2]];
+            const Vec2 ua = dom.uv[tri[0]], ub = dom.uv[tri[1]], uc = dom.uv[tri[2]];
             const Vec2 probes[4] = {(ua + ub + uc) / 3, (ua + ub) / 2, (ub + uc) / 2, (uc + ua) / 2};
             const Vec3 lin[4] = {(a + b + c) / 3, (a + b) / 2, (b + c) / 2, (c + a) / 2};
             for (int i = 0; i < 4; ++i)
@@ -171,59 +172,62 @@ PatchBvh::PatchBvh(const LimitSurface& surface, int startLevel, const ProgressCa
 void PatchBvh::buildCertificationBounds() {
     const auto& g = grid_;
     const int K = surface_.numPatches();
-    // Coarse levels: l' halved (or divided by its smallest factor) down to one triangle per
-    // patch, so that each stage's bound costs a fraction of the next one's.
-    std::vector<int> levels;
-    for (int L = g.level; L > 1;) {
-        int f = 2;
-        while (L % f != 0) ++f;
-        L /= f;
-        levels.insert(levels.begin(), L);
-    }
-    for (int L : levels) {
-        if (L >= g.level) break;
-        CoarseLevel c;
-        c.level = L;
-        std::vector<Vec2> uv;
-        tessellateDomain(L, uv, c.triangles);
-        for (const Vec2& x : uv) {
-            int best = 0;
-            for (int i = 1; i < int(g.uv.size()); ++i)
-                if ((g.uv[i] - x).squaredNorm() < (g.uv[best] - x).squaredNorm()) best = i;
-            c.vertices.push_back(best);
-        }
-        // Each grid sample's coarse triangle and barycentric weights (in the shared domain).
-        std::vector<std::pair<int, Vec3>> where(g.uv.size(), {-1, Vec3::Zero()});
-        for (std::size_t i = 0; i < g.uv.size(); ++i) {
-            double bestOut = std::numeric_limits<double>::infinity();
-            for (int t = 0; t < int(c.triangles.size()); ++t) {
-                const Vec2 a = g.uv[c.vertices[c.triangles[t][0]]], b = g.uv[c.vertices[c.triangles[t][1]]],
-                           d = g.uv[c.vertices[c.triangles[t][2]]];
-                Eigen::Matrix2d A;
-                A << b - a, d - a;
-                const Vec2 w = A.inverse() * (g.uv[i] - a);
-                const Vec3 bary(1 - w.x() - w.y(), w.x(), w.y());
-                const double out = -std::min(0.0, bary.minCoeff());
-                if (out < bestOut) bestOut = out, where[i] = {t, bary};
+    // Per sample domain, its coarser levels: the chain below its level (l' halved, or divided
+    // by its smallest factor, down to one triangle per patch), so that each stage's bound costs
+    // a fraction of the next one's.
+    impl_->coarse.resize(g.domains.size());
+    std::vector<std::vector<std::vector<std::pair<int, Vec3>>>> where(g.domains.size());
+    for (std::size_t di = 0; di < g.domains.size(); ++di) {
+        const SampleDomain& dom = g.domains[di];
+        for (int L : startLevelChain(dom.level)) {
+            if (L >= dom.level) break;
+            CoarseLevel c;
+            c.level = L;
+            std::vector<Vec2> uv;
+            tessellateDomain(L, uv, c.triangles);
+            for (const Vec2& x : uv) {
+                int best = 0;
+                for (int i = 1; i < int(dom.uv.size()); ++i)
+                    if ((dom.uv[i] - x).squaredNorm() < (dom.uv[best] - x).squaredNorm()) best = i;
+                c.vertices.push_back(best);
             }
+            // Each grid sample's coarse triangle and barycentric weights.
+            std::vector<std::pair<int, Vec3>> at(dom.uv.size(), {-1, Vec3::Zero()});
+            for (std::size_t i = 0; i < dom.uv.size(); ++i) {
+                double bestOut = std::numeric_limits<double>::infinity();
+                for (int t = 0; t < int(c.triangles.size()); ++t) {
+                    const Vec2 a = dom.uv[c.vertices[c.triangles[t][0]]], b = dom.uv[c.vertices[c.triangles[t][1]]],
+                               d = dom.uv[c.vertices[c.triangles[t][2]]];
+                    Eigen::Matrix2d A;
+                    A << b - a, d - a;
+                    const Vec2 w = A.inverse() * (dom.uv[i] - a);
+                    const Vec3 bary(1 - w.x() - w.y(), w.x(), w.y());
+                    const double out = -std::min(0.0, bary.minCoeff());
+                    if (out < bestOut) bestOut = out, at[i] = {t, bary};
+                }
+            }
+            impl_->coarse[di].push_back(std::move(c));
+            where[di].push_back(std::move(at));
         }
-        // The grid interpolant minus this level's is linear on every grid triangle, so its largest
-        // norm is at a grid sample; the surface adds the grid's own sag.
-        std::vector<double> levelSag(K);
-        tbb::parallel_for(0, K, [&](int k) {
-            const auto& P = g.positions[k];
+    }
+    // The grid interpolant minus a coarse level's is linear on every grid triangle, so its
+    // largest norm is at a grid sample; the surface adds the grid's own sag.
+    impl_->coarseSag.assign(K, {});
+    tbb::parallel_for(0, K, [&](int k) {
+        const int di = g.patchDomain[k];
+        const auto& P = g.positions[k];
+        for (std::size_t l = 0; l < impl_->coarse[di].size(); ++l) {
+            const CoarseLevel& c = impl_->coarse[di][l];
             double s = 0;
             for (std::size_t i = 0; i < P.size(); ++i) {
-                const Tri& t = c.triangles[where[i].first];
-                const Vec3& w = where[i].second;
+                const Tri& t = c.triangles[where[di][l][i].first];
+                const Vec3& w = where[di][l][i].second;
                 const Vec3 lin = w[0] * P[c.vertices[t[0]]] + w[1] * P[c.vertices[t[1]]] + w[2] * P[c.vertices[t[2]]];
                 s = std::max(s, (P[i] - lin).norm());
             }
-            levelSag[k] = s + impl_->sag[k] + 1e-9 * surface_.diameter();
-        });
-        impl_->coarse.push_back(std::move(c));
-        impl_->coarseSag.push_back(std::move(levelSag));
-    }
+            impl_->coarseSag[k].push_back(s + impl_->sag[k] + 1e-9 * surface_.diameter());
+        }
+    });
     // The surface of patch k lies in the box of its grid samples grown by its sag.
     impl_->surfaceBoxes.resize(K);
     for (int k = 0; k < K; ++k) {
@@ -239,10 +243,14 @@ void PatchBvh::buildCertificationBounds() {
     impl_->surfaceTree.insert(impl_->surfaceBoxes.cbegin(), impl_->surfaceBoxes.cend());
     impl_->surfaceTree.build();
 
-    int centreSample = 0;
-    for (int i = 1; i < int(g.uv.size()); ++i)
-        if ((g.uv[i] - Vec2(1, 1) / 3).squaredNorm() < (g.uv[centreSample] - Vec2(1, 1) / 3).squaredNorm()) centreSample = i;
-    for (int k = 0; k < K; ++k) impl_->patchCentres.push_back(cgal::toPoint(g.positions[k][centreSample]));
+    std::vector<int> centreSample(g.domains.size(), 0);
+    for (std::size_t di = 0; di < g.domains.size(); ++di) {
+        const auto& uv = g.domains[di].uv;
+        for (int i = 1; i < int(uv.size()); ++i)
+            if ((uv[i] - Vec2(1, 1) / 3).squaredNorm() < (uv[centreSample[di]] - Vec2(1, 1) / 3).squaredNorm())
+                centreSample[di] = i;
+    }
+    for (int k = 0; k < K; ++k) impl_->patchCentres.push_back(cgal::toPoint(g.positions[k][centreSample[g.patchDomain[k]]]));
     impl_->centreTree = std::make_unique<cgal::IndexedTree>(
         boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(impl_->patchCentres.size()),
         cgal::IndexedTree::Splitter(), cgal::IndexedTraits(cgal::IndexedPointMap{&impl_->patchCentres}));
@@ -304,7 +312,7 @@ struct BallCollector {
         const double lbBox = std::sqrt(boxDistance2(q, lo, hi));
         if (!(lbBox < radius)) return;
         const int k = p.id();
-        const int stage = impl.finalStage() > 1 ? 1 : 0;
+        const int stage = impl.finalStage(grid, k) > 1 ? 1 : 0;
         const double lb = stage ? std::max(lbBox, impl.stageBound(grid, k, 1, c)) : lbBox;
         if (lb < radius) out.push_back({lb, k, stage});
     }
@@ -329,13 +337,12 @@ SurfaceHit PatchBvh::search(const Vec3& q, double radius, const ClosestPointOpti
     std::make_heap(heap.begin(), heap.end(), later);
     ClosestPointOptions certify = options;
     certify.multiStart = std::max(options.multiStart, 4);
-    const int last = impl_->finalStage();
     while (!heap.empty()) {
         std::pop_heap(heap.begin(), heap.end(), later);
         const PendingPatch top = heap.back();
         heap.pop_back();
         if (top.lb >= best.distance) break;  // no patch left can be closer
-        if (top.stage < last) {
+        if (top.stage < impl_->finalStage(grid_, top.patch)) {
             const double lb = std::max(top.lb, impl_->stageBound(grid_, top.patch, top.stage + 1, c));
             if (lb < best.distance) {
                 heap.push_back({lb, top.patch, top.stage + 1});

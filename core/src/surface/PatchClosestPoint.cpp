@@ -52,12 +52,13 @@ Vec2 clipToT(const Vec2& a, const Vec2& b) {
 
 // Start value: q projected onto the grid triangles around the nearest grid sample.
 Vec2 startValue(const PatchSampleGrid& g, int patch, const Vec3& q, double tauUV, double& startDist2) {
+    const SampleDomain& dom = g.domain(patch);
     const int i = g.nearestSample(patch, q);
     const auto& pos = g.positions[patch];
-    Vec2 best = g.uv[i];
+    Vec2 best = dom.uv[i];
     startDist2 = (pos[i] - q).squaredNorm();
-    for (int t : g.vertexTriangles[i]) {
-        const Tri& tri = g.triangles[t];
+    for (int t : dom.vertexTriangles[i]) {
+        const Tri& tri = dom.triangles[t];
         const Vec3 a = pos[tri[0]], e1 = pos[tri[1]] - a, e2 = pos[tri[2]] - a;
         Eigen::Matrix<double, 3, 2> A;
         A << e1, e2;
@@ -69,7 +70,7 @@ Vec2 startValue(const PatchSampleGrid& g, int patch, const Vec3& q, double tauUV
         const double d2 = (a + A * w - q).squaredNorm();
         if (d2 < startDist2) {
             startDist2 = d2;
-            best = g.uv[tri[0]] + w.x() * (g.uv[tri[1]] - g.uv[tri[0]]) + w.y() * (g.uv[tri[2]] - g.uv[tri[0]]);
+            best = dom.uv[tri[0]] + w.x() * (dom.uv[tri[1]] - dom.uv[tri[0]]) + w.y() * (dom.uv[tri[2]] - dom.uv[tri[0]]);
         }
     }
     // Nudge off the boundary so that the first Newton step has room in every direction.
@@ -112,7 +113,8 @@ Iterate refineOnEdge(const LimitSurface& s, const PatchSampleGrid& g, int patch,
     const Vec2 A = corners[e], B = corners[(e + 1) % 3], ab = B - A;
     auto at = [&](double t) { return evalAt(s, patch, A + t * ab, q); };
 
-    // Start from the projection of q onto a polyline of 2 l' + 1 samples along the edge.
+    // Start from the projection of q onto a polyline of 2 l' + 1 samples along the edge (l' the
+    // cap of the grid levels: evaluated here, not stored).
     const int n = std::max(2, 2 * g.level);
     double bestT = 0, bestD = std::numeric_limits<double>::infinity();
     Vec3 prev = s.position(patch, A.x(), A.y());
@@ -342,13 +344,14 @@ PatchPoint solveFrom(const LimitSurface& s, const PatchSampleGrid& g, int patch,
 // nearest first: one Newton start per valley the grid resolves.
 std::vector<int> localMinimaSamples(const PatchSampleGrid& g, int patch, const Vec3& q, int maxCount) {
     const auto& pos = g.positions[patch];
+    const SampleDomain& dom = g.domain(patch);
     std::vector<double> d(pos.size());
     for (std::size_t i = 0; i < pos.size(); ++i) d[i] = (pos[i] - q).squaredNorm();
     std::vector<std::pair<double, int>> minima;
     for (std::size_t i = 0; i < pos.size(); ++i) {
         bool isMin = true;
-        for (int t : g.vertexTriangles[i])
-            for (int j : g.triangles[t])
+        for (int t : dom.vertexTriangles[i])
+            for (int j : dom.triangles[t])
                 if (d[j] < d[i]) isMin = false;
         if (isMin) minima.emplace_back(d[i], int(i));
     }
@@ -368,7 +371,7 @@ PatchPoint closestPointOnPatch(const LimitSurface& s, const PatchSampleGrid& g, 
         const int nearest = g.nearestSample(patch, q);
         for (int i : localMinimaSamples(g, patch, q, o.multiStart)) {
             if (i == nearest) continue;
-            PatchPoint other = solveFrom(s, g, patch, q, nudgeIntoTriangle(g.uv[i], 2 * o.tauUV), o);
+            PatchPoint other = solveFrom(s, g, patch, q, nudgeIntoTriangle(g.domain(patch).uv[i], 2 * o.tauUV), o);
             best.iterations += other.iterations;
             if (other.distance < best.distance) {
                 other.iterations = best.iterations;
