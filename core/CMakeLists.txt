@@ -44,7 +44,7 @@ medialoop_layer(medial
 medialoop_layer(sampling
   SOURCES src/sampling/EnclosingSphere.cpp src/sampling/EpsSampling.cpp src/sampling/EpsTriangulation.cpp
           src/sampling/EpsAnalysis.cpp src/sampling/TriangleBudget.cpp
-          src/sampling/EpsSizeEstimate.cpp src/sampling/TessellationRates.cpp
+          src/sampling/EpsSizeEstimate.cpp src/sampling/TessellationRates.cpp src/sampling/LfsRemesh.cpp
           src/sampling/ReconstructionError.cpp
   PUBLIC medialoop_medial PRIVATE CGAL::CGAL)
 

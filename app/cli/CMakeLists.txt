@@ -12,6 +12,7 @@ add_executable(medialoop
   CommandSample.cpp
   CommandStudy.cpp
   CommandRates.cpp
+  CommandRemesh.cpp
   CommandEvaluate.cpp
   CommandStudyCompare.cpp
   PlotScript.cpp

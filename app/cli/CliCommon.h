@@ -87,6 +87,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerRates(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerStudyCompare(CLI::App* study, const GlobalOptions& g, Commands& cmds);  // under `study`
 void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     cli::registerBench(app, g, cmds);
     cli::registerStudy(app, g, cmds);
     cli::registerRates(app, g, cmds);
+    cli::registerRemesh(app, g, cmds);
     cli::registerEvaluate(app, g, cmds);
 
     cli::installInterruptHandlers();

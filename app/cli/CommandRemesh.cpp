@@ -1,0 +1,183 @@
+// `medialoop remesh`: lfs-aware restricted-Delaunay remeshing of the limit surface (seed
+// ch. 6.2), its shape and topology checks, and its check as an eps-sample.
+#include "PipelineOptions.h"
+#include "SizeGuard.h"
+#include "medialoop/base/AtomicFile.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/io/ResultIO.h"
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/sampling/EpsAnalysis.h"
+#include "medialoop/sampling/LfsRemesh.h"
+#include "medialoop/sampling/TriangleBudget.h"
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+namespace medialoop::cli {
+namespace {
+namespace fs = std::filesystem;
+
+std::string join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
+
+nlohmann::json analysisJson(const EpsAnalysis& an, int level) {
+    return {{"analysis_level", level},     {"analysis_points", an.points.size()}, {"ratio_max", an.maxRatio},
+            {"ratio_q50", an.q50},         {"ratio_q99", an.q99},                 {"violations", an.violations},
+            {"points_excluded_within_delta", an.excludedWithinDelta}};
+}
+
+// One-sided Hausdorff distance from the mesh's triangles to the limit surface, sampled at the
+// triangles' vertices, edge midpoints and centroids (the vertices lie on the surface).
+double hausdorffToSurface(const PatchBvh& bvh, const TriMesh& m, double D) {
+    ClosestPointOptions cp;
+    cp.multiStart = 4;
+    double worst = 0;
+    for (const Tri& t : m.faces) {
+        const Vec3 a = m.points[t[0]], b = m.points[t[1]], c = m.points[t[2]];
+        for (const Vec3& p : {Vec3((a + b) / 2), Vec3((b + c) / 2), Vec3((c + a) / 2), Vec3((a + b + c) / 3)}) {
+            const SurfaceHit h = bvh.nearest(p, 0.1 * D, cp);
+            if (h.patch >= 0) worst = std::max(worst, h.distance);
+        }
+    }
+    return worst;
+}
+
+}  // namespace
+
+void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
+    auto a = std::make_shared<PipelineArgs>();
+    auto triangles = std::make_shared<long>(0);
+    auto level = std::make_shared<int>(32);
+    auto domainLevel = std::make_shared<int>(8);
+    auto angle = std::make_shared<double>(25);
+    auto scale = std::make_shared<double>(0);
+    auto* sub = app.add_subcommand("remesh", "lfs-aware restricted-Delaunay remeshing of the limit surface (CGAL Mesh_3)");
+    addPipelineOptions(sub, *a, true);
+    sub->add_option("--triangles", *triangles, "Instead of --eps: the size scale whose mesh has about N triangles")
+        ->check(CLI::PositiveNumber)
+        ->excludes(sub->get_option("--eps"));
+    sub->add_option("--analysis-level", *level, "Level of the independent eps-sample check (0: skip)")
+        ->check(CLI::Range(0, kTessellationLevel.hi))
+        ->capture_default_str();
+    sub->add_option("--domain-level", *domainLevel, "Uniform tessellation level of the polyhedral domain")
+        ->check(CLI::Range(1, 32))
+        ->capture_default_str();
+    sub->add_option("--facet-angle", *angle, "Lower bound of the facets' angles in degrees, (0, 30]")
+        ->check(CLI::Range(1.0, 30.0))
+        ->capture_default_str();
+    sub->add_option("--size-scale", *scale, "Facet size = SCALE lfs (0: 0.9 eps / (1 + eps))")
+        ->check(CLI::Range(0.0, 10.0))
+        ->excludes(sub->get_option("--triangles"));
+    cmds.add(sub, [=, &g] {
+        if (*triangles > 0) checkCountLimit("--triangles", std::to_string(*triangles), double(*triangles), "triangles", a->force);
+        checkOutDir(a->outDir);
+        a->params.computeSampling = false;
+        auto r = runWithProgress(*a, g);
+        const double faces = double(r->mesh->mesh.faces.size());
+        if (*level > 0)
+            checkCountLimit("--analysis-level", std::to_string(*level), 0.5 * faces * std::pow(*level, 2), "analysis points", a->force);
+        checkCountLimit("--domain-level", std::to_string(*domainLevel), faces * std::pow(*domainLevel, 2), "domain triangles", a->force);
+        RemeshOptions o;
+        o.eps = a->params.eps;
+        o.sizeScale = *scale;
+        o.facetAngle = *angle;
+        o.domainLevel = *domainLevel;
+        o.tolExp = a->params.tolExp;
+        o.singularRadius = a->params.delta * r->surface->diameter();
+        ProgressBar bar(!g.quiet);
+        // The closest-point structure: the pipeline's, or built here when the medial axis came from the cache.
+        std::shared_ptr<const PatchBvh> bvh = r->bvh;
+        if (!bvh) bvh = std::make_shared<PatchBvh>(*r->surface, a->params.startLevel, bar.callback(), &interruptToken());
+        nlohmann::json budget = nullptr;
+        Remesh m;
+        if (*triangles > 0) {
+            RemeshBudgetFit fit = fitRemeshBudget(*bvh, *r->lfs, *triangles, o, bar.callback(), &interruptToken());
+            nlohmann::json probes = nlohmann::json::array();
+            for (const auto& [s, n] : fit.probes) probes.push_back({{"size_scale", s}, {"triangles", n}});
+            budget = {{"target", *triangles}, {"probes", probes}};
+            m = std::move(fit.remesh);
+        } else {
+            m = remeshLimitSurface(*bvh, *r->lfs, o, bar.callback(), &interruptToken());
+        }
+        const TriMesh mesh = m.vertices.mesh();
+        const double D = r->surface->diameter();
+        std::string text = "remesh (size " + std::to_string(m.sizeScale) + " lfs): " +
+                           std::to_string(m.vertices.triangles.size()) + " triangles, " +
+                           std::to_string(m.vertices.samples.size()) + " vertices; smallest angle " +
+                           std::to_string(m.quality.minAngleDeg) + " deg, " +
+                           std::to_string(100 * m.quality.fractionAtLeast25) + "% of triangles >= 25 deg; " +
+                           (m.quality.closed && m.quality.manifold && m.quality.outward && !m.quality.selfIntersecting
+                                ? "closed, manifold, outward, no self-intersections\n"
+                                : "NOT closed/manifold/outward/intersection-free\n");
+        nlohmann::json analysis = nullptr;
+        std::optional<EpsAnalysis> an;
+        if (*level > 0) {
+            an = analyzeEpsSampling(*r->surface, m.vertices, *r->lfs, *level, bar.callback(), &interruptToken());
+            analysis = analysisJson(*an, *level);
+            text += "analysis at level " + std::to_string(*level) + ": d(p,Q)/lfs(p) max " + std::to_string(an->maxRatio) +
+                    (*triangles > 0 ? "\n"
+                                    : "; violations of eps = " + std::to_string(o.eps) + ": " +
+                                          std::to_string(an->violations) + "\n");
+        }
+        nlohmann::json j = {{"parameters", paramsJson(r->params)},
+                            {"control_mesh", controlMeshJson(*r->mesh)},
+                            {"remesh",
+                             {{"size_scale", m.sizeScale},
+                              {"facet_angle_bound", o.facetAngle},
+                              {"domain_level", o.domainLevel},
+                              {"triangles", m.vertices.triangles.size()},
+                              {"vertices", m.vertices.samples.size()},
+                              {"min_angle_deg", m.quality.minAngleDeg},
+                              {"angle_q01_deg", m.quality.angleQ01},
+                              {"fraction_min_angle_at_least_25", m.quality.fractionAtLeast25},
+                              {"closed", m.quality.closed},
+                              {"manifold", m.quality.manifold},
+                              {"outward", m.quality.outward},
+                              {"self_intersecting", m.quality.selfIntersecting},
+                              {"max_projection_over_D", m.quality.maxProjection / D},
+                              {"delta", m.singularRadius}}},
+                            {"analysis", analysis},
+                            {"triangle_budget", budget},
+                            {"from_cache", r->axisFromCache},
+                            {"timings_s", timingsJson(*r)},
+                            {"peak_memory_mib", peakMemoryMiB()}};
+        std::vector<std::string> files = {"remesh.obj", "summary.json"};
+        std::optional<Tessellation> uniform;
+        if (*triangles > 0) {
+            // The seed's Fig. 1.1: next to it the uniform tessellation nearest in count, both
+            // measured the same way.
+            const int ul = uniformLevelForTriangles(int(faces), *triangles);
+            uniform = tessellate(*r->surface, ul);
+            const double hRemesh = hausdorffToSurface(*bvh, mesh, D), hUniform = hausdorffToSurface(*bvh, uniform->mesh(), D);
+            nlohmann::json u = {{"level", ul}, {"triangles", uniform->triangles.size()}, {"hausdorff_over_D", hUniform}};
+            if (*level > 0) {
+                EpsSampling us;
+                us.singularRadius = m.singularRadius;
+                for (const auto& v : uniform->vertices) us.samples.push_back({v.patch, v.u, v.v, v.geom.p, 0, 0.0});
+                const EpsAnalysis ua = analyzeEpsSampling(*r->surface, us, *r->lfs, *level, bar.callback(), &interruptToken());
+                u["ratio_max"] = ua.maxRatio;
+                text += "uniform level " + std::to_string(ul) + " (" + std::to_string(uniform->triangles.size()) +
+                        " triangles): d(p,Q)/lfs(p) max " + std::to_string(ua.maxRatio) + ", Hausdorff " +
+                        std::to_string(hUniform / D) + " D; remesh Hausdorff " + std::to_string(hRemesh / D) + " D\n";
+            }
+            j["triangle_budget"]["uniform"] = u;
+            j["remesh"]["hausdorff_over_D"] = hRemesh;
+            if (an && an->maxRatio >= 1)
+                j["triangle_budget"]["note"] = "budget too small for any eps <= 1: the mesh is lfs-graded, but its "
+                                               "largest d(p,Q)/lfs(p) is " + std::to_string(an->maxRatio);
+            files.push_back("uniform_mesh.obj");
+        }
+        bar.done();
+        prepareOutDir(a->outDir);
+        ObjWriteOptions w;
+        w.header = "medialoop remesh: restricted Delaunay, facet size " + std::to_string(m.sizeScale) + " lfs";
+        writeObj(join(a->outDir, "remesh.obj"), mesh, w);
+        if (uniform) writeObj(join(a->outDir, "uniform_mesh.obj"), uniform->mesh());
+        writeTextFile(join(a->outDir, "summary.json"), j.dump(2) + "\n");
+        std::string list;
+        for (const auto& f : files) list += (list.empty() ? "" : ", ") + f;
+        report(g, text + "wrote " + a->outDir + "/{" + list + "}\n", j);
+    });
+}
+
+}  // namespace medialoop::cli

@@ -1,0 +1,96 @@
+// lfs-aware Delaunay remeshing (seed ch. 6.2) checked by its consequences: a closed,
+// manifold, outward, self-intersection-free mesh with vertices on the limit surface and
+// bounded triangle shapes, whose vertices pass the independent eps-sample check, with fewer
+// triangles than the eps-sampling at the same eps; and a triangle budget met within 10%.
+#include "AxisTestUtil.h"
+#include "medialoop/base/Errors.h"
+#include "medialoop/mesh/ShapeGenerators.h"
+#include "medialoop/sampling/EpsAnalysis.h"
+#include "medialoop/sampling/LfsRemesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+using namespace axistest;
+
+namespace {
+
+constexpr int kFootLevel = 3;
+
+TriMesh shapeMesh(const std::string& name) {
+    if (name == "torus") return makeTorus(3, 1, 24, 12);
+    return loadControlMesh(asset(name + ".off")).mesh;
+}
+
+const AxisRun& axisOf(const std::string& name) {
+    static std::map<std::string, AxisRun> runs;
+    auto it = runs.find(name);
+    if (it == runs.end()) it = runs.emplace(name, runAxis(shapeMesh(name), kFootLevel)).first;
+    return it->second;
+}
+
+}  // namespace
+
+class RemeshShapes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RemeshShapes, ClosedWellShapedAndAnEpsSample) {
+    const std::string shape = GetParam();
+    const AxisRun& run = axisOf(shape);
+    const double D = run.surface->diameter();
+    for (double eps : {1.0, 0.5}) {
+        RemeshOptions o;
+        o.eps = eps;
+        o.singularRadius = shape == "torus" ? 0 : 0.02 * D;
+        const Remesh m = remeshLimitSurface(*run.bvh, *run.lfs, o);
+        EXPECT_TRUE(m.quality.closed);
+        EXPECT_TRUE(m.quality.manifold);
+        EXPECT_TRUE(m.quality.outward);
+        EXPECT_FALSE(m.quality.selfIntersecting);
+        EXPECT_GE(m.quality.fractionAtLeast25, 0.99);
+        // The vertices are limit-surface points: re-evaluating their (patch, u, v) gives them back.
+        double off = 0;
+        for (const EpsSample& v : m.vertices.samples) off = std::max(off, (run.surface->position(v.patch, v.u, v.v) - v.p).norm());
+        EXPECT_LT(off, 1e-12 * D);
+        EXPECT_LT(m.quality.maxProjection, 1e-3 * D);  // the domain was already close
+
+        const EpsAnalysis an = analyzeEpsSampling(*run.surface, m.vertices, *run.lfs, 40);
+        EpsSamplingOptions so;
+        so.eps = eps;
+        so.singularRadius = o.singularRadius;
+        const EpsSampling seed = computeEpsSampling(*run.surface, *run.lfs, so);
+        std::printf("%s eps %.2f: remesh %zu triangles (sample: %zu), min angle %.1f, %.1f%% >= 25 deg; max ratio "
+                    "%.3f, %ld violations\n",
+                    shape.c_str(), eps, m.vertices.triangles.size(), seed.triangles.size(), m.quality.minAngleDeg,
+                    100 * m.quality.fractionAtLeast25, an.maxRatio, an.violations);
+        EXPECT_EQ(an.violations, 0) << eps;
+        EXPECT_LT(m.vertices.triangles.size(), seed.triangles.size()) << eps;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, RemeshShapes, ::testing::Values("eight400", "bunny440", "torus"));
+
+TEST(RemeshBudget, LandsWithinTenPercent) {
+    const AxisRun& run = axisOf("eight400");
+    for (long n : {3500L, 20000L}) {
+        RemeshOptions o;
+        o.eps = 1;
+        const RemeshBudgetFit fit = fitRemeshBudget(*run.bvh, *run.lfs, n, o);
+        const long got = long(fit.remesh.vertices.triangles.size());
+        std::printf("budget %ld: %ld triangles after %zu probes (scale %.3f)\n", n, got, fit.probes.size(),
+                    fit.remesh.sizeScale);
+        EXPECT_NEAR(double(got), double(n), 0.1 * double(n));
+        EXPECT_TRUE(fit.remesh.quality.closed && fit.remesh.quality.manifold);
+    }
+}
+
+TEST(RemeshOptionsCheck, RejectsBadParameters) {
+    const AxisRun& run = axisOf("torus");
+    RemeshOptions o;
+    o.eps = 0;
+    EXPECT_THROW(remeshLimitSurface(*run.bvh, *run.lfs, o), InputError);
+    o.eps = 0.5;
+    o.facetAngle = 40;
+    EXPECT_THROW(remeshLimitSurface(*run.bvh, *run.lfs, o), InputError);
+}
