@@ -1,6 +1,7 @@
 // Medial spheres checked against the definition (empty, tangent twice or focal), against
 // analytic shapes, and for invariance, determinism and agreement of the two radius searches.
 #include "AxisTestUtil.h"
+#include "medialoop/mesh/ControlMeshOps.h"
 #include "medialoop/mesh/ShapeGenerators.h"
 
 #include <gtest/gtest.h>
@@ -107,6 +108,25 @@ TEST_P(DefinitionCheck, SpheresAreEmptyAndTouchTwiceOrAreFocal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CgalMeshes, DefinitionCheck, ::testing::Values("hand480.off", "eight400.off"));
+
+TEST(MedialSpheres, AdaptiveStartGridsKeepTheDefinition) {
+    // One Loop step: the same limit surface over four times the patches, each a quarter of the
+    // size, so many start grids drop below l' = 16 (PatchSampleGrid's sag target). The spheres
+    // must stay empty and touch twice, checked against the same dense reference as above.
+    const TriMesh refined = loopRefine(loadControlMesh(asset("hand480.off")).mesh, 1);
+    const AxisRun run = runAxis(refined, 2);
+    const PatchSampleGrid& grid = run.bvh->grid();
+    int belowCap = 0;
+    for (int k = 0; k < int(grid.positions.size()); ++k) belowCap += grid.domain(k).level < grid.level;
+    std::printf("adaptive start grids: %d of %zu patches below l' = %d\n", belowCap, grid.positions.size(), grid.level);
+    EXPECT_GT(belowCap, int(grid.positions.size()) / 5);  // measured 533 of 1792
+    const DefinitionReport rep = checkDefinition(run, 16);
+    EXPECT_LT(rep.worstPenetration, 5e-5);
+    EXPECT_EQ(rep.notTouchingTwice, 0);
+    EXPECT_EQ(rep.focalMismatch, 0);
+    EXPECT_EQ(rep.other, 0);
+    EXPECT_GT(rep.converged, rep.spheres / 2);
+}
 
 TEST(MedialSpheres, SphereLikeSurface) {
     // Every point of a near-sphere is almost equidistant from the centre, so certifying an
