@@ -3,12 +3,41 @@
 # axis wall time / foot points per second / peak memory at l = 4, 8, 12 with 1 and 2
 # threads, and eps-sampling time, samples and triangles with the uniform level that would
 # satisfy the same eps-condition.   Usage: bash bench/run.sh [MESH ...]
+# LARGE=1 (or only LARGE=only) adds the issue-11 figures: CGAL's armadillo and bunny00 at l = 1
+# and the generated icosphere level 3 at l = 4, with 1 and 2 threads (wall and user CPU time,
+# peak memory, time per stage), and the 1-vs-2-thread byte comparison of their outputs. The
+# meshes come from scripts/setup.sh (<build>/cgal-data/meshes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin/medialoop}
 MESHES=("$@"); [ ${#MESHES[@]} -eq 0 ] && MESHES=(assets/hand480.off assets/eight400.off)
 TMP=$(mktemp -d); trap 'rm -rf "$TMP"' EXIT
 j() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
+
+large() {
+  local data=${CGAL_DATA:-$(dirname "$BIN")/../cgal-data/meshes}
+  "$BIN" -q generate icosphere --level 3 -o "$TMP/ico3.off" >/dev/null
+  for spec in "$data/armadillo.off 1" "$data/bunny00.off 1" "$TMP/ico3.off 4"; do
+    read -r mesh level <<< "$spec"
+    [ -f "$mesh" ] || { echo "skip $mesh (run scripts/setup.sh)"; continue; }
+    for threads in 1 2; do
+      out="$TMP/large-$threads"; rm -rf "$out"
+      /usr/bin/time -f "%e %U %M" -o "$TMP/time" "$BIN" -q -j "$threads" axis "$mesh" -l "$level" --no-cache -o "$out"
+      read -r wall user kb < "$TMP/time"
+      n=$(j "$out/summary.json" "d['foot_points']")
+      stages=$(j "$out/summary.json" "', '.join(f'{k} {v:.1f} s' for k, v in d['timings_s'].items() if v >= 0.05)")
+      calls=$(j "$out/summary.json" "round(d['medial_axis']['inner']['closest_point_calls_per_sphere'],1)")
+      printf "%s l=%d threads=%d: %6.2f s wall, %6.2f s user, peak %5.0f MiB, %d foot points, %.1f us user per foot point, %s closest-point calls per inner sphere (%s)\n" \
+        "$(basename "$mesh")" "$level" "$threads" "$wall" "$user" "$(python3 -c "print($kb/1024)")" "$n" \
+        "$(python3 -c "print(1e6*$user/$n)")" "$calls" "$stages"
+    done
+    same=yes
+    for f in spheres_inner.csv spheres_outer.csv ma_inner.ma ma_outer.ma; do cmp -s "$TMP/large-1/$f" "$TMP/large-2/$f" || same=no; done
+    echo "$(basename "$mesh"): outputs byte-identical with 1 and 2 threads: $same"
+  done
+}
+[ -n "${LARGE:-}" ] && large
+[ "${LARGE:-}" = only ] && exit 0
 
 for mesh in "${MESHES[@]}"; do
   echo "== $mesh"
