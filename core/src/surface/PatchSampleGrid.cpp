@@ -4,6 +4,9 @@
 #include "medialoop/surface/Tessellation.h"
 
 #include <tbb/parallel_for.h>
+#include <unistd.h>
+
+#include <string>
 
 #include <algorithm>
 #include <limits>
@@ -22,6 +25,9 @@ std::vector<int> startLevelChain(int level) {
 }
 
 namespace {
+
+// Memory per patch besides its samples: the vectors, the certification bounds and boxes.
+constexpr double kBytesPerPatch = 256;
 
 SampleDomain makeDomain(int level) {
     SampleDomain d;
@@ -72,13 +78,14 @@ PatchSampleGrid buildPatchSampleGrid(const LimitSurface& surface, int level, con
     g.positions.assign(K, {});
     std::vector<int> chosen(K, int(chain.size()) - 1);
     StageProgress stage("start values", K, progress, cancel);
+    // Pass 1: each patch's level from a cheap probe (its level-4 samples are kept if chosen).
+    std::vector<std::vector<Vec3>> probed(K);
     tbb::parallel_for(0, K, [&](int k) {
         int pick = int(chain.size()) - 1;
-        std::vector<Vec3> probePos;
         if (pick > 0) {
             // Sag shrinks as the square of the sample spacing: the coarsest level predicted to meet
             // the target. A patch whose sag does not fall with the spacing keeps l'.
-            probePos = samplePositions(surface, k, all[probe]);
+            std::vector<Vec3> probePos = samplePositions(surface, k, all[probe]);
             const double s = probedSag(surface, k, all[probe], probePos);
             for (int i = 0; i < pick; ++i) {
                 const double ratio = double(chain[probe]) / chain[i];
@@ -87,9 +94,20 @@ PatchSampleGrid buildPatchSampleGrid(const LimitSurface& surface, int level, con
                     break;
                 }
             }
+            if (pick == probe) probed[k] = std::move(probePos);
         }
         chosen[k] = pick;
-        g.positions[k] = pick == probe && !probePos.empty() ? std::move(probePos) : samplePositions(surface, k, all[pick]);
+    });
+    // Before allocating: the grids and the per-patch bounds built on them, against the machine.
+    double bytes = 0;
+    for (int k = 0; k < K; ++k) bytes += double(all[chosen[k]].uv.size()) * sizeof(Vec3) + kBytesPerPatch;
+    const double machine = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
+    if (machine > 0 && bytes > machine)
+        throw InputError("start-value grids need about " + std::to_string(long(bytes / (1 << 20))) + " MiB, more than this machine's " +
+                         std::to_string(long(machine / (1 << 20))) + " MiB: lower the start-value level l' or decimate the mesh");
+    // Pass 2: the samples.
+    tbb::parallel_for(0, K, [&](int k) {
+        g.positions[k] = probed[k].empty() ? samplePositions(surface, k, all[chosen[k]]) : std::move(probed[k]);
         stage.step();
     });
     stage.finish();
