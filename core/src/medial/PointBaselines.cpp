@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <limits>
-#include <map>
 
 namespace medialoop {
 namespace {
@@ -48,14 +47,22 @@ MedialSpheres voronoiPoles(const Tessellation& foot, double diameter, const Prog
     out.outer.resize(n);
     std::vector<Delaunay::Vertex_handle> vertexOf(n);
     for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) vertexOf[v->info()] = v;
-    // Circumcentres once per cell; the per-vertex scan then only reads (parallel, deterministic).
-    std::vector<Delaunay::Cell_handle> cells;
-    for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) cells.push_back(c);
-    std::map<Delaunay::Cell_handle, Vec3> centre;
-    for (const auto& c : cells)
-        if (!dt.is_infinite(c)) centre.emplace(c, toVec3(dt.dual(c)));
+    // Per foot point, the circumcentres of its finite cells and whether it has an infinite one,
+    // gathered in one serial pass over the cells: CGAL's incident_cells() marks cells while it
+    // walks, so it must not run on several threads at once. The scan below only reads.
+    std::vector<std::vector<Vec3>> centres(n);
+    std::vector<char> onHull(n, 0);
+    for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+        const bool infinite = dt.is_infinite(c);
+        const Vec3 cc = infinite ? Vec3::Zero() : toVec3(dt.dual(c));
+        for (int k = 0; k < 4; ++k) {
+            const auto v = c->vertex(k);
+            if (dt.is_infinite(v)) continue;
+            if (infinite) onHull[v->info()] = 1;
+            else centres[v->info()].push_back(cc);
+        }
+    }
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
-        std::vector<Delaunay::Cell_handle> incident;
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
             const Vec3 p = foot.vertices[i].geom.p, nrm = foot.vertices[i].geom.normal();
             const Delaunay::Vertex_handle v = vertexOf[i];
@@ -64,17 +71,10 @@ MedialSpheres voronoiPoles(const Tessellation& foot, double diameter, const Prog
                 out.outer[i] = unbounded(p, nrm, diameter);
                 continue;
             }
-            incident.clear();
-            dt.incident_cells(v, std::back_inserter(incident));
             double bestIn = -1, bestOut = -1;
             Vec3 poleIn = p, poleOut = p;
-            bool hullVertex = false;
-            for (const auto& c : incident) {
-                if (dt.is_infinite(c)) {
-                    hullVertex = true;
-                    continue;
-                }
-                const Vec3 cc = centre.at(c);
+            const bool hullVertex = onHull[i];
+            for (const Vec3& cc : centres[i]) {
                 const double side = (cc - p).dot(nrm), d = (cc - p).norm();
                 if (side < 0 && d > bestIn) bestIn = d, poleIn = cc;
                 if (side > 0 && d > bestOut) bestOut = d, poleOut = cc;
