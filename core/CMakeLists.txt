@@ -31,7 +31,7 @@ set_source_files_properties(src/mesh/Decimation.cpp PROPERTIES COMPILE_OPTIONS -
 medialoop_layer(surface
   SOURCES src/surface/LimitSurface.cpp src/surface/BfrEvaluator.cpp src/surface/ExactLoopEvaluator.cpp src/surface/Tessellation.cpp
           src/surface/PatchSampleGrid.cpp src/surface/PatchClosestPoint.cpp src/surface/PatchBvh.cpp
-          src/surface/TessellationLocator.cpp src/surface/GregoryFootprint.cpp
+          src/surface/TessellationLocator.cpp src/surface/GregoryFootprint.cpp src/surface/SelfIntersection.cpp
           src/surface/SingularGrading.cpp src/surface/RateTessellation.cpp
   PUBLIC medialoop_mesh PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 

@@ -8,6 +8,7 @@
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshIO.h"
 #include "medialoop/mesh/MeshValidation.h"
+#include "medialoop/surface/SelfIntersection.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OBJ.h>
@@ -16,6 +17,7 @@
 #include <CGAL/IO/STL.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -386,6 +388,28 @@ TEST(MeshFormats, WriteObjIsAtomicAndCarriesNormals) {
     const ValidatedMesh back = loadControlMesh(p.string());
     EXPECT_EQ(back.stats.faces, 4);
     EXPECT_THROW(writeMesh((scratchDir() / "x.xyz").string(), ref.mesh), InputError);
+}
+
+// A folded control mesh (one icosphere vertex pushed through the far side: a spike of the
+// limit surface pierces the sphere) is a valid mesh whose limit surface intersects itself:
+// CGAL finds crossing triangle pairs on its tessellation, validate states it as one warning
+// and in the JSON; an embedded surface has none.
+TEST(SelfIntersection, FoldedLimitSurfaceIsStatedInValidate) {
+    const ValidatedMesh folded = loadControlMesh(good("folded_icosphere.off"));
+    EXPECT_GT(checkSelfIntersections(LimitSurface(folded.mesh), 6).intersectingPairs, 0);
+    const ValidatedMesh sphere = loadControlMesh(asset("eight400.off"));
+    EXPECT_EQ(checkSelfIntersections(LimitSurface(sphere.mesh), 6).intersectingPairs, 0);
+
+    const CliResult r = runCli("--json validate " + shellQuote(good("folded_icosphere.off")));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    const std::vector<std::string> err = lines(r.err);
+    ASSERT_EQ(err.size(), 1u) << r.err;
+    EXPECT_EQ(err[0].rfind("medialoop: warning: the limit surface intersects itself: ", 0), 0u) << err[0];
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j.at("limit_surface").at("self_intersecting").get<bool>());
+    EXPECT_GT(j.at("limit_surface").at("intersecting_triangle_pairs").get<long>(), 0);
+    const CliResult ok = runCli("--json validate " + shellQuote(asset("eight400.off")));
+    EXPECT_FALSE(nlohmann::json::parse(ok.out).at("limit_surface").at("self_intersecting").get<bool>());
 }
 
 }  // namespace
