@@ -3,6 +3,7 @@
 #include "medialoop/base/Errors.h"
 #include "medialoop/base/Geometry.h"
 #include "medialoop/base/Parameters.h"
+#include "medialoop/mesh/ExtraordinaryVertices.h"
 #include "medialoop/surface/Tessellation.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -36,15 +37,22 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 Vec3 toVec(const Point3& p) { return Vec3(p.x(), p.y(), p.z()); }
 
-// size(p) = scale lfs(p), clamped; Mesh_3 asks it at the surface Delaunay balls' centres.
+// size(p) = scale lfs(p), at most maxSize; at least minSize only within delta of a singular
+// EV (where lfs -> 0 and nothing is guaranteed), elsewhere at least floorSize (a guard against
+// endless refinement). Mesh_3 asks it at the surface Delaunay balls' centres.
 struct LfsSizeField {
     using FT = K::FT;
     using Point_3 = Point3;
     using Index = Domain::Index;
     const LfsOracle* lfs;
-    double scale, minSize, maxSize, fraction;
+    const std::vector<Vec3>* singular;
+    double scale, minSize, maxSize, floorSize, delta, fraction;
     FT operator()(const Point_3& p, const int, const Index&) const {
-        return std::clamp(fraction * scale * lfs->lfs(toVec(p)), fraction * minSize, fraction * maxSize);
+        const Vec3 x = toVec(p);
+        double lower = floorSize;
+        for (const Vec3& e : *singular)
+            if ((x - e).norm() < delta) lower = minSize;
+        return fraction * std::clamp(scale * lfs->lfs(x), lower, maxSize);
     }
 };
 
@@ -89,8 +97,12 @@ Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const Remes
     stage.step();
     Domain domain(domainMesh);
     const double minSize = o.minSize > 0 ? o.minSize : delta / 4, maxSize = o.maxSize > 0 ? o.maxSize : D / 4;
-    const LfsSizeField size{&lfs, out.sizeScale, minSize, maxSize, 1.0};
-    const LfsSizeField distance{&lfs, out.sizeScale, minSize, maxSize, o.distanceFraction};
+    std::vector<Vec3> singular;  // limit points of the singular EVs (vertex i of FINE is control vertex i)
+    for (const ExtraordinaryVertex& ev : extraordinaryVertices(s.controlMesh()))
+        if (ev.singular()) singular.push_back(fine.vertices[ev.vertex].geom.p);
+    const double floorSize = 10 * tauMesh(D, o.tolExp);
+    const LfsSizeField size{&lfs, &singular, out.sizeScale, minSize, maxSize, floorSize, delta, 1.0};
+    const LfsSizeField distance{&lfs, &singular, out.sizeScale, minSize, maxSize, floorSize, delta, o.distanceFraction};
     namespace params = CGAL::parameters;
     const Criteria criteria(params::facet_angle = o.facetAngle, params::facet_size = size,
                             params::facet_distance = distance,

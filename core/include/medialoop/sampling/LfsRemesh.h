@@ -23,8 +23,8 @@ struct RemeshOptions {
     double distanceFraction = 0.1;  // facet distance bound, as a fraction of the local size
     int domainLevel = 8;         // uniform tessellation level of the polyhedral domain
     int tolExp = 6;              // tau_mesh = D 10^-m
-    // Sizes are clamped to [minSize, maxSize] (absolute; 0: delta / 4 and D / 4): lfs -> 0 at
-    // singular extraordinary vertices, where no finite sampling exists (EpsSampling.h).
+    // Sizes are at most maxSize and, within delta of a singular extraordinary vertex (lfs -> 0,
+    // no finite sampling exists, EpsSampling.h), at least minSize (absolute; 0: D / 4, delta / 4).
     double minSize = 0, maxSize = 0;
     double singularRadius = 0;   // delta (absolute; 0: 1000 tau_mesh)
 };
