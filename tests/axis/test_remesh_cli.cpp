@@ -1,0 +1,59 @@
+// `medialoop remesh` end to end: remesh.obj closed and oriented with the summary's counts, the
+// PMP checks and angle statistics in the summary, a clean eps-sample analysis, and rejected
+// parameters (one line, exit 2, nothing written).
+#include "support/Cli.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace mltest;
+
+namespace {
+const std::string kEight = std::string(MEDIALOOP_ASSETS_DIR) + "/eight400.off";
+}  // namespace
+
+TEST(RemeshCli, WritesAClosedWellShapedEpsSample) {
+    TempDir t;
+    ASSERT_EQ(runQuiet("remesh " + kEight + " -l 3 --eps 1 --analysis-level 40" + t.cache() + " -o " + t.str("o")), 0);
+    const nlohmann::json j = nlohmann::json::parse(slurp(t.path / "o" / "summary.json"));
+    const auto& r = j.at("remesh");
+    EXPECT_TRUE(r.at("closed").get<bool>() && r.at("manifold").get<bool>() && r.at("outward").get<bool>());
+    EXPECT_FALSE(r.at("self_intersecting").get<bool>());
+    EXPECT_GE(r.at("fraction_min_angle_at_least_25").get<double>(), 0.99);
+    EXPECT_EQ(j.at("analysis").at("violations").get<long>(), 0);
+    std::map<std::pair<long, long>, int> directed;
+    long v = 0, f = 0;
+    for (const std::string& l : lines(slurp(t.path / "o" / "remesh.obj"))) {
+        if (l.rfind("v ", 0) == 0) ++v;
+        if (l.rfind("f ", 0) != 0) continue;
+        ++f;
+        std::istringstream in(l.substr(2));
+        long a, b, c;
+        in >> a >> b >> c;
+        ++directed[{a, b}], ++directed[{b, c}], ++directed[{c, a}];
+    }
+    EXPECT_EQ(v, r.at("vertices").get<long>());
+    EXPECT_EQ(f, r.at("triangles").get<long>());
+    long bad = 0;
+    for (const auto& [e, n] : directed) bad += n != 1 || directed.count({e.second, e.first}) != 1;
+    EXPECT_EQ(bad, 0);
+}
+
+TEST(RemeshCli, BadParametersFailWithOneLineAndWriteNothing) {
+    TempDir t;
+    const fs::path err = t.path / "err.txt";
+    for (const std::string args : {"--eps 0", "--eps 1 --triangles 100", "--eps 1 --facet-angle 40",
+                                   "--triangles 0", "--eps 1 --domain-level 0", "--triangles 100 --size-scale 0.3"}) {
+        EXPECT_EQ(runQuiet("remesh " + kEight + " -l 3 " + args + t.cache() + " -o " + t.str("o"), err), 2) << args;
+        const std::vector<std::string> msg = lines(slurp(err));
+        ASSERT_EQ(msg.size(), 1u) << slurp(err);
+        EXPECT_EQ(msg[0].rfind("medialoop: error: ", 0), 0u) << msg[0];
+    }
+    EXPECT_FALSE(fs::exists(t.path / "o"));
+}
