@@ -114,6 +114,8 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         if (*level > 0) {
             an = analyzeEpsSampling(*r->surface, m.vertices, *r->lfs, *level, bar.callback(), &interruptToken());
             analysis = analysisJson(*an, *level);
+            // A budget chooses no eps: the measured ratio_max is the eps the mesh reaches.
+            if (*triangles > 0) analysis.erase("violations");
             text += "analysis at level " + std::to_string(*level) + ": d(p,Q)/lfs(p) max " + std::to_string(an->maxRatio) +
                     (*triangles > 0 ? "\n"
                                     : "; violations of eps = " + std::to_string(o.eps) + ": " +
