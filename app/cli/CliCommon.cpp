@@ -161,6 +161,7 @@ std::string formatExtraordinary(const TriMesh& mesh) {
 nlohmann::json controlMeshJson(const ValidatedMesh& vm) {
     nlohmann::json j = statisticsJson(vm.stats);
     j["extraordinary_by_valence"] = extraordinaryJson(vm.mesh);
+    j["warnings"] = vm.warnings;  // includes a self-intersecting limit surface (Pipeline.h)
     return j;
 }
 

@@ -101,3 +101,22 @@ TEST(Pipeline, BadMeshIsAnErrorMessage) {
     EXPECT_NE(r->error.find("missing file"), std::string::npos) << r->error;
     EXPECT_FALSE(r->surface);
 }
+
+// A valid control mesh whose limit surface folds through itself: every command is told (the
+// mesh's warnings, so the CLI prints it and every summary.json carries it).
+TEST(Pipeline, SelfIntersectingLimitSurfaceIsStated) {
+    for (const auto& [file, folded] : {std::pair<std::string, bool>{std::string(MEDIALOOP_ASSETS_DIR) + "/../tests/data/good/folded_icosphere.off", true},
+                                       {std::string(MEDIALOOP_ASSETS_DIR) + "/eight400.off", false}}) {
+        SCOPED_TRACE(file);
+        PipelineParams p;
+        p.meshPath = file;
+        p.computeAxis = false;
+        const auto r = runPipeline(p, nullptr, {}, nullptr);
+        ASSERT_TRUE(r->error.empty()) << r->error;
+        ASSERT_TRUE(r->selfIntersection);
+        EXPECT_EQ(r->selfIntersection->intersectingPairs > 0, folded);
+        bool warned = false;
+        for (const std::string& w : r->mesh->warnings) warned |= w.find("intersects itself") != std::string::npos;
+        EXPECT_EQ(warned, folded);
+    }
+}

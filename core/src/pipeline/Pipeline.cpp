@@ -8,7 +8,9 @@
 #include "medialoop/surface/SingularGrading.h"
 #include "medialoop/medial/PointBaselines.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace medialoop {
 namespace {
@@ -62,6 +64,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
         if (sameSurface) {
             res->mesh = prev->mesh;
             res->surface = prev->surface;
+            res->selfIntersection = prev->selfIntersection;
         } else {
             timed("load", [&] { res->mesh = std::make_shared<ValidatedMesh>(loadControlMesh(params.meshPath)); });
             timed("limit surface", [&] {
@@ -69,6 +72,21 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 o.approxLevelSmooth = params.approxLevelSmooth;
                 o.evaluator = params.evaluator;
                 res->surface = std::make_shared<LimitSurface>(res->mesh->mesh, o, progress, cancel);
+            });
+            timed("self-intersection", [&] {
+                // About 20000 triangles (level 6 for a few hundred faces): well under a second.
+                const int faces = int(res->mesh->mesh.faces.size());
+                const int level = std::clamp(int(std::sqrt(20000.0 / std::max(faces, 1))), 1, 6);
+                auto report = std::make_shared<SelfIntersectionReport>(checkSelfIntersections(*res->surface, level, cancel));
+                if (report->intersectingPairs > 0) {
+                    auto mesh = std::make_shared<ValidatedMesh>(*res->mesh);
+                    mesh->warnings.push_back("the limit surface intersects itself: " +
+                                             std::to_string(report->intersectingPairs) +
+                                             " pairs of triangles of its level-" + std::to_string(report->level) +
+                                             " tessellation cross (its medial axis and lfs are not defined)");
+                    res->mesh = std::move(mesh);
+                }
+                res->selfIntersection = std::move(report);
             });
         }
         if (params.displayLevel > 0) {

@@ -4,6 +4,7 @@
 // stage whose inputs did not change. PipelineWorker.h runs it in a background thread.
 #include "medialoop/medial/LfsOracle.h"
 #include "medialoop/mesh/MeshValidation.h"
+#include "medialoop/surface/SelfIntersection.h"
 
 #include <functional>
 #include <memory>
@@ -44,6 +45,9 @@ struct PipelineResult {
     PipelineParams params;
     std::shared_ptr<const ValidatedMesh> mesh;
     std::shared_ptr<const LimitSurface> surface;
+    // The limit surface checked for self-intersections (a fold: MA and lfs are not defined);
+    // when it has any, mesh->warnings says so too.
+    std::shared_ptr<const SelfIntersectionReport> selfIntersection;
     std::shared_ptr<const PatchBvh> bvh;
     std::shared_ptr<const Tessellation> foot;
     std::shared_ptr<const MedialSpheres> spheres;
