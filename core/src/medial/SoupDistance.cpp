@@ -1,10 +1,7 @@
 #include "medialoop/medial/SoupDistance.h"
-#include "base/CgalKernel.h"
+#include "base/CgalTriangleTree.h"
 #include "medialoop/base/Errors.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/point_generators_3.h>
 
 #include <tbb/parallel_for.h>
@@ -15,9 +12,8 @@ namespace medialoop {
 namespace {
 using cgal::Kernel;
 using cgal::toPoint;
-using Triangle = Kernel::Triangle_3;
-using TriangleIt = std::vector<Triangle>::const_iterator;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIt>>>;
+using cgal::Triangle;
+using Tree = cgal::TriangleTree;
 
 std::vector<Triangle> properTriangles(const MedialSoup& s) {
     std::vector<Triangle> out;

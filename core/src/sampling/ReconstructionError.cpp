@@ -1,10 +1,7 @@
 #include "medialoop/sampling/ReconstructionError.h"
-#include "base/CgalKernel.h"
+#include "base/CgalTriangleTree.h"
 #include "medialoop/base/Errors.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/point_generators_3.h>
 
 #include <boost/iterator/counting_iterator.hpp>
@@ -18,9 +15,8 @@ namespace {
 using cgal::Kernel;
 using cgal::toPoint;
 using cgal::toVec3;
-using Triangle = Kernel::Triangle_3;
-using TriangleIt = std::vector<Triangle>::const_iterator;
-using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIt>>>;
+using cgal::Triangle;
+using cgal::TriangleTree;
 
 // Kd-tree over a point array for nearest-point queries (const, thread-safe after build).
 struct NearestPoint {
