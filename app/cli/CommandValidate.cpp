@@ -16,9 +16,7 @@ void registerValidate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         // A valid control mesh can still have a self-intersecting limit surface (a fold):
         // stated, since the medial axis and lfs of such a surface are not defined.
         const LimitSurface surface(vm.mesh);
-        // About 20000 triangles (level 6 for a few hundred faces): a second at most.
-        const int faces = int(vm.mesh.faces.size());
-        const int level = std::clamp(int(std::sqrt(20000.0 / std::max(faces, 1))), 1, 6);
+        const int level = selfIntersectionCheckLevel(int(vm.mesh.faces.size()));
         const SelfIntersectionReport si = checkSelfIntersections(surface, level, &interruptToken());
         if (si.intersectingPairs > 0) {
             const std::string w = "the limit surface intersects itself: " + std::to_string(si.intersectingPairs) +

@@ -74,9 +74,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 res->surface = std::make_shared<LimitSurface>(res->mesh->mesh, o, progress, cancel);
             });
             timed("self-intersection", [&] {
-                // About 20000 triangles (level 6 for a few hundred faces): well under a second.
-                const int faces = int(res->mesh->mesh.faces.size());
-                const int level = std::clamp(int(std::sqrt(20000.0 / std::max(faces, 1))), 1, 6);
+                const int level = selfIntersectionCheckLevel(int(res->mesh->mesh.faces.size()));
                 auto report = std::make_shared<SelfIntersectionReport>(checkSelfIntersections(*res->surface, level, cancel));
                 if (report->intersectingPairs > 0) {
                     auto mesh = std::make_shared<ValidatedMesh>(*res->mesh);

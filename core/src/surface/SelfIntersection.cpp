@@ -7,6 +7,8 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <vector>
 
@@ -33,6 +35,10 @@ SelfIntersectionReport checkSelfIntersections(const LimitSurface& surface, int l
     r.triangles = long(t.triangles.size());
     r.intersectingPairs = long(pairs.size());
     return r;
+}
+
+int selfIntersectionCheckLevel(int controlFaces) {
+    return std::clamp(int(std::sqrt(20000.0 / std::max(controlFaces, 1))), 1, 6);
 }
 
 }  // namespace medialoop

@@ -15,6 +15,10 @@ struct SelfIntersectionReport {
 
 // Checks the tessellation at LEVEL (at least 1); a fold of the limit surface that is
 // smaller than its triangles can go unseen.
+// The level the commands check at: about 20000 triangles (level 6 for a few hundred faces,
+// level 1 for 20000 and more), so that the check takes well under a second.
+int selfIntersectionCheckLevel(int controlFaces);
+
 SelfIntersectionReport checkSelfIntersections(const LimitSurface& surface, int level = 6,
                                               const CancelToken* cancel = nullptr);
 
