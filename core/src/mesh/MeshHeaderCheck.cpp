@@ -90,9 +90,13 @@ static std::vector<double> offLineNumbers(std::istream& in) {
 
 // CGAL takes 1 extra number as a colour index and reads 3 otherwise, once any earlier element
 // had a colour even for an element without one: 2 extra numbers, or none after a coloured
-// element, make it read past the line's numbers.
-static void checkColourEntries(const std::string& path, const char* what, std::size_t index, std::size_t extra,
-                               bool colouredBefore) {
+// element, make it read past the line's numbers. A colour index is clamped above but not
+// below, so a negative one reads before CGAL's colour table.
+static void checkColourEntries(const std::string& path, const char* what, std::size_t index,
+                               const std::vector<double>& numbers, std::size_t firstExtra, bool colouredBefore) {
+    const std::size_t extra = numbers.size() - firstExtra;
+    if (extra == 1 && !(numbers[firstExtra] >= 0))
+        throw InputError(offError(path, std::string(what) + " " + std::to_string(index) + " has a negative colour index"));
     if (extra == 2)
         throw InputError(offError(path, std::string(what) + " " + std::to_string(index) +
                                             " has 2 colour entries (0, 1, 3 or 4)"));
@@ -111,14 +115,15 @@ static void checkOffAsciiLines(const CGAL::File_scanner_OFF& scanner, std::istre
     const std::size_t perVertex = (3 + h) + (scanner.has_normals() ? 3 + h : 0) + (scanner.has_textures() ? 2 + h : 0);
     bool vertexColoured = false, faceColoured = false;  // CGAL's flags: once set, set for good
     for (std::size_t i = 0; i < vertices; ++i) {
-        const std::size_t n = offLineNumbers(in).size();
+        const std::vector<double> numbers = offLineNumbers(in);
+        const std::size_t n = numbers.size();
         // CGAL reads a coloured vertex's colour even from a line it could not read.
         if (in.fail()) throw InputError(offError(path, "the file ends in vertex " + std::to_string(i)));
         if (n < perVertex)
             throw InputError(offError(path, "vertex " + std::to_string(i) + " has " + std::to_string(n) +
                                                 " numbers, fewer than " + std::to_string(perVertex)));
         if (scanner.has_colors()) {
-            checkColourEntries(path, "vertex", i, n - perVertex, vertexColoured);
+            checkColourEntries(path, "vertex", i, numbers, perVertex, vertexColoured);
             vertexColoured = vertexColoured || n > perVertex;
         }
     }
@@ -129,7 +134,7 @@ static void checkOffAsciiLines(const CGAL::File_scanner_OFF& scanner, std::istre
         const std::size_t size = std::size_t(numbers[0]);
         if (numbers.size() < size + 1) return;  // CGAL stops at the missing index
         if (scanner.has_colors()) {
-            checkColourEntries(path, "face", f, numbers.size() - size - 1, faceColoured);
+            checkColourEntries(path, "face", f, numbers, size + 1, faceColoured);
             faceColoured = faceColoured || numbers.size() > size + 1;
         }
     }
