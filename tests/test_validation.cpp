@@ -99,7 +99,7 @@ const std::vector<BadCase> kBadCases = {
     {"integer_coordinate.ply", "vertex property 'z' has type int, expected float or double"},  // CGAL: null deref
     // CGAL's COFF colour parsing reads past a line's numbers (heap overflow) on these lines.
     {"two_colour_entries.off", "vertex 0 has 2 colour entries (0, 1, 3 or 4)"},
-    {"negative_colour_index.off", "vertex 0 has a negative colour index"},  // CGAL read before its colour table
+    {"negative_colour_index.off", "vertex 0 has a colour index outside [0, 2^31)"},  // CGAL read before its colour table
     {"short_coloured_vertex.off", "vertex 1 has 1 numbers, fewer than 3"},
     // CGAL reads on from an ended stream and resizes a face to the uninitialised count it got.
     {"no_end_header.ply", "no end_header line"},

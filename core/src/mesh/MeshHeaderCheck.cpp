@@ -95,8 +95,10 @@ static std::vector<double> offLineNumbers(std::istream& in) {
 static void checkColourEntries(const std::string& path, const char* what, std::size_t index,
                                const std::vector<double>& numbers, std::size_t firstExtra, bool colouredBefore) {
     const std::size_t extra = numbers.size() - firstExtra;
-    if (extra == 1 && !(numbers[firstExtra] >= 0))
-        throw InputError(offError(path, std::string(what) + " " + std::to_string(index) + " has a negative colour index"));
+    // (An index beyond int converts to a negative one.)
+    if (extra == 1 && !(numbers[firstExtra] >= 0 && numbers[firstExtra] < 2147483647.0))
+        throw InputError(offError(path, std::string(what) + " " + std::to_string(index) +
+                                            " has a colour index outside [0, 2^31)"));
     if (extra == 2)
         throw InputError(offError(path, std::string(what) + " " + std::to_string(index) +
                                             " has 2 colour entries (0, 1, 3 or 4)"));
