@@ -5,6 +5,9 @@
 # sanitizer report, exception other than InputError, timeout > 10 s per input, OOM), with the
 # input and the log saved under $FUZZ_FINDINGS_DIR (default /tmp/fuzz-findings/<target>/).
 #   bash scripts/fuzz.sh [SECONDS]          FUZZ_TARGETS="off cache" bash scripts/fuzz.sh 600
+# FUZZ_SEED=N FUZZ_RUNS=M makes a run a fixed campaign: M inputs per target from seed N, the
+# same inputs on every machine (CI replays one, so that a clean run here is a clean run there;
+# new findings come from the open-ended runs with random seeds).
 # Needs clang and libclang-rt-14-dev (scripts/setup.sh installs both).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -37,7 +40,9 @@ for t in "${TARGETS[@]}"; do
   start=$(date +%s)
   rc=0
   # -timeout: one input running > 10 s is a hang; the outer timeout is a backstop.
-  timeout --signal=KILL $((SECONDS_PER_TARGET + 300)) "$bin" -max_total_time="$SECONDS_PER_TARGET" \
+  limit=(-max_total_time="$SECONDS_PER_TARGET")
+  [ -n "${FUZZ_RUNS:-}" ] && limit=(-runs="$FUZZ_RUNS")
+  timeout --signal=KILL $((SECONDS_PER_TARGET + 300)) "$bin" "${limit[@]}" -seed="${FUZZ_SEED:-0}" \
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$art/" "$corpus" \
     >"$WORK/$t/log" 2>&1 || rc=$?
   took=$(( $(date +%s) - start ))

@@ -97,6 +97,11 @@ const std::vector<BadCase> kBadCases = {
     {"huge_list_count.ply", "face 0 has a 'vertex_indices' list of 4000000000 values, more than the"},
     {"negative_list_count_binary.ply", "face 1 has a 'vertex_indices' list of 18446744073709551615 values"},
     {"integer_coordinate.ply", "vertex property 'z' has type int, expected float or double"},  // CGAL: null deref
+    // CGAL looks a property up by name and dereferences a failed cast to the type it expects.
+    {"list_coordinate.ply", "vertex property 'z' has type list uchar float, expected float or double"},  // fuzzer find
+    {"list_halfedge_source.ply", "halfedge property 'source' has type list uchar uint, expected uint"},
+    {"mixed_colour_types.ply", "vertex property 'green' has type float, expected uchar"},
+    {"face_colour_short_green.ply", "face property 'green' has type short, expected uchar"},
     // CGAL's COFF colour parsing reads past a line's numbers (heap overflow) on these lines.
     {"two_colour_entries.off", "vertex 0 has 2 colour entries (0, 1, 3 or 4)"},
     {"negative_colour_index.off", "vertex 0 has a colour index outside [0, 2^31)"},  // CGAL read before its colour table

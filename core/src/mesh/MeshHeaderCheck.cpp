@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -293,18 +294,52 @@ static void checkPlyData(std::ifstream& in, const std::string& path, std::uintma
             }
 }
 
-// CGAL's polygon-soup reader takes a vertex's x, y, z as float or double and a halfedge's
-// source and target as uint, and dereferences a null pointer for any other type.
+// CGAL's polygon-soup reader looks a property up by name (the first reader of that name) and
+// casts it to the type it expects; a failed cast is dereferenced. It expects a vertex's x, y, z
+// as float or double scalars, a halfedge's source and target as uint scalars, and, once it
+// has decided an element has colours, its red/green/blue (or r/g/b) as uchar scalars.
+static const PlyProperty* firstReadProperty(const PlyElement& e, const std::string& name) {
+    for (const PlyProperty& p : e.properties)
+        if (p.read && p.name == name) return &p;
+    return nullptr;
+}
+
+static bool isScalarOf(const PlyProperty* p, std::initializer_list<const char*> types) {
+    if (!p || !p->sizeType.empty()) return false;
+    for (const char* t : types)
+        if (p->type == t) return true;
+    return false;
+}
+
+static void refuseType(const std::string& path, const PlyElement& e, const PlyProperty& p, const char* expected) {
+    const std::string type = p.sizeType.empty() ? p.type : "list " + p.sizeType + " " + p.type;
+    throw InputError("corrupt or unreadable ply file: " + path + " (" + e.name + " property '" + p.name +
+                     "' has type " + type + ", expected " + expected + ")");
+}
+
 static void checkPlyPropertyTypes(const std::string& path, const std::vector<PlyElement>& elements) {
-    for (const PlyElement& e : elements)
-        for (const PlyProperty& p : e.properties) {
-            if (!p.read || !p.sizeType.empty()) continue;
-            const bool vertex = (e.name == "vertex" || e.name == "vertices") && (p.name == "x" || p.name == "y" || p.name == "z");
-            const bool halfedge = e.name == "halfedge" && (p.name == "source" || p.name == "target");
-            if ((vertex && !isPlyFloat(p.type)) || (halfedge && p.type != "uint" && p.type != "uint32"))
-                throw InputError("corrupt or unreadable ply file: " + path + " (" + e.name + " property '" + p.name +
-                                 "' has type " + p.type + ", expected " + (vertex ? "float or double" : "uint") + ")");
+    for (const PlyElement& e : elements) {
+        const bool vertex = e.name == "vertex" || e.name == "vertices";
+        const bool face = e.name == "face" || e.name == "faces";
+        if (vertex)
+            for (const char* name : {"x", "y", "z"})
+                if (const PlyProperty* p = firstReadProperty(e, name))
+                    if (!isScalarOf(p, {"float", "float32", "double", "float64"})) refuseType(path, e, *p, "float or double");
+        if (e.name == "halfedge")
+            for (const char* name : {"source", "target"})
+                if (const PlyProperty* p = firstReadProperty(e, name))
+                    if (!isScalarOf(p, {"uint", "uint32"})) refuseType(path, e, *p, "uint");
+        if (vertex || face) {
+            const auto uchar = [&](const char* name) { return isScalarOf(firstReadProperty(e, name), {"uchar", "uint8"}); };
+            const bool coloured = (uchar("red") || uchar("r")) && (uchar("green") || uchar("g")) && (uchar("blue") || uchar("b"));
+            if (!coloured) continue;
+            static const char* const longNames[] = {"red", "green", "blue"};
+            static const char* const shortNames[] = {"r", "g", "b"};
+            for (const char* name : uchar("red") ? longNames : shortNames)
+                if (const PlyProperty* p = firstReadProperty(e, name))
+                    if (!uchar(name)) refuseType(path, e, *p, "uchar (the other colour channels are uchar)");
         }
+    }
 }
 
 static bool cgalReadsList(const std::string& sizeType, const std::string& itemType) {
