@@ -6,6 +6,9 @@
 #include "medialoop/mesh/ShapeGenerators.h"
 #include "medialoop/surface/LimitSurface.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -193,12 +196,37 @@ TriMesh makeBipyramid(int n, unsigned seed) {
     return m;
 }
 
-LimitSurface::Options options(LimitSurface::Evaluator evaluator, bool hulls = false) {
+LimitSurface::Options options(LimitSurface::Evaluator evaluator) {
     LimitSurface::Options o;
     o.evaluator = evaluator;
     o.approxLevelSmooth = 8;
-    o.computeHulls = hulls;
     return o;
+}
+
+// The outward planes (n, n.a) of the convex hull of POINTS (CGAL), oriented away from their centroid.
+std::vector<std::pair<Vec3, double>> hullPlanes(const std::vector<Vec3>& points, double D) {
+    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    std::vector<K::Point_3> cp;
+    for (const Vec3& p : points) cp.emplace_back(p.x(), p.y(), p.z());
+    CGAL::Surface_mesh<K::Point_3> hull;
+    CGAL::convex_hull_3(cp.begin(), cp.end(), hull);
+    Vec3 centroid = Vec3::Zero();
+    for (const Vec3& p : points) centroid += p;
+    centroid /= double(points.size());
+    std::vector<std::pair<Vec3, double>> planes;
+    for (auto f : hull.faces()) {
+        std::vector<Vec3> v;
+        for (auto x : CGAL::vertices_around_face(hull.halfedge(f), hull)) {
+            const auto& p = hull.point(x);
+            v.emplace_back(p.x(), p.y(), p.z());
+        }
+        Vec3 n = (v[1] - v[0]).cross(v[2] - v[0]);
+        if (n.norm() < 1e-14 * D * D) continue;
+        n.normalize();
+        if (n.dot(centroid - v[0]) > 0) n = -n;
+        planes.emplace_back(n, n.dot(v[0]));
+    }
+    return planes;
 }
 constexpr auto kExact = LimitSurface::Evaluator::Exact;
 constexpr auto kBfr = LimitSurface::Evaluator::Bfr;
@@ -431,15 +459,13 @@ TEST(ExactEvaluator, PointsLieInPatchPointHull) {
                                                                                  {"bipyramid12", makeBipyramid(12, 14)},
                                                                                  {"cuboid", makeCuboid(2, 1, 1)},
                                                                                  {"hand480", hand480()}}) {
-        LimitSurface surface(mesh, options(kExact, true));
+        LimitSurface surface(mesh, options(kExact));
         const double D = surface.diameter();
         double worst = -1e300;
         for (int f = 0; f < surface.numPatches(); ++f) {
             const PatchInfo& info = surface.patch(f);
-            ASSERT_FALSE(info.hullTriangles.empty());
-            Vec3 centroid = Vec3::Zero();
-            for (const Vec3& p : info.patchPoints) centroid += p;
-            centroid /= double(info.patchPoints.size());
+            const auto planes = hullPlanes(info.patchPoints, D);
+            ASSERT_GE(planes.size(), 4u);
             std::vector<Vec2> uvs = randomUV(rng, 40);
             for (int e = 1; e <= 30; e += 3)
                 for (int c = 0; c < 3; ++c) {
@@ -451,14 +477,7 @@ TEST(ExactEvaluator, PointsLieInPatchPointHull) {
             for (const Vec2& uv : uvs) {
                 const Vec3 p = surface.position(f, uv.x(), uv.y());
                 double outside = -1e300;  // signed distance to the hull, positive outside
-                for (const Tri& t : info.hullTriangles) {
-                    const Vec3 &a = info.patchPoints[t[0]], &b = info.patchPoints[t[1]], &c = info.patchPoints[t[2]];
-                    Vec3 n = (b - a).cross(c - a);
-                    if (n.norm() < 1e-14 * D * D) continue;
-                    n.normalize();
-                    if (n.dot(centroid - a) > 0) n = -n;
-                    outside = std::max(outside, n.dot(p - a));
-                }
+                for (const auto& [n, offset] : planes) outside = std::max(outside, n.dot(p) - offset);
                 EXPECT_LE(outside, 1e-10 * D) << name << " patch " << f << " uv " << uv.transpose();
                 worst = std::max(worst, outside / D);
             }

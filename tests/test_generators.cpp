@@ -176,7 +176,6 @@ TEST(LoopRefine, MatchesIndependentLoopStepAndKeepsTheLimitSurface) {
         // Same limit surface: the refined surface at each refined control vertex (a corner of
         // its patches) equals the coarse surface at the vertex's coarse (u, v).
         LimitSurface::Options o;
-        o.computeHulls = false;
         const LimitSurface cs(coarse, o), fs(fine, o);
         std::map<std::pair<int, int>, std::pair<int, int>> edgeOfFace;  // (min,max) -> (face, edge index)
         for (int f = 0; f < F; ++f)

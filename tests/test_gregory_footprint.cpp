@@ -27,7 +27,6 @@ LimitSurface::Options options(LimitSurface::Evaluator evaluator, int approxLevel
     LimitSurface::Options o;
     o.evaluator = evaluator;
     o.approxLevelSmooth = approxLevel;
-    o.computeHulls = false;
     return o;
 }
 

@@ -19,7 +19,6 @@ namespace {
 LimitSurface::Options surfaceOptions(int approxLevel = 6) {
     LimitSurface::Options o;
     o.approxLevelSmooth = approxLevel;
-    o.computeHulls = false;
     return o;
 }
 

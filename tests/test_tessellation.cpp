@@ -35,7 +35,6 @@ std::vector<NamedMesh> tessellationMeshes() {
 
 LimitSurface::Options fastOptions() {
     LimitSurface::Options o;
-    o.computeHulls = false;
     return o;
 }
 

@@ -24,7 +24,6 @@ void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         LimitSurface::Options opts;
         opts.approxLevelSmooth = a->approx;
         opts.evaluator = LimitSurface::parseEvaluator(a->evaluator);
-        opts.computeHulls = false;
         LimitSurface surface(vm.mesh, opts, bar.callback());
         Tessellation t = tessellate(surface, a->level, bar.callback());
         bar.done();

@@ -94,3 +94,36 @@ TEST(ClosestPoint, GlobalNearestMatchesBruteForceOverAllPatches) {
         EXPECT_NEAR((hit.p - q).norm(), hit.distance, 1e-12 * D);
     }
 }
+
+// The BVH's per-patch bound (box and diagonal slabs of the patch points) never exceeds the
+// true distance, for points near, inside and far from the surface, with both evaluators; and
+// candidates(c, r) holds every patch that comes within r of c.
+TEST(ClosestPoint, PatchLowerBoundNeverExceedsTheDistance) {
+    const ValidatedMesh vm = loadControlMesh(asset("hand480.off"));
+    for (auto evaluator : {LimitSurface::Evaluator::Bfr, LimitSurface::Evaluator::Exact}) {
+        LimitSurface::Options so;
+        so.evaluator = evaluator;
+        LimitSurface s(vm.mesh, so);
+        PatchBvh bvh(s, 16);
+        const double D = s.diameter();
+        std::mt19937 rng(7);
+        std::uniform_int_distribution<int> patch(0, s.numPatches() - 1);
+        std::normal_distribution<double> offset(0, 1);
+        int positive = 0;
+        for (int trial = 0; trial < 300; ++trial) {
+            const int k = patch(rng);
+            const Dense d = densePatch(s, k, 32);
+            const double scale = std::pow(10.0, -3 + trial % 4) * D;  // 1e-3 D .. 1 D off the patch
+            const Vec3 q = d.pos[trial % d.pos.size()] + scale * Vec3(offset(rng), offset(rng), offset(rng));
+            const double lb = bvh.patchDistanceLowerBound(k, q), dist = bruteDistance(d, q);
+            EXPECT_LE(lb, dist + 1e-9 * D) << "patch " << k << " trial " << trial;
+            if (lb > 0.5 * dist) ++positive;
+            const double r = 1.01 * dist;
+            bool found = false;
+            for (const auto& [b, kk] : bvh.candidates(q, r)) found = found || kk == k;
+            EXPECT_TRUE(found) << "patch " << k << " missing from candidates at r = " << r / D << " D";
+        }
+        // Not a vacuous bound: at least a third of the queries get one above half the distance.
+        EXPECT_GT(positive, 100) << LimitSurface::toString(evaluator);
+    }
+}

@@ -1,46 +1,12 @@
 #include "medialoop/surface/LimitSurface.h"
-#include "base/CgalKernel.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/base/Parameters.h"
 #include "surface/BfrEvaluator.h"
 #include "surface/ExactLoopEvaluator.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/convex_hull_3.h>
-
 #include <tbb/parallel_for.h>
 
 namespace medialoop {
-namespace {
-using cgal::Kernel;
-
-std::vector<Tri> convexHullTriangles(const std::vector<Vec3>& pts) {
-    std::vector<Kernel::Point_3> cp;
-    cp.reserve(pts.size());
-    for (const Vec3& p : pts) cp.emplace_back(p.x(), p.y(), p.z());
-    CGAL::Surface_mesh<Kernel::Point_3> hull;
-    CGAL::convex_hull_3(cp.begin(), cp.end(), hull);
-    // Map hull vertices back to patch-point indices by position (hull points are copies).
-    std::vector<int> toInput(hull.number_of_vertices(), -1);
-    for (auto v : hull.vertices()) {
-        const auto& hp = hull.point(v);
-        for (std::size_t i = 0; i < cp.size(); ++i)
-            if (cp[i] == hp) {
-                toInput[v.idx()] = int(i);
-                break;
-            }
-    }
-    std::vector<Tri> tris;
-    for (auto f : hull.faces()) {
-        std::vector<int> poly;
-        for (auto v : CGAL::vertices_around_face(hull.halfedge(f), hull)) poly.push_back(toInput[v.idx()]);
-        for (std::size_t i = 1; i + 1 < poly.size(); ++i) tris.push_back({poly[0], poly[i], poly[i + 1]});
-    }
-    return tris;
-}
-
-}  // namespace
 
 Vec3 SurfacePoint::normal() const {
     Vec3 n = du.cross(dv);
@@ -77,7 +43,6 @@ LimitSurface::LimitSurface(const TriMesh& control, const Options& options, const
             info.cornerExtraordinary[i] = info.cornerValence[i] != 6;
         }
         evaluator_->preparePatch(k, info);
-        if (options.computeHulls) info.hullTriangles = convexHullTriangles(info.patchPoints);
         stage.step();
     });
     stage.finish();

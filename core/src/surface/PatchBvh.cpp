@@ -12,6 +12,8 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <functional>
 #include <limits>
 
@@ -19,18 +21,18 @@ namespace medialoop {
 namespace {
 using cgal::Kernel;
 
-struct HullBox {
+struct PatchBox {
     Kernel::Iso_cuboid_3 box;
     int patch;
 };
 
-// AABB-tree primitive over a patch's hull box; the box is its own datum.
-struct HullBoxPrimitive {
+// AABB-tree primitive over a patch box; the box is its own datum.
+struct PatchBoxPrimitive {
     using Id = int;
     using Point = Kernel::Point_3;
     using Datum = Kernel::Iso_cuboid_3;
-    HullBoxPrimitive() = default;
-    explicit HullBoxPrimitive(std::vector<HullBox>::const_iterator it) : box_(it->box), id_(it->patch) {}
+    PatchBoxPrimitive() = default;
+    explicit PatchBoxPrimitive(std::vector<PatchBox>::const_iterator it) : box_(it->box), id_(it->patch) {}
     const Datum& datum() const { return box_; }
     Id id() const { return id_; }
     Point reference_point() const { return box_.min(); }
@@ -39,12 +41,26 @@ private:
     Id id_ = -1;
 };
 
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, HullBoxPrimitive>>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, PatchBoxPrimitive>>;
 
-// Outward hull planes n.x <= d.
-struct HullPlanes {
-    std::vector<Vec3> normals;
-    std::vector<double> offsets;
+// The patch points' slabs along the 10 diagonal directions of a 26-DOP (the box gives the
+// axes): 20 half-spaces n.x <= d that contain every patch point, so their convex hull, and so
+// the patch (each evaluator's patch lies in the hull of its patch points). A superset of the
+// hull the seed uses (ch. 3.2): every bound and candidate set stays valid, a little looser,
+// for 20 dot products per point instead of a 3D convex hull per patch (8 of armadillo's 11 s
+// of limit surface).
+constexpr int kDiagonals = 10;
+const std::array<Vec3, kDiagonals>& diagonalDirections() {
+    static const std::array<Vec3, kDiagonals> d = [] {
+        const double f = 1 / std::sqrt(2.0), b = 1 / std::sqrt(3.0);
+        return std::array<Vec3, kDiagonals>{Vec3(f, f, 0), Vec3(f, -f, 0), Vec3(f, 0, f), Vec3(f, 0, -f),
+                                            Vec3(0, f, f), Vec3(0, f, -f), Vec3(b, b, b),  Vec3(b, b, -b),
+                                            Vec3(b, -b, b), Vec3(-b, b, b)};
+    }();
+    return d;
+}
+struct SlabBounds {
+    std::array<double, kDiagonals> lo, hi;  // min and max of n.p over the patch points
 };
 
 
@@ -76,14 +92,14 @@ double triangleSquaredDistance(const Kernel::Point_3& q, const Vec3& a, const Ve
 }  // namespace
 
 struct PatchBvh::Impl {
-    std::vector<HullBox> boxes;
-    std::vector<HullPlanes> planes;
+    std::vector<PatchBox> boxes;
+    std::vector<SlabBounds> slabs;
     Tree tree;
     // Certification bounds, tightening from level to level: d(q, patch k) >= d(q, box of its
     // grid samples grown by sag[k]) and >= d(q, interpolant at each level) - that level's sag.
     // Most patches of a near-conforming sphere are decided by the box or the one-triangle level,
     // so a certification no longer measures every grid triangle of the surface.
-    std::vector<HullBox> surfaceBoxes;
+    std::vector<PatchBox> surfaceBoxes;
     Tree surfaceTree;
     std::vector<std::vector<CoarseLevel>> coarse;  // per sample domain, coarsest first
     std::vector<std::vector<double>> coarseSag;    // per patch, per coarse level of its domain
@@ -122,28 +138,29 @@ PatchBvh::PatchBvh(const LimitSurface& surface, int startLevel, const ProgressCa
       impl_(std::make_unique<Impl>()) {
     const int K = surface.numPatches();
     const double pad = 1e-9 * surface.diameter();
-    impl_->planes.resize(K);
-    for (int k = 0; k < K; ++k) {
+    impl_->slabs.resize(K);
+    impl_->boxes.resize(K);
+    const auto& dirs = diagonalDirections();
+    tbb::parallel_for(0, K, [&](int k) {
         const PatchInfo& info = surface.patch(k);
         Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+        SlabBounds& sb = impl_->slabs[k];
+        sb.lo.fill(std::numeric_limits<double>::infinity());
+        sb.hi.fill(-std::numeric_limits<double>::infinity());
         for (const Vec3& p : info.patchPoints) {
             lo = lo.cwiseMin(p);
             hi = hi.cwiseMax(p);
+            for (int i = 0; i < kDiagonals; ++i) {
+                const double t = dirs[i].dot(p);
+                sb.lo[i] = std::min(sb.lo[i], t);
+                sb.hi[i] = std::max(sb.hi[i], t);
+            }
         }
         lo.array() -= pad;
         hi.array() += pad;
-        impl_->boxes.push_back({Kernel::Iso_cuboid_3(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()), k});
-        HullPlanes& hp = impl_->planes[k];
-        for (const Tri& t : info.hullTriangles) {
-            const Vec3& a = info.patchPoints[t[0]];
-            Vec3 n = (info.patchPoints[t[1]] - a).cross(info.patchPoints[t[2]] - a);
-            const double len = n.norm();
-            if (!(len > 0)) continue;
-            n /= len;
-            hp.normals.push_back(n);
-            hp.offsets.push_back(n.dot(a) + pad);
-        }
-    }
+        for (int i = 0; i < kDiagonals; ++i) sb.lo[i] -= pad, sb.hi[i] += pad;
+        impl_->boxes[k] = {Kernel::Iso_cuboid_3(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()), k};
+    });
     impl_->tree.insert(impl_->boxes.cbegin(), impl_->boxes.cend());
     impl_->tree.build();
 
@@ -257,11 +274,16 @@ void PatchBvh::buildCertificationBounds() {
     impl_->centreTree->build();  // built now so that concurrent searches only read
 }
 
-double PatchBvh::hullDistanceLowerBound(int k, const Vec3& q) const {
-    // For a convex polytope the largest signed plane distance never exceeds the true distance.
-    const HullPlanes& hp = impl_->planes[k];
+double PatchBvh::patchDistanceLowerBound(int k, const Vec3& q) const {
+    // For an intersection of half-spaces the largest signed plane distance never exceeds the
+    // true distance.
+    const SlabBounds& sb = impl_->slabs[k];
+    const auto& dirs = diagonalDirections();
     double lb = 0;
-    for (std::size_t i = 0; i < hp.normals.size(); ++i) lb = std::max(lb, hp.normals[i].dot(q) - hp.offsets[i]);
+    for (int i = 0; i < kDiagonals; ++i) {
+        const double t = dirs[i].dot(q);
+        lb = std::max({lb, t - sb.hi[i], sb.lo[i] - t});
+    }
     const auto& box = impl_->boxes[k].box;
     double bx = 0;
     for (int c = 0; c < 3; ++c) {
@@ -278,7 +300,7 @@ std::vector<std::pair<double, int>> PatchBvh::candidates(const Vec3& c, double r
     std::vector<std::pair<double, int>> out;
     out.reserve(ids.size());
     for (int k : ids) {
-        const double lb = hullDistanceLowerBound(k, c);
+        const double lb = patchDistanceLowerBound(k, c);
         if (lb <= r) out.emplace_back(lb, k);
     }
     std::sort(out.begin(), out.end());

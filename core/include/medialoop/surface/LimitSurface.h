@@ -23,7 +23,6 @@ public:
         Evaluator evaluator = Evaluator::Bfr;
         int approxLevelSmooth = 6;  // Bfr refinement depth before a Gregory end cap (seed ch. 4.2.2)
         int approxLevelSharp = 4;   // Bfr caps the smooth level at this one, so max(sharp, smooth) is passed
-        bool computeHulls = true;
     };
 
     // CONTROL must be a validated closed manifold (see MeshValidation.h).

@@ -1,6 +1,7 @@
 #pragma once
-// Which patches can come near a ball? A CGAL AABB tree over the boxes of the patches'
-// control-point convex hulls, refined by the hull planes (seed ch. 3.2, 4.3); plus the
+// Which patches can come near a ball? A CGAL AABB tree over the boxes of the patches' patch
+// points, refined by slabs along 10 more directions (a 26-DOP around the points, which holds
+// their convex hull, the seed's bound, ch. 3.2, 4.3); plus the
 // branch-and-bound nearest-surface-point query the sphere search is built on.
 #include "medialoop/surface/PatchClosestPoint.h"
 
@@ -20,7 +21,7 @@ struct SurfaceHit {
 
 class PatchBvh {
 public:
-    // SURFACE must outlive the BVH; hulls come from LimitSurface::patch(k).hullTriangles.
+    // SURFACE must outlive the BVH; the bounds come from LimitSurface::patch(k).patchPoints.
     PatchBvh(const LimitSurface& surface, int startLevel, const ProgressCallback& progress = {},
              const CancelToken* cancel = nullptr);
     ~PatchBvh();
@@ -30,12 +31,12 @@ public:
     const LimitSurface& surface() const { return surface_; }
     const PatchSampleGrid& grid() const { return grid_; }
 
-    // Patches whose hull may meet the closed ball B(c, r), with a lower bound on their
+    // Patches whose 26-DOP may meet the closed ball B(c, r), with a lower bound on their
     // distance to C, sorted by it (ties by patch index).
     std::vector<std::pair<double, int>> candidates(const Vec3& c, double r) const;
 
-    // A lower bound on the distance from Q to patch K (0 inside its hull).
-    double hullDistanceLowerBound(int k, const Vec3& q) const;
+    // A lower bound on the distance from Q to patch K (0 inside its 26-DOP).
+    double patchDistanceLowerBound(int k, const Vec3& q) const;
 
     // Nearest point of the surface to Q among points closer than RADIUS. With
     // options.stopBelow > 0 it returns the first point found closer than that.

@@ -2,7 +2,7 @@
 // The interface between the limit surface and whatever evaluates it (seed ch. 4.2): today
 // OpenSubdiv's Bfr (Gregory end caps at extraordinary vertices); an exact, Gregory-free Loop
 // evaluator fits behind the same three calls. LimitSurface owns one and adds what does not
-// depend on the evaluator (corner valences, convex hulls, the diameter).
+// depend on the evaluator (corner valences, the diameter).
 #include "medialoop/base/TriMesh.h"
 
 #include <array>
@@ -23,8 +23,8 @@ struct PatchInfo {
     std::array<int, 3> cornerValence{};
     std::array<bool, 3> cornerExtraordinary{};  // valence != 6: a Gregory end cap sits there
     std::vector<int> controlVertices;           // control-mesh vertices the patch depends on
-    std::vector<Vec3> patchPoints;              // the evaluator's patch points (control + refined points)
-    std::vector<Tri> hullTriangles;             // convex hull of patchPoints (indices into it)
+    // The evaluator's patch points (control + refined points); the patch lies in their convex hull.
+    std::vector<Vec3> patchPoints;
     bool touchesExtraordinary() const {
         return cornerExtraordinary[0] || cornerExtraordinary[1] || cornerExtraordinary[2];
     }
