@@ -70,22 +70,22 @@ public:
         Bfr::Surface<double>& s = surfaces_[k];
         if (!factory_->InitVertexSurface(k, &s) || !s.IsValid())
             throw InputError("OpenSubdiv cannot build a limit patch for face " + std::to_string(k));
-        auto& pp = patchPoints_[k];
-        pp.resize(3 * s.GetNumPatchPoints());
-        s.PreparePatchPoints(meshPoints_.data(), 3, pp.data(), 3);
+        // Bfr writes the patch points straight into INFO (Vec3 is three packed doubles), which
+        // stays in place for the evaluator's life: one copy of them, not two.
+        static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+        info.patchPoints.resize(s.GetNumPatchPoints());
+        s.PreparePatchPoints(meshPoints_.data(), 3, info.patchPoints.front().data(), 3);
+        patchPoints_[k] = info.patchPoints.front().data();
         info.regular = s.IsRegular();
         info.controlVertices.resize(s.GetNumControlPoints());
         s.GetControlPointIndices(info.controlVertices.data());
-        info.patchPoints.resize(s.GetNumPatchPoints());
-        for (int i = 0; i < s.GetNumPatchPoints(); ++i)
-            info.patchPoints[i] = Vec3(pp[3 * i], pp[3 * i + 1], pp[3 * i + 2]);
         rotatedFix_[k] = {!info.regular, info.cornerExtraordinary};
     }
 
     SurfacePoint evaluate(int patch, double u, double v) const override {
         SurfacePoint r;
         const double uv[2] = {u, v};
-        surfaces_[patch].Evaluate(uv, patchPoints_[patch].data(), 3, r.p.data(), r.du.data(), r.dv.data(),
+        surfaces_[patch].Evaluate(uv, patchPoints_[patch], 3, r.p.data(), r.du.data(), r.dv.data(),
                                   r.duu.data(), r.duv.data(), r.dvv.data());
         const RotatedFix& fix = rotatedFix_[patch];
         if (fix.irregular && inRotatedSubPatch(fix.extraordinary, approxLevelSmooth_, u, v)) {
@@ -99,7 +99,7 @@ public:
     Vec3 position(int patch, double u, double v) const override {
         Vec3 p;
         const double uv[2] = {u, v};
-        surfaces_[patch].Evaluate(uv, patchPoints_[patch].data(), 3, p.data());
+        surfaces_[patch].Evaluate(uv, patchPoints_[patch], 3, p.data());
         return p;
     }
 
@@ -113,7 +113,7 @@ private:
     std::unique_ptr<ThreadedFactory> factory_;
     std::vector<double> meshPoints_;
     std::vector<Bfr::Surface<double>> surfaces_;
-    std::vector<std::vector<double>> patchPoints_;  // flat xyz, as Bfr::Surface::Evaluate wants
+    std::vector<const double*> patchPoints_;  // into PatchInfo::patchPoints, flat xyz as Bfr wants
     std::vector<RotatedFix> rotatedFix_;
 };
 

@@ -34,7 +34,8 @@ class PatchEvaluator {
 public:
     virtual ~PatchEvaluator() = default;
     // Builds patch K and fills INFO's regular flag, control vertices and patch points; INFO's
-    // corner fields are already set. Called once per patch, concurrently for distinct K.
+    // corner fields are already set. Called once per patch, concurrently for distinct K. INFO
+    // stays in place as long as the evaluator lives, so the evaluator may keep pointers into it.
     virtual void preparePatch(int k, PatchInfo& info) = 0;
     // (u, v) in T = {u, v >= 0, u + v <= 1}; thread-safe after every patch is prepared.
     virtual SurfacePoint evaluate(int patch, double u, double v) const = 0;
