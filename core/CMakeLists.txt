@@ -14,7 +14,7 @@ endfunction()
 
 medialoop_layer(base
   SOURCES src/base/TriMesh.cpp src/base/Progress.cpp src/base/Colormap.cpp src/base/AtomicFile.cpp src/base/OutputFolder.cpp
-          src/base/Parameters.cpp
+          src/base/Parameters.cpp src/base/PlaneSection.cpp
   PUBLIC Eigen3::Eigen TBB::tbb Threads::Threads Boost::boost)
 # CGAL checks the FPU rounding mode at start-up, which valgrind does not emulate.
 target_compile_definitions(medialoop_base PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK)
@@ -39,6 +39,7 @@ medialoop_layer(medial
   SOURCES src/medial/MedialSpheres.cpp src/medial/MedialAxis.cpp src/medial/LfsOracle.cpp
           src/medial/MedialAxisCache.cpp src/medial/EvStudy.cpp src/medial/SphereStatistics.cpp
           src/medial/PointBaselines.cpp src/medial/SoupDistance.cpp
+          src/medial/SliceDiscs.cpp
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
 
 medialoop_layer(sampling

@@ -29,6 +29,7 @@ target_compile_definitions(test_validation PRIVATE MEDIALOOP_CLI="$<TARGET_FILE:
 add_dependencies(test_validation medialoop)
 medialoop_add_test(test_generators LIBS CGAL::CGAL)
 medialoop_add_test(test_output_folder)
+medialoop_add_test(test_plane_section)
 add_subdirectory(axis)
 add_subdirectory(explorer)
 add_subdirectory(layers)

@@ -63,6 +63,7 @@ add_library(medialoop_explorer_lib STATIC
   OutputNames.cpp
   FrameTimes.cpp
   PickAnchor.cpp
+  SliceView.cpp
   HeadlessContext.cpp
   WindowContext.cpp
   Explorer.cpp

@@ -1,6 +1,7 @@
 #include "Explorer.h"
 
 #include "OutputNames.h"
+#include "PanelText.h"
 #include "Screenshot.h"
 
 #define GLFW_INCLUDE_NONE
@@ -141,16 +142,16 @@ bool Explorer::syncWithModel() {
 
 void Explorer::renderScene(int w, int h) {
     const auto t0 = std::chrono::steady_clock::now();
-    renderer.render(scene, camera, sceneX(w), w, h, settings);
+    renderer.render(scene, camera, sceneX(w), sceneRight(w, h), h, settings);
     lastRenderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Explorer::pickAt(float px, float py, int w, int h) {
     if (!shown) return;
     glm::vec3 o, d;
-    const int x0 = sceneX(w);
-    if (px < float(x0)) return;
-    camera.ray(px - float(x0), py, w - x0, h, o, d);
+    const int x0 = sceneX(w), x1 = sceneRight(w, h);
+    if (px < float(x0) || px >= float(x1)) return;
+    camera.ray(px - float(x0), py, x1 - x0, h, o, d);
     // With the clipping plane on, the first hit the eye sees: clipped-away parts are skipped.
     std::optional<glm::vec4> keep;
     if (settings.clip.enabled) keep = Renderer::clipPlane(scene, settings.clip);
@@ -160,6 +161,48 @@ void Explorer::pickAt(float px, float py, int w, int h) {
         return;
     }
     scene.pick(*shown, scene.nearestFootVertex(*shown, *hit));
+}
+
+Plane Explorer::slicePlane() const {
+    const glm::vec4 k = Renderer::clipPlane(scene, settings.clip);  // kept: dot(k.xyz, x) + k.w >= 0
+    Plane p;
+    p.normal = -Vec3(double(k.x), double(k.y), double(k.z)).normalized();
+    p.offset = double(k.w);
+    return p;
+}
+
+SliceStyle Explorer::sliceStyle() const {
+    SliceStyle style;
+    if (const Layer* l = scene.find("ma-inner")) style.inner = l->color;
+    if (const Layer* l = scene.find("ma-outer")) style.outer = l->color;
+    const glm::vec3 c = 0.5f * (scene.lo + scene.hi), half = 0.5f * (scene.hi - scene.lo);
+    style.boxLo = c - settings.outerBoxScale * half;
+    style.boxHi = c + settings.outerBoxScale * half;
+    const ClipPlaneSettings& k = settings.clip;
+    style.hideTimings = opt.hideTimings;
+    style.planeLabel = format("azimuth %.0f, elevation %.0f deg, offset %.2f%s", double(k.azimuthDeg),
+                              double(k.elevationDeg), double(k.offset), k.enabled ? "" : " (3D clipping off)");
+    if (shown && shown->mesh) style.diameter = shown->mesh->stats.diameter;
+    return style;
+}
+
+void Explorer::drawSliceView(int w, int h) {
+    if (!slice.open) return;
+    const SliceStyle style = sliceStyle();
+    if (shown && shown->mesh) {
+        slice.update(*shown, slicePlane(), scene.pickedVertex(), style);
+    }
+    slice.draw(w, h, style);
+    if (slice.exportRequested) {
+        slice.exportRequested = false;
+        try {
+            const std::string file = numberedPath(opt.outputDir, "medialoop-slice", ".svg");
+            slice.writeSvg(file, style);
+            notify("wrote slice figure " + file);
+        } catch (const std::exception& e) {
+            notify(std::string("slice export failed: ") + e.what(), true);
+        }
+    }
 }
 
 void Explorer::pickVertex(int v) {

@@ -7,8 +7,10 @@
 #include "Model.h"
 #include "RunParameters.h"
 #include "Renderer.h"
+#include "SliceView.h"
 #include "layers/Scene.h"
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <vector>
@@ -69,8 +71,15 @@ public:
     void renderScene(int w, int h);
     // Left edge of the 3D view: right of the panel when the panel is shown.
     int sceneX(int w) const { return showUi && w > 2 * kPanelWidth ? kPanelWidth : 0; }
+    // Right edge of the 3D view: left of the slice view when it is open.
+    int sceneRight(int w, int h) const { return slice.open ? std::max(sceneX(w) + 16, w - slice.width(w, h) - 16) : w; }
     static constexpr int kPanelWidth = 366;
     void drawPanel(int w, int h);  // ImGui calls; Panel.cpp
+    // The slice view's window (ImGui), when open; its plane is the clipping plane's (also
+    // when clipping is off).
+    void drawSliceView(int w, int h);
+    medialoop::Plane slicePlane() const;
+    SliceStyle sliceStyle() const;  // colours, D, outer box, plane label
     void pickAt(float px, float py, int w, int h);
     void pickVertex(int v);
     // Camera onto a box of +-kFocusFraction D around control vertex V's limit point (foot
@@ -106,6 +115,7 @@ public:
     Renderer renderer;
     Camera camera;
     RenderSettings settings;
+    SliceView slice;
     std::shared_ptr<const medialoop::PipelineResult> shown;
     std::uint64_t shownGeneration = ~0ull;
     std::shared_ptr<const medialoop::PipelineResult> shownComparison;

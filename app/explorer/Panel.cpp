@@ -155,11 +155,15 @@ void Explorer::drawPanel(int w, int h) {
         }
         for (const auto& l : scene.layers()) l->panelSettings(ctx);
         ImGui::Checkbox("clipping plane", &settings.clip.enabled);
-        if (settings.clip.enabled) {
+        ImGui::SameLine();  // the slice view's toggle on the same row: the panel below keeps its place
+        slice.panelToggle();
+        // The slice view cuts at the same plane, so its sliders show for either.
+        if (settings.clip.enabled || slice.open) {
             ImGui::SliderFloat("azimuth", &settings.clip.azimuthDeg, -180.0f, 180.0f, "%.0f deg");
             ImGui::SliderFloat("elevation", &settings.clip.elevationDeg, -90.0f, 90.0f, "%.0f deg");
             ImGui::SliderFloat("offset", &settings.clip.offset, -1.0f, 1.0f, "%.2f");
         }
+        slice.panelSettings();
         ImGui::SliderFloat("outer MA box", &settings.outerBoxScale, 1.0f, 4.0f, "%.2fx bbox");
         if (ImGui::Button("Reload shaders")) {
             try {

@@ -92,7 +92,8 @@ void cbKey(GLFWwindow*, int key, int, int action, int mods) {
     g_app->onKey(key, (mods & GLFW_MOD_CONTROL) != 0);
 }
 
-int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex, int focusVertex) {
+int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex, int focusVertex,
+                const std::string& sliceSvg) {
     HeadlessContext ctx(w, h);
     app.initGl();
     const auto t0 = std::chrono::steady_clock::now();
@@ -110,15 +111,17 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
     if (focusVertex >= 0 && !app.focusVertex(focusVertex))
         fail("--focus-vertex " + std::to_string(focusVertex) + " is not a control vertex");
     app.showUi = ui;
-    if (ui) imguiInit(nullptr);
+    const bool imgui = ui || app.slice.open;  // the slice view is an ImGui window too
+    if (imgui) imguiInit(nullptr);
     // Two frames with the panel: ImGui sizes auto-fit windows on the first.
-    const int frames = ui ? 3 : 1;
+    const int frames = imgui ? 3 : 1;
     for (int f = 0; f < frames; ++f) {
         const auto fs = std::chrono::steady_clock::now();
         app.renderScene(w, h);
-        if (ui) {
+        if (imgui) {
             imguiNewFrame(nullptr, w, h, 1.0f / 60.0f);
-            app.drawPanel(w, h);
+            if (ui) app.drawPanel(w, h);
+            app.drawSliceView(w, h);
             imguiRender();
         }
         glFinish();
@@ -134,7 +137,14 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
             fail(e.what());
         }
     }
-    if (ui) imguiShutdown(nullptr);
+    if (!sliceSvg.empty()) {
+        try {
+            app.slice.writeSvg(sliceSvg, app.sliceStyle());
+        } catch (const std::exception& e) {
+            fail(e.what());
+        }
+    }
+    if (imgui) imguiShutdown(nullptr);
     return 0;
 }
 
@@ -185,9 +195,10 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
             continue;
         }
         app.renderScene(fw, fh);
-        if (app.showUi) {
+        if (app.showUi || app.slice.open) {
             imguiNewFrame(win.window(), fw, fh, 0);
-            app.drawPanel(fw, fh);
+            if (app.showUi) app.drawPanel(fw, fh);
+            app.drawSliceView(fw, fh);
             imguiRender();
         }
         ++frame;
@@ -264,6 +275,14 @@ int main(int argc, char** argv) {
     float outerBox = 1.5f;
     cli.add_option("--outer-box", outerBox, "Outer MA is clipped to this multiple of the bounding box")->capture_default_str();
     cli.add_option("--clip", clip, "Clipping plane AZIMUTH,ELEVATION,OFFSET");
+    bool slice = false;
+    int sliceDiscs = SliceView{}.discCount;
+    cli.add_flag("--slice", slice, "Open the slice view: the section by the clipping plane (set by --clip), in 2D");
+    cli.add_option("--slice-discs", sliceDiscs, "Slice view: medial discs at this many foot points near the plane")
+        ->check(CLI::Range(0, 1000))
+        ->capture_default_str();
+    std::string sliceSvg;
+    cli.add_option("--slice-svg", sliceSvg, "Headless: also write the slice view's figure as SVG");
     cli.add_flag("--no-cache", noCache, "Do not read or write the medial-axis cache");
     cli.add_flag("--print-frame-times", opt.printFrameTimes, "Print frame times to stdout (once a second)");
     cli.add_flag("--no-timings", opt.hideTimings, "Panel shows no times (reproducible screenshots)");
@@ -301,6 +320,8 @@ int main(int argc, char** argv) {
         if (opt.displayLevel < 1 || opt.displayLevel > 64) throw InputError("--display-level must be in [1, 64]");
         Explorer app(opt);
         if (!clip.empty()) parseClip(clip, app.settings.clip);
+        app.slice.open = slice;
+        app.slice.discCount = sliceDiscs;
         if (!(outerBox >= 1.0f)) throw InputError("--outer-box must be >= 1");
         app.settings.outerBoxScale = outerBox;
         if (!layerList.empty()) app.scene.applyLayerList(layerList);  // before --opacity
@@ -323,7 +344,8 @@ int main(int argc, char** argv) {
         if (headless) {
             if (opt.meshPath.empty()) throw InputError("--headless needs a mesh (--mesh M)");
             if (screenshot.empty()) throw InputError("--headless needs --screenshot out.png");
-            return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex);
+            if (!sliceSvg.empty() && !slice) throw InputError("--slice-svg needs --slice");
+            return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, sliceSvg);
         }
         return runWindow(app, w, h, vsync, msaa, frames, screenshot, alwaysRedraw);
     } catch (const InputError& e) {

@@ -444,6 +444,75 @@ TEST_F(ExplorerScreenshots, SphereStatusColouring) {
     });
 }
 
+// The slice view (issue 14, teaching) on the default mesh: the clipping plane's section in a
+// 2D window at the right, with the surface curve (near black), the inner (red) and outer
+// (blue) MA curves, thin medial discs at foot points near the plane and the picked foot
+// point (yellow) with its discs; the 3D view, cut by the same plane, keeps the left part.
+TEST_F(ExplorerScreenshots, SliceViewOfTheDefaultMesh) {
+    const std::string hand = (fs::path(SCREENSHOT_DIR).parent_path() / "assets" / "hand480.off").string();
+    const int w = 1100, h = 700;
+    const Image img = render("slice-view",
+                             "--mesh '" + hand + "' --layers surface,ma-inner --opacity surface=0.35 "
+                                 "--clip 0,90,0.28 --slice --slice-discs 16 --pick-vertex 126 --slice-svg slice-view.svg --no-timings",
+                             w, h);
+    // The same figure as SVG: the surface's two closed curves, MA polylines, 16 thin discs
+    // per side at most and the picked foot's.
+    {
+        std::ifstream f(out() / "slice-view.svg");
+        const std::string svg((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+        auto count = [](const std::string& text, const std::string& what) {
+            std::size_t n = 0;
+            for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+            return n;
+        };
+        auto group = [&](const std::string& id) {
+            const std::size_t at = svg.find("<g id=\"" + id + "\"");
+            return at == std::string::npos ? std::string() : svg.substr(at, svg.find("</g>", at) - at);
+        };
+        EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+        EXPECT_NE(svg.find("</svg>"), std::string::npos);
+        const std::string surface = group("surface"), inner = group("inner-ma"), outer = group("outer-ma");
+        EXPECT_EQ(count(surface, "<polygon"), 2u) << "two closed surface curves";
+        EXPECT_EQ(count(surface, "<polyline"), 0u);
+        EXPECT_GE(count(inner, "<poly"), 3u) << "inner MA curves";
+        EXPECT_GE(count(outer, "<poly"), 2u) << "outer MA curves";
+        EXPECT_GE(count(svg, "<circle"), 10u);
+        EXPECT_LE(count(svg, "<circle"), 2u * 16u + 3u);
+    }
+    compare("slice-view", img, [](const Image& im) {
+        // The slice window's figure: x in [w - 0.42 w - 8, w - 8) (SliceView::width), below its
+        // four header rows.
+        const int x0 = im.w - int(0.42f * float(im.w)) - 8 + 10, x1 = im.w - 18;
+        long white = 0, ink = 0, red = 0, blue = 0, yellow = 0, total = 0;
+        for (int y = 115; y < im.h - 20; ++y)
+            for (int x = x0; x < x1; ++x) {
+                const unsigned char* p = im.at(y * im.w + x);
+                ++total;
+                float hu, s, v;
+                hsv(p, hu, s, v);
+                if (p[0] >= 250 && p[1] >= 250 && p[2] >= 250) ++white;
+                else if (v < 0.25f) ++ink;
+                else if (s > 0.5f && v > 0.5f && (hu >= 345 || hu <= 15)) ++red;
+                else if (s > 0.5f && v > 0.5f && hu >= 200 && hu <= 240) ++blue;
+                else if (s > 0.6f && v > 0.8f && hu >= 40 && hu <= 60) ++yellow;
+            }
+        ASSERT_GT(total, 0);
+        EXPECT_GT(double(white) / double(total), 0.6) << "the figure's white background";
+        EXPECT_GT(double(ink) / double(total), 0.004) << "the surface curve, legend and scale bar";
+        EXPECT_GT(double(red) / double(total), 0.002) << "the inner MA curves and discs";
+        EXPECT_GT(double(blue) / double(total), 0.001) << "the outer MA curves and discs";
+        EXPECT_GT(yellow, 20) << "the picked foot point";
+        // The 3D view at the left is drawn too.
+        long shape = 0;
+        for (int y = 0; y < im.h; ++y)
+            for (int x = 0; x < x0 - 30; ++x) {
+                const unsigned char* p = im.at(y * im.w + x);
+                if (!(p[0] >= 250 && p[1] >= 250 && p[2] >= 250)) ++shape;
+            }
+        EXPECT_GT(double(shape) / double(im.h * (x0 - 30)), 0.05) << "the cut hand in 3D";
+    });
+}
+
 // An installed binary finds its shaders in <exe dir>/../share/medialoop/shaders (the layout
 // cmake --install writes), a build tree's binary the source tree's; both render.
 TEST_F(ExplorerScreenshots, ShadersNextToAnInstalledBinary) {
