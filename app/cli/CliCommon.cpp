@@ -38,6 +38,12 @@ void checkInterrupted() {
 static std::atomic<bool> progressLines{false};
 void setProgressLines(bool on) { progressLines = on; }
 
+double secondsLeft(double elapsed, double fraction) {
+    // Stages report work items done; below 5 % (or after 100 %) the rate says too little.
+    if (!(fraction >= 0.05) || !(fraction < 1.0)) return -1;
+    return elapsed * (1 - fraction) / fraction;
+}
+
 ProgressBar::ProgressBar(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO)) {}
 ProgressBar::~ProgressBar() { done(); }
 
@@ -58,11 +64,15 @@ void ProgressBar::draw(const std::string& stage, double fraction) {
     }
     double elapsed = std::chrono::duration<double>(now - stageStart_).count();
     if (elapsed < 1.0) return;
+    const double left = secondsLeft(elapsed, fraction);
+    char eta[48] = "";
+    if (left >= 0) std::snprintf(eta, sizeof eta, ", about %.0f s left", left);
     if (!tty_ && progressLines) {
         // Logs that asked for progress: a line per 10 % of a slow stage, its last at 100 %.
         const int tenth = int(fraction * 10 + 1e-9);
         if (tenth > lastTenth_) {
-            std::fprintf(stderr, "medialoop: %s %3d%% (%.1f s)\n", stage.c_str(), tenth * 10, elapsed);
+            std::fprintf(stderr, "medialoop: %s %3d%% (%.1f s%s)\n", stage.c_str(), tenth * 10, elapsed,
+                         tenth < 10 ? eta : "");
             lastTenth_ = tenth;
         }
         drawn_ = true;
@@ -76,8 +86,8 @@ void ProgressBar::draw(const std::string& stage, double fraction) {
     }
     const int width = 30;
     int filled = int(fraction * width + 0.5);
-    std::fprintf(stderr, "\r%-16s [%.*s%*s] %3d%% %6.1fs", stage.c_str(), filled,
-                 "##############################", width - filled, "", int(fraction * 100 + 0.5), elapsed);
+    std::fprintf(stderr, "\r%-16s [%.*s%*s] %3d%% %6.1fs%-24s", stage.c_str(), filled,
+                 "##############################", width - filled, "", int(fraction * 100 + 0.5), elapsed, eta);
     std::fflush(stderr);
     drawn_ = true;
 }

@@ -36,8 +36,12 @@ struct Interrupted : std::runtime_error {
 
 // Draws a one-line progress bar on stderr once a stage has run for a second. When stderr is
 // not a terminal it prints one "STAGE ..." line per slow stage, or, after
-// setProgressLines(true) (--progress), a line "medialoop: STAGE NN% (T s)" per 10 percent.
+// setProgressLines(true) (--progress), a line "medialoop: STAGE NN% (T s, about R s left)" per
+// 10 percent. Both give the time left once a stage is 5 % done (secondsLeft).
 void setProgressLines(bool on);
+// Time left in a stage at FRACTION done after ELAPSED seconds, at its rate so far; -1 below
+// 5 % or at the end.
+double secondsLeft(double elapsed, double fraction);
 class ProgressBar {
 public:
     explicit ProgressBar(bool enabled);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -230,11 +231,26 @@ TEST(AxisCli, ProgressLinesGoToStderrAndLeaveTheJsonAlone) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const nlohmann::json summary = nlohmann::json::parse(r.out);
     EXPECT_TRUE(summary.contains("medial_axis")) << r.out;
-    const std::regex line(R"(medialoop: medial spheres +(\d+)% \(\d+\.\d s\))");
+    const std::regex line(R"(medialoop: medial spheres +(\d+)% \((\d+\.\d) s(, about (\d+) s left)?\))");
     std::vector<int> percents;
+    std::vector<std::pair<int, double>> finishes;  // (percent, elapsed + time left) per line
+    double total = 0;
     for (const std::string& l : lines(r.err)) {
         std::smatch m;
-        if (std::regex_match(l, m, line)) percents.push_back(std::stoi(m[1].str()));
+        if (!std::regex_match(l, m, line)) continue;
+        const int percent = std::stoi(m[1].str());
+        percents.push_back(percent);
+        const double elapsed = std::stod(m[2].str());
+        // From 10 % to 90 % each line says how long is left; at 100 % none does.
+        EXPECT_EQ(m[4].matched, percent >= 10 && percent < 100) << l;
+        if (m[4].matched) finishes.emplace_back(percent, elapsed + std::stod(m[4].str()));
+        if (percent == 100) total = elapsed;
+    }
+    // From 30 % on, elapsed + left lands within a factor 2 of the stage's real length (each
+    // foot point costs about the same).
+    for (const auto& [percent, finish] : finishes) {
+        if (percent < 30 || total <= 2) continue;
+        EXPECT_NEAR(std::log2(std::max(finish, 0.5) / total), 0.0, 1.0) << "at " << percent << "%\n" << r.err;
     }
     ASSERT_GE(percents.size(), 3u) << r.err;  // the l = 6 sphere search takes seconds
     for (std::size_t i = 1; i < percents.size(); ++i) EXPECT_GT(percents[i], percents[i - 1]) << r.err;
