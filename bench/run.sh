@@ -7,6 +7,7 @@
 # and the generated icosphere level 3 at l = 4, with 1 and 2 threads (wall and user CPU time,
 # peak memory, time per stage), and the 1-vs-2-thread byte comparison of their outputs. The
 # meshes come from scripts/setup.sh (<build>/cgal-data/meshes).
+# CURVE=1 (or CURVE=only) adds the cost per foot point from l = 4 to l = 32 (see curve below).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin/medialoop}
@@ -36,8 +37,24 @@ large() {
     echo "$(basename "$mesh"): outputs byte-identical with 1 and 2 threads: $same"
   done
 }
+# CURVE=1 (or only CURVE=only): the cost per foot point from l = 4 to l = 32 on the first mesh,
+# 1 thread, user CPU time (steady under load), with the sphere stage on its own.
+curve() {
+  local mesh=${MESHES[0]}
+  echo "== cost per foot point, $mesh, 1 thread"
+  for level in 4 8 16 32; do
+    out="$TMP/curve-$level"; rm -rf "$out"
+    /usr/bin/time -f "%e %U %M" -o "$TMP/time" "$BIN" -q -j 1 axis "$mesh" -l "$level" --no-cache -o "$out"
+    read -r wall user kb < "$TMP/time"
+    n=$(j "$out/summary.json" "d['foot_points']")
+    spheres=$(j "$out/summary.json" "d['timings_s']['medial spheres']")
+    printf "l=%-2d %7d foot points: %6.2f s wall, %6.2f s user, %5.1f us user per foot point, spheres %5.1f us per foot point, peak %5.0f MiB\n" \
+      "$level" "$n" "$wall" "$user" "$(python3 -c "print(1e6*$user/$n)")" "$(python3 -c "print(1e6*$spheres/$n)")" "$(python3 -c "print($kb/1024)")"
+  done
+}
 [ -n "${LARGE:-}" ] && large
-[ "${LARGE:-}" = only ] && exit 0
+[ -n "${CURVE:-}" ] && curve
+[ "${LARGE:-}" = only ] || [ "${CURVE:-}" = only ] && exit 0
 
 for mesh in "${MESHES[@]}"; do
   echo "== $mesh"

@@ -294,6 +294,49 @@ TEST(MedialSpheres, BisectionAndShrinkingBallAgree) {
     EXPECT_GT(compared, 100);
 }
 
+// Starting the shrinking ball from the previous foot point's sphere (what the batch search
+// does) gives the sphere of a start from r0: same status, radius within 10 tau (1 + |grad R|),
+// in fewer radius steps; and a far-away or unrelated neighbour is harmless.
+TEST(MedialSpheres, NeighbourStartKeepsTheSphereAndSavesSteps) {
+    const ValidatedMesh vm = loadControlMesh(asset("eight400.off"));
+    MedialSphereOptions o;
+    LimitSurface surface(vm.mesh);
+    PatchBvh bvh(surface, o.startLevel);
+    Tessellation foot = tessellate(surface, 4);
+    const double tau = surface.diameter() * 1e-6;
+    const int n = int(foot.vertices.size());
+    int compared = 0, differ = 0, seededSteps = 0, plainSteps = 0;
+    double worst = 0;
+    for (int i = 1; i < n; i += 5)
+        for (int side : {-1, 1}) {
+            const MedialSphere prev = growMedialSphere(surface, bvh, foot.vertices[i - 1], side, o);
+            const MedialSphere far = growMedialSphere(surface, bvh, foot.vertices[(i + n / 2) % n], side, o);
+            const MedialSphere plain = growMedialSphere(surface, bvh, foot.vertices[i], side, o);
+            for (const MedialSphere* nb : {&prev, &far}) {
+                const MedialSphere seeded = growMedialSphere(surface, bvh, foot.vertices[i], side, o, nb);
+                ASSERT_EQ(seeded.status, plain.status) << "foot " << i << " side " << side;
+                if (plain.status == SphereStatus::Unbounded) continue;
+                ++compared;
+                const Vec3 p = foot.vertices[i].geom.p, nrm = foot.vertices[i].geom.normal() * double(side);
+                const Vec3 w = plain.touch - p;
+                const double gain = plain.status == SphereStatus::Converged
+                                        ? (w - plain.radius * nrm).norm() / std::max(std::abs(nrm.dot(w)), 1e-300)
+                                        : 1.0;
+                const double d = std::abs(seeded.radius - plain.radius) / (1 + gain);
+                worst = std::max(worst, d);
+                differ += d > 10 * tau;
+                // Never below the medial radius by more than the certification's tau.
+                EXPECT_GE(seeded.radius, plain.radius - 2 * tau * (1 + gain));
+                if (nb == &prev) seededSteps += seeded.iterations, plainSteps += plain.iterations;
+            }
+        }
+    std::printf("neighbour start: %d spheres, worst radius difference %.3g tau (1 + |grad R|), radius steps %d -> %d\n",
+                compared, worst / tau, plainSteps, seededSteps);
+    EXPECT_EQ(differ, 0);
+    EXPECT_GT(compared, 200);
+    EXPECT_LT(seededSteps, plainSteps);
+}
+
 TEST(MedialSpheres, SameResultWithOneOrTwoThreads) {
     const ValidatedMesh vm = loadControlMesh(asset("hand480.off"));
     auto run = [&](int threads) {

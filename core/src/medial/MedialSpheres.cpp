@@ -4,7 +4,10 @@
 #include "medialoop/base/Parameters.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/surface/PatchBvh.h"
+#include "base/CgalKernel.h"
 
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
 #include <Eigen/Eigenvalues>
 #include <tbb/parallel_for.h>
 
@@ -103,11 +106,27 @@ void makeUnbounded(MedialSphere& m, const SearchContext& c) {
 // centre, r <- |q - p|^2 / (2 <d, q - p>), until no surface point is closer than r - tau.
 // Every tangent ball through a surface point contains the medial ball, so r never drops
 // below the medial radius; it stops only at a certified empty ball.
-MedialSphere shrinkingBall(const SearchContext& c) {
+MedialSphere shrinkingBall(const SearchContext& c, const MedialSphere* neighbour) {
     MedialSphere m;
     const bool curvatureLimited = c.rho < c.r0;
     double r = std::min(c.r0, c.rho);
     bool touched = false, empty = false;
+    // A neighbouring foot point's touch point is a surface point like any the search finds: the
+    // tangent ball through it contains the medial ball, so it may start the shrinking where
+    // the neighbour's sphere ended instead of at r0 (seed 7.2.2). Only one farther than
+    // sqrt(tau D) from the foot point: nearer, its rounding would dominate <d, w>.
+    if (neighbour && neighbour->status == SphereStatus::Converged && neighbour->touchPatch >= 0) {
+        const Vec3 w = neighbour->touch - c.p;
+        const double h = 2 * c.d.dot(w);
+        if (h > 0 && w.squaredNorm() > c.tau * c.D && w.squaredNorm() / h < r) {
+            r = w.squaredNorm() / h;
+            m.touchPatch = neighbour->touchPatch;
+            m.touchU = neighbour->touchU;
+            m.touchV = neighbour->touchV;
+            m.touch = neighbour->touch;
+            touched = true;
+        }
+    }
     int it = 0;
     for (; it < kMaxSphereSteps; ++it) {
         const Vec3 centre = c.p + r * c.d;
@@ -219,9 +238,9 @@ SingularProximity singularProximity(const LimitSurface& surface, int patch, doub
 }
 
 MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot, int side,
-                              const MedialSphereOptions& options) {
+                              const MedialSphereOptions& options, const MedialSphere* neighbour) {
     const SearchContext c = makeContext(surface, bvh, foot, side, options);
-    MedialSphere m = options.search == RadiusSearch::Bisection ? bisection(c) : shrinkingBall(c);
+    MedialSphere m = options.search == RadiusSearch::Bisection ? bisection(c) : shrinkingBall(c, neighbour);
     // A focal sphere next to a singular EV is limited by the EV's unbounded curvature, not by a
     // regular point's: say so. At the EV itself every bounded sphere is (seed ch. 7.2.1).
     if (m.status != SphereStatus::Unbounded) {
@@ -230,6 +249,23 @@ MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, 
     }
     return m;
 }
+
+namespace {
+// The foot points in CGAL's Hilbert order (deterministic, unlike spatial_sort's random
+// rounds): consecutive ones are close, whatever the tessellation's numbering.
+std::vector<int> spatialOrder(const Tessellation& foot) {
+    std::vector<cgal::Point> points;
+    points.reserve(foot.vertices.size());
+    for (const SurfaceSample& v : foot.vertices) points.push_back(cgal::toPoint(v.geom.p));
+    // Keys of the property map's own key type, which CGAL's dimension dispatch matches.
+    using Map = CGAL::Pointer_property_map<cgal::Point>::type;
+    using Traits = CGAL::Spatial_sort_traits_adapter_3<cgal::Kernel, Map>;
+    std::vector<Traits::Point_3> keys(points.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = i;
+    CGAL::hilbert_sort(keys.begin(), keys.end(), Traits(CGAL::make_property_map(points)));
+    return std::vector<int>(keys.begin(), keys.end());
+}
+}  // namespace
 
 MedialSpheres computeMedialSpheres(const LimitSurface& surface, const PatchBvh& bvh, const Tessellation& foot,
                                    const MedialSphereOptions& options, const ProgressCallback& progress,
@@ -241,15 +277,23 @@ MedialSpheres computeMedialSpheres(const LimitSurface& surface, const PatchBvh& 
     out.inner.resize(n);
     out.outer.resize(n);
     StageProgress stage("medial spheres", n, progress, cancel);
-    // Gather/scatter: every foot point writes only its own two slots.
-    tbb::parallel_for(tbb::blocked_range<int>(0, n, 16), [&](const tbb::blocked_range<int>& range) {
-        for (int i = range.begin(); i != range.end(); ++i) {
-            stage.checkCancelled();  // per foot point: a chunk of 16 can take seconds
-            out.inner[i] = growMedialSphere(surface, bvh, foot.vertices[i], -1, options);
-            out.outer[i] = growMedialSphere(surface, bvh, foot.vertices[i], +1, options);
-        }
-        stage.step(range.size());
-    });
+    // Gather/scatter: every foot point writes only its own two slots. The foot points go in
+    // Hilbert order, and within a chunk each starts from its predecessor's sphere, a neighbour;
+    // the simple partitioner cuts the same chunks for any number of threads, so the result
+    // does not depend on it (nor on the scheduler).
+    const std::vector<int> order = spatialOrder(foot);
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, n, kSphereChunk),
+        [&](const tbb::blocked_range<int>& range) {
+            for (int j = range.begin(); j != range.end(); ++j) {
+                stage.checkCancelled();  // per foot point: a chunk can take seconds
+                const int i = order[j], prev = j > range.begin() ? order[j - 1] : -1;
+                out.inner[i] = growMedialSphere(surface, bvh, foot.vertices[i], -1, options, prev >= 0 ? &out.inner[prev] : nullptr);
+                out.outer[i] = growMedialSphere(surface, bvh, foot.vertices[i], +1, options, prev >= 0 ? &out.outer[prev] : nullptr);
+            }
+            stage.step(range.size());
+        },
+        tbb::simple_partitioner());
     stage.finish();
     return out;
 }

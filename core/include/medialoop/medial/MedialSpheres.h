@@ -63,8 +63,14 @@ struct SingularProximity {
 };
 SingularProximity singularProximity(const LimitSurface& surface, int patch, double u, double v);
 
-// One sphere, for tests and the explorer's readout. SIDE = -1 inner, +1 outer.
+// One sphere, for tests and the explorer's readout. SIDE = -1 inner, +1 outer. NEIGHBOUR: a
+// sphere of the same side at a nearby foot point, whose touch point starts the shrinking ball
+// (any converged sphere is valid; the result stays within tau of the medial radius).
 MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot, int side,
-                              const MedialSphereOptions& options);
+                              const MedialSphereOptions& options, const MedialSphere* neighbour = nullptr);
+
+// Foot points per chunk of the parallel sphere search; within a chunk each starts from its
+// predecessor's sphere, so the chunks are fixed (not the scheduler's) for reproducible output.
+constexpr int kSphereChunk = 16;
 
 }  // namespace medialoop
