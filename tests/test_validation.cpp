@@ -98,6 +98,7 @@ const std::vector<BadCase> kBadCases = {
     {"negative_list_count_binary.ply", "face 1 has a 'vertex_indices' list of 18446744073709551615 values"},
     {"integer_coordinate.ply", "vertex property 'z' has type int, expected float or double"},  // CGAL: null deref
     // CGAL looks a property up by name and dereferences a failed cast to the type it expects.
+    {"misnamed_format_keyword_binary.ply", "face 0 has a 'vertex_indices' list of 908080160 values"},  // fuzzer: CGAL reads line 2's format whatever its keyword
     {"list_coordinate.ply", "vertex property 'z' has type list uchar float, expected float or double"},  // fuzzer find
     {"list_halfedge_source.ply", "halfedge property 'source' has type list uchar uint, expected uint"},
     {"mixed_colour_types.ply", "vertex property 'green' has type float, expected uchar"},

@@ -356,7 +356,8 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
         std::istringstream words(line);
         std::string keyword;
         words >> keyword;
-        if (n == 1 && keyword == "format") {
+        if (n == 1) {
+            // CGAL takes the second line's second word as the format, whatever its first word is.
             std::string f;
             words >> f;
             format = f == "binary_little_endian" ? PlyFormat::LittleEndian
