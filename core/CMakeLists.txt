@@ -43,7 +43,7 @@ medialoop_layer(medial
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
 
 medialoop_layer(sampling
-  SOURCES src/sampling/EnclosingSphere.cpp src/sampling/EpsSampling.cpp src/sampling/EpsTriangulation.cpp
+  SOURCES src/sampling/EnclosingSphere.cpp src/sampling/CoveringRadius.cpp src/sampling/EpsSampling.cpp src/sampling/EpsTriangulation.cpp
           src/sampling/EpsAnalysis.cpp src/sampling/TriangleBudget.cpp
           src/sampling/EpsSizeEstimate.cpp src/sampling/TessellationRates.cpp src/sampling/LfsRemesh.cpp
           src/sampling/ReconstructionError.cpp

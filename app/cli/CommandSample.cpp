@@ -18,6 +18,7 @@ namespace fs = std::filesystem;
 
 nlohmann::json epsJson(const EpsSampling& e) {
     return {{"eps", e.eps},
+            {"criterion", toString(e.criterion)},
             {"samples", e.samples.size()},
             {"triangles", e.triangles.size()},
             {"max_depth", e.maxDepth},
@@ -37,6 +38,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto triangles = std::make_shared<long>(0);
     auto* sub = app.add_subcommand("sample", "eps-sample the limit surface and triangulate the samples");
     addPipelineOptions(sub, *a, true);
+    addCriterionOption(sub, *a);
     sub->add_option("--triangles", *triangles, "Instead of --eps: the eps whose mesh has at most N triangles, closest to N")
         ->check(CLI::PositiveNumber)
         ->excludes(sub->get_option("--eps"));
@@ -60,6 +62,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             ProgressBar bar(!g.quiet);
             EpsSamplingOptions o;
             o.tolExp = params.tolExp;
+            o.criterion = params.criterion;
             o.singularRadius = params.delta * r->surface->diameter();
             try {
                 fit = fitTriangleBudget(*r->surface, *r->lfs, *triangles, o, bar.callback(), &interruptToken());
@@ -109,6 +112,7 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto uniform = std::make_shared<int>(0);
     auto* sub = app.add_subcommand("analyze", "Check an eps-sampling on a finer tessellation; lfs convergence of the MA");
     addPipelineOptions(sub, *a, true);
+    addCriterionOption(sub, *a);
     sub->add_option("--analysis-level", *level, "Level of the independent check tessellation")
         ->check(rangeOf(kTessellationLevel))
         ->capture_default_str();

@@ -57,12 +57,21 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
     }
 }
 
+void addCriterionOption(CLI::App* sub, PipelineArgs& a) {
+    sub->add_option("--criterion", a.criterion,
+                    "When a sub-patch is eps-sampled: tight (sup of d(p, corners) - eps lfs(p) < 0, certified; "
+                    "docs/EPS_CRITERION.md) or seed (the seed's lfs(c) > 3r/eps, Eq. 3.13)")
+        ->check(CLI::IsMember({"seed", "tight"}))
+        ->capture_default_str();
+}
+
 std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g,
                                                       std::shared_ptr<const PipelineResult> previous) {
     a.params.useCache = !a.noCache;
     a.params.search = a.search == "bisection" ? RadiusSearch::Bisection : RadiusSearch::ShrinkingBall;
     a.params.evaluator = LimitSurface::parseEvaluator(a.evaluator);
     a.params.method = parseMedialMethod(a.method);
+    a.params.criterion = parseEpsCriterion(a.criterion);
     ProgressBar bar(!g.quiet);
     const bool first = previous == nullptr;
     const auto earlierTimings = first ? std::vector<std::pair<std::string, double>>{} : previous->timings;
@@ -128,6 +137,7 @@ void publishOutDir(StagedOutputFolder& out) {
 nlohmann::json paramsJson(const PipelineParams& p) {
     return {{"mesh", p.meshPath},   {"level", p.level},   {"singular_rings", p.singularRings}, {"start_level", p.startLevel},
             {"tol_exp", p.tolExp},  {"eps", p.eps}, {"delta_over_D", p.delta},       {"approx_level_smooth", p.approxLevelSmooth},
+            {"criterion", toString(p.criterion)},
             {"search", p.search == RadiusSearch::Bisection ? "bisection" : "shrinking"},
             {"evaluator", LimitSurface::toString(p.evaluator)}, {"method", toString(p.method)}};
 }

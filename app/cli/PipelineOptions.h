@@ -13,10 +13,13 @@ struct PipelineArgs {
     std::string search = "shrinking";
     std::string evaluator = "bfr";
     std::string method = "smooth";  // --method (Pipeline.h's MedialMethod)
+    std::string criterion = "tight";  // --criterion (EpsSampling.h's EpsCriterion)
     bool force = false;  // --force: run even above the size limit (SizeGuard.h)
 };
 
 void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps);
+// --criterion seed|tight, for the commands that run the eps-sampling.
+void addCriterionOption(CLI::App* sub, PipelineArgs& a);
 
 // Runs the pipeline with a progress bar, reusing the stages of PREVIOUS (then the mesh's
 // warnings, already printed, are not repeated); throws InputError with the stage's message.

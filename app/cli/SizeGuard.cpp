@@ -23,6 +23,7 @@ void checkCountLimit(const std::string& flag, const std::string& value, double c
 double checkEpsSamplingSize(const PipelineResult& r, double eps, bool force) {
     EpsSamplingOptions o;
     o.eps = eps;
+    o.criterion = r.params.criterion;
     o.tolExp = r.params.tolExp;
     o.singularRadius = r.params.delta * r.surface->diameter();
     const double estimate = estimateEpsTriangles(*r.surface, *r.lfs, o, &interruptToken());

@@ -50,9 +50,10 @@ const AxisRun& axisOf(const std::string& name) {
     return it->second;
 }
 
-EpsSampling sample(const AxisRun& run, double eps) {
+EpsSampling sample(const AxisRun& run, double eps, EpsCriterion criterion = EpsSamplingOptions{}.criterion) {
     EpsSamplingOptions o;
     o.eps = eps;
+    o.criterion = criterion;
     return computeEpsSampling(*run.surface, *run.lfs, o);
 }
 
@@ -188,7 +189,10 @@ TEST_P(EpsSamplingCase, IsEpsSamplingAndTriangulationIsClosedOutwardAndEmbedded)
     // Outward, and close to the volume of a fine uniform tessellation of the same surface.
     const double vol = signedVolume(m), volRef = signedVolume(tessellate(*run.surface, 16).mesh());
     EXPECT_GT(vol, 0);
-    EXPECT_NEAR(vol / volRef, 1.0, 0.05);
+    // The triangulation's chordal error grows as (eps lfs)^2 / lfs: the seed's samplings (about 3x
+    // denser than needed) stayed within 5 %, the tight criterion's within 6.7 % at eps = 1
+    // (cuboid), 1.8 % at 0.5 (torus) and 0.4 % at 0.2.
+    EXPECT_NEAR(vol / volRef, 1.0, std::max(0.01, 0.1 * c.eps * c.eps));
     EXPECT_FALSE(selfIntersects(m));
     std::printf("  mesh checks %.2f s: volume %.5g (uniform level 16: %.5g), min triangle area %.3g D^2\n",
                 secondsSince(t0), vol, volRef, minArea / (D * D));
@@ -205,8 +209,9 @@ INSTANTIATE_TEST_SUITE_P(Shapes, EpsSamplingCase,
                                            EpsCase{"cuboid", 0.2, 63}),
                          caseName);
 
-// Test 2: the split test lfs(c) > 3 r / eps only gets harder as eps shrinks, so the samplings
-// are nested: more samples, and every sample of the coarser one is in the finer one.
+// Test 2: either split test (lfs(c) > 3 r / eps, or the tight one of docs/EPS_CRITERION.md)
+// only gets harder as eps shrinks, so the samplings are nested: more samples, and every sample
+// of the coarser one is in the finer one.
 class EpsMonotone : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EpsMonotone, SmallerEpsNeverGivesFewerSamplesAndNestsTheLargerOnes) {
@@ -239,7 +244,11 @@ class EpsDensity : public ::testing::TestWithParam<std::pair<const char*, double
 
 TEST_P(EpsDensity, DepthIsHigherWhereLfsIsSmaller) {
     const auto [shape, e] = GetParam();
-    const EpsSampling eps = sample(axisOf(shape), e);
+    // Depth as the measure of density is the seed's: its test depends on the sub-patch's size
+    // and lfs only. The tight test also depends on where in a patch lfs is smallest, so on the
+    // cuboid (patches of several sizes) the depth of the tight samplings does not order by lfs
+    // (their ratios, tested above, do).
+    const EpsSampling eps = sample(axisOf(shape), e, EpsCriterion::Seed);
     std::vector<std::pair<double, int>> byLfs;
     for (const auto& s : eps.samples) byLfs.emplace_back(s.lfs, s.depth);
     std::sort(byLfs.begin(), byLfs.end());

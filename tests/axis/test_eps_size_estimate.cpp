@@ -40,14 +40,17 @@ class EpsSizeEstimateCase : public ::testing::TestWithParam<SizeCase> {};
 TEST_P(EpsSizeEstimateCase, IsWithinAFactorTwoOfTheSampling) {
     const SizeCase c = GetParam();
     const AxisRun& run = axisOf(c.shape);
-    EpsSamplingOptions o;
-    o.eps = c.eps;
-    const double estimate = estimateEpsTriangles(*run.surface, *run.lfs, o);
-    const double actual = double(computeEpsSampling(*run.surface, *run.lfs, o).triangles.size());
-    std::printf("%s eps %.3g: estimate %.0f, sampling %.0f triangles (ratio %.2f)\n", c.shape, c.eps, estimate, actual,
-                estimate / actual);
-    EXPECT_LT(estimate, 2 * actual);
-    EXPECT_GT(estimate, 0.5 * actual);
+    for (EpsCriterion criterion : {EpsCriterion::Seed, EpsCriterion::Tight}) {
+        EpsSamplingOptions o;
+        o.eps = c.eps;
+        o.criterion = criterion;
+        const double estimate = estimateEpsTriangles(*run.surface, *run.lfs, o);
+        const double actual = double(computeEpsSampling(*run.surface, *run.lfs, o).triangles.size());
+        std::printf("%s eps %.3g, %s criterion: estimate %.0f, sampling %.0f triangles (ratio %.2f)\n", c.shape,
+                    c.eps, toString(criterion), estimate, actual, estimate / actual);
+        EXPECT_LT(estimate, 2 * actual) << toString(criterion);
+        EXPECT_GT(estimate, 0.5 * actual) << toString(criterion);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, EpsSizeEstimateCase,

@@ -59,6 +59,7 @@ TEST_P(RemeshShapes, ClosedWellShapedAndAnEpsSample) {
         EpsSamplingOptions so;
         so.eps = eps;
         so.singularRadius = o.singularRadius;
+        so.criterion = EpsCriterion::Seed;  // the comparison of the issue: the seed's sampling
         const EpsSampling seed = computeEpsSampling(*run.surface, *run.lfs, so);
         std::printf("%s eps %.2f: remesh %zu triangles (sample: %zu), min angle %.1f, %.1f%% >= 25 deg; max ratio "
                     "%.3f, %ld violations\n",

@@ -125,9 +125,10 @@ TEST(SampleCli, TriangleBudgetIsMetFromBelow) {
 
 TEST(SampleCli, BudgetBelowEpsOneIsAOneLineError) {
     TempDir t;
-    // hand480 needs ~28,000 triangles at eps = 1: 3500 cannot be met with eps in (0, 1].
+    // With the seed's criterion hand480 needs ~28,000 triangles at eps = 1: 3500 cannot be met
+    // with eps in (0, 1]. (The tight criterion needs ~3200 there, so 3500 is met: below.)
     const fs::path err = t.path / "err.txt";
-    EXPECT_EQ(runQuiet("sample " + kHand + " -l 3 --triangles 3500" + t.cache() + " -o " + t.str("o"), err), 2);
+    EXPECT_EQ(runQuiet("sample " + kHand + " -l 3 --criterion seed --triangles 3500" + t.cache() + " -o " + t.str("o"), err), 2);
     const std::vector<std::string> e = lines(slurp(err));
     ASSERT_EQ(e.size(), 1u) << slurp(err);
     EXPECT_EQ(e[0].rfind("medialoop: error: ", 0), 0u) << e[0];
@@ -135,6 +136,12 @@ TEST(SampleCli, BudgetBelowEpsOneIsAOneLineError) {
     EXPECT_NE(e[0].find("3500"), std::string::npos) << e[0];
     EXPECT_NE(e[0].find("eps = 1"), std::string::npos) << e[0];
     EXPECT_FALSE(fs::exists(t.path / "o" / "summary.json"));
+    // The default (tight) criterion meets the seed's headline budget on the default mesh.
+    ASSERT_EQ(runQuiet("sample " + kHand + " -l 3 --triangles 3500" + t.cache() + " -o " + t.str("tight")), 0);
+    const nlohmann::json j = readJson(t.path / "tight" / "summary.json");
+    EXPECT_EQ(j.at("parameters").at("criterion").get<std::string>(), "tight");
+    EXPECT_EQ(j.at("sampling").at("criterion").get<std::string>(), "tight");
+    EXPECT_LE(j.at("sampling").at("triangles").get<long>(), 3500);
 }
 
 TEST(AnalyzeCli, WritesAnalysisWithoutViolationsAndLfsRmse) {

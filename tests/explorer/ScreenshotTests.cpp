@@ -313,7 +313,7 @@ TEST_F(ExplorerScreenshots, LfsColourMap) {
 }
 
 TEST_F(ExplorerScreenshots, EpsSamplingDepth) {
-    const Image img = render("eps-depth", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers eps");
+    const Image img = render("eps-depth", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers eps --eps 0.25");
     compare("eps-depth", img, [](const Image& im) {
         EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
         EXPECT_GE(hueBins(im, 0.003, 0.3f), 2) << "depth colours";
@@ -326,7 +326,7 @@ TEST_F(ExplorerScreenshots, EpsSamplingDepth) {
 // back, SurfaceLayer) makes the eps mesh win.
 TEST_F(ExplorerScreenshots, EpsMeshOverTheSurfaceDoesNotZFight) {
     const std::string hand = (fs::path(SCREENSHOT_DIR).parent_path() / "assets" / "hand480.off").string();
-    const Image img = render("eps-over-surface", "--mesh '" + hand + "' --layers surface,eps --eps 1", 900, 700);
+    const Image img = render("eps-over-surface", "--mesh '" + hand + "' --layers surface,eps --eps 0.25", 900, 700);
     compare("eps-over-surface", img, [](const Image& im) {
         long shape = 0, grey = 0;
         for (int i = 0; i < im.pixels(); ++i) {

@@ -163,12 +163,14 @@ std::shared_ptr<const PipelineResult> runPipeline(
             }
         }
         if (params.computeSampling) {
-            const bool sameEps = sameAxis && prev->eps && pp->eps == params.eps && pp->delta == params.delta;
+            const bool sameEps = sameAxis && prev->eps && pp->eps == params.eps && pp->delta == params.delta &&
+                                 pp->criterion == params.criterion;
             if (sameEps) res->eps = prev->eps;
             else {
                 timed("eps sampling", [&] {
                     EpsSamplingOptions o;
                     o.eps = params.eps;
+                    o.criterion = params.criterion;
                     o.tolExp = params.tolExp;
                     o.singularRadius = params.delta * res->surface->diameter();
                     res->eps = std::make_shared<EpsSampling>(

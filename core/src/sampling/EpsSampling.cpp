@@ -62,6 +62,10 @@ PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch,
             if ((c - p).norm() + r <= delta) return true;
         return false;
     };
+    // Corner positions of a sub-patch are evaluated here and, for edge samples, again by the
+    // neighbour that owns them: a hair of slack covers the round-off between the two.
+    CertifiedMaxOptions cover = o.cover;
+    cover.pad = std::max(cover.pad, 1e-9 * s.diameter());
     struct Item { Key a, b, c; int depth; };
     const Key A{0, 0}, B{kScale, 0}, C{0, kScale};
     out.depth[A] = out.depth[B] = out.depth[C] = 0;
@@ -84,6 +88,9 @@ PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch,
             continue;
         }
         ++out.subTriangles;
+        // Tight: the certified cover (Eq. T) or, failing it, the seed's Eq. (3.13), so that the
+        // tight criterion accepts every sub-patch the seed's accepts (never more samples).
+        if (o.criterion == EpsCriterion::Tight && epsCovered(s, lfs, patch, ua, ub, uc, o.eps, cover)) continue;
         const EnclosingSphere ball = enclosingSphere(s, patch, ua, ub, uc, centreLevel, tau);
         if (lfs.lfs(ball.centre) > 3 * ball.radius / o.eps) continue;  // Eq. (3.13) holds
         if (withinDelta(ball.centre, ball.radius)) {
@@ -136,6 +143,14 @@ TriMesh EpsSampling::mesh() const {
     return m;
 }
 
+const char* toString(EpsCriterion c) { return c == EpsCriterion::Seed ? "seed" : "tight"; }
+
+EpsCriterion parseEpsCriterion(const std::string& name) {
+    if (name == "seed") return EpsCriterion::Seed;
+    if (name == "tight") return EpsCriterion::Tight;
+    throw InputError("unknown eps criterion '" + name + "' (seed or tight)");
+}
+
 double singularRadius(const EpsSamplingOptions& o, double diameter) {
     return o.singularRadius > 0 ? o.singularRadius : 1000 * tauMesh(diameter, o.tolExp);
 }
@@ -179,6 +194,7 @@ EpsSampling computeEpsSampling(const LimitSurface& s, const LfsOracle& lfs,
     // 3. Global vertex ids: control vertices, then edge samples, then interiors.
     EpsSampling out;
     out.eps = o.eps;
+    out.criterion = o.criterion;
     const int V = int(ctrl.points.size());
     out.samples.resize(V);
     std::vector<char> assigned(V, 0);

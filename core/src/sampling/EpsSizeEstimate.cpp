@@ -18,6 +18,10 @@ namespace {
 // 1.16 (torus 24x12, 0.5, 0.2), 0.96, 0.99 (eight400, 0.5, 0.25), 1.19, 1.20 (hand480, 0.5,
 // 0.25); 25 centres them. tests/axis/test_eps_size_estimate.cpp keeps them within 2x.
 constexpr double kTrianglesPerUnit = 25.0;
+// The tight criterion (docs/EPS_CRITERION.md) needs about this many times fewer triangles than
+// the seed's at the same eps: measured 8.7-10.2 on eight400 and hand480, 4.0-5.7 on the torus
+// 24x12 (eps 1, 0.5, 0.25); 8 keeps both within the factor 2 of the tests.
+constexpr double kTightGain = 8.0;
 
 // About 20000 estimate triangles in all: enough to resolve lfs per patch, fast to query.
 int estimateLevel(int patches) {
@@ -54,11 +58,12 @@ double estimateEpsTriangles(const LimitSurface& s, const LfsOracle& lfs, const E
     const double tau = tauMesh(s.diameter(), o.tolExp);
     const double delta = singularRadius(o, s.diameter());
     const std::vector<Vec3> singular = singularLimitPoints(s);
-    // The radius a sub-triangle must get down to at X: eps lfs / 3, but no smaller than the
+    // The radius a sub-triangle must get down to at X: eps lfs / 3 (seed), but no smaller than the
     // sampling goes (sub-triangles thinner than tau are dropped; inside a delta-disk a
     // sub-triangle stops once its ball fits in the disk).
     auto radiusAt = [&](const Vec3& x, double l) {
-        double r = o.eps * l / 3;
+        // Seed: r <= eps lfs / 3; tight: the same count divided by kTightGain (r scaled by its root).
+        double r = o.eps * l / 3 * (o.criterion == EpsCriterion::Tight ? std::sqrt(kTightGain) : 1.0);
         for (const Vec3& p : singular)
             if ((x - p).norm() < delta) r = std::max(r, 0.5 * delta);
         return std::max(r, tau);

@@ -4,6 +4,7 @@
 // stage whose inputs did not change. PipelineWorker.h runs it in a background thread.
 #include "medialoop/medial/LfsOracle.h"
 #include "medialoop/mesh/MeshValidation.h"
+#include "medialoop/sampling/EpsSampling.h"
 #include "medialoop/surface/SelfIntersection.h"
 
 #include <functional>
@@ -28,6 +29,7 @@ struct PipelineParams {
     int startLevel = 16;      // l': Newton start values
     int tolExp = 6;           // m: tau_mesh = D 10^-m
     double eps = 0.5;         // eps in (0, 1]
+    EpsCriterion criterion = EpsCriterion::Tight;  // when a sub-patch is done (EpsSampling.h)
     double delta = 0;         // radius of the unproven disks around singular EVs, in units of D (0: 1000 tau)
     int approxLevelSmooth = 6;
     LimitSurface::Evaluator evaluator = LimitSurface::Evaluator::Bfr;  // Bfr (Gregory caps) or exact Loop

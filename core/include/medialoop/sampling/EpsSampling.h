@@ -1,15 +1,27 @@
 #pragma once
 // eps-sampling of the limit surface (seed ch. 3.4) and its triangulation (ch. 3.5): each
-// patch's (u, v) domain is split 1-to-4 until an enclosing ball B(c, r) of every
-// sub-patch satisfies lfs(c) > 3 r / eps; the samples are triangulated per patch by a
-// constrained Delaunay triangulation with the shared control edges as constraints.
+// patch's (u, v) domain is split 1-to-4 until every sub-patch passes the criterion: the
+// seed's (an enclosing ball B(c, r) with lfs(c) > 3 r / eps, Eq. 3.13) or the tight one
+// (sup over the sub-patch of d(p, corners) - eps lfs(p) < 0, certified; docs/EPS_CRITERION.md).
+// The samples are triangulated per patch by a constrained Delaunay triangulation with the
+// shared control edges as constraints.
 #include "medialoop/medial/LfsOracle.h"
+#include "medialoop/sampling/CoveringRadius.h"
 #include "medialoop/surface/PatchSampleGrid.h"
+
+#include <string>
 
 namespace medialoop {
 
+// When a sub-patch needs no further split (docs/EPS_CRITERION.md).
+enum class EpsCriterion { Seed, Tight };
+const char* toString(EpsCriterion c);                      // "seed", "tight"
+EpsCriterion parseEpsCriterion(const std::string& name);  // throws InputError
+
 struct EpsSamplingOptions {
     double eps = 0.5;
+    EpsCriterion criterion = EpsCriterion::Tight;
+    CertifiedMaxOptions cover;  // the tight criterion's certified maximisation
     int tolExp = 6;        // tau_mesh = D 10^-m for discarding degenerate sub-triangles
     int centreLevel = 8;   // sampling of a sub-patch for its enclosing-ball centre
     int maxDepth = 20;     // hard stop against sharp features (counted, not silent)
@@ -33,12 +45,13 @@ struct EpsSampling {
     std::vector<EpsSample> samples;  // each surface point once (shared edges and corners too)
     std::vector<Tri> triangles;      // closed, oriented like the control mesh
     int maxDepth = 0;
-    long subTriangles = 0;           // enclosing-ball tests made
+    long subTriangles = 0;           // sub-triangles tested (by either criterion)
     long discarded = 0;              // sub-triangles thinner than tau_mesh
     long depthCapped = 0;            // sub-triangles still failing at maxDepth
+    EpsCriterion criterion = EpsCriterion::Tight;  // the one it was computed with
     double singularRadius = 0;       // delta actually used (absolute)
     int singularVertices = 0;        // singular extraordinary vertices (delta-disks)
-    long unproven = 0;               // sub-triangles within delta of one, left failing Eq. (3.13)
+    long unproven = 0;               // sub-triangles within delta of one, left failing the criterion
     TriMesh mesh() const;
 };
 

@@ -5,7 +5,8 @@
 // the integral of dA / (eps lfs)^2 times a constant: it grows as eps^-2. The estimate
 // integrates lfs over a coarse uniform tessellation, with the same floors as the sampling
 // (the delta-disks around singular EVs, the tau_mesh cut-off), so that a user asking for
-// eps = 1e-6 is told "~10^13 triangles" in a second instead of waiting for hours.
+// eps = 1e-6 is told "~10^13 triangles" in a second instead of waiting for hours. The tight
+// criterion's count is the seed's divided by a measured gain (EpsSizeEstimate.cpp).
 #include "medialoop/sampling/EpsSampling.h"
 
 namespace medialoop {
