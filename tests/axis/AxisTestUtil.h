@@ -3,6 +3,7 @@
 // references (dense tessellations, kd-tree nearest neighbours) independent of the search.
 #include "medialoop/medial/LfsOracle.h"
 #include "medialoop/mesh/MeshValidation.h"
+#include "medialoop/mesh/ShapeGenerators.h"
 #include "medialoop/surface/PatchBvh.h"
 #include "medialoop/surface/Tessellation.h"
 #include "support/TestFiles.h"
@@ -11,8 +12,10 @@
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace axistest {
 using namespace medialoop;
@@ -37,6 +40,21 @@ inline AxisRun runAxis(const TriMesh& mesh, int level, MedialSphereOptions o = {
     r.axis = buildMedialAxis(r.foot, r.spheres);
     r.lfs = std::make_unique<LfsOracle>(r.axis);
     return r;
+}
+
+// A bundled mesh by name (assets/NAME.off), or "torus" / "torus24x12": the 24 x 12 torus
+// R = 3, r = 1.
+inline TriMesh namedShape(const std::string& name) {
+    if (name == "torus" || name == "torus24x12") return makeTorus(3, 1, 24, 12);
+    return loadControlMesh(asset(name + ".off")).mesh;
+}
+
+// runAxis(namedShape(NAME), LEVEL), computed once per test program and then shared.
+inline const AxisRun& sharedAxis(const std::string& name, int level) {
+    static std::map<std::pair<std::string, int>, AxisRun> runs;
+    auto it = runs.find({name, level});
+    if (it == runs.end()) it = runs.emplace(std::make_pair(name, level), runAxis(namedShape(name), level)).first;
+    return it->second;
 }
 
 // Nearest-neighbour queries over a point set (CGAL kd-tree).

@@ -19,17 +19,7 @@ namespace {
 
 constexpr int kFootLevel = 3;
 
-TriMesh shapeMesh(const std::string& name) {
-    if (name == "torus") return makeTorus(3, 1, 24, 12);
-    return loadControlMesh(asset(name + ".off")).mesh;
-}
-
-const AxisRun& axisOf(const std::string& name) {
-    static std::map<std::string, AxisRun> runs;
-    auto it = runs.find(name);
-    if (it == runs.end()) it = runs.emplace(name, runAxis(shapeMesh(name), kFootLevel)).first;
-    return it->second;
-}
+const AxisRun& axisOf(const std::string& name) { return sharedAxis(name, kFootLevel); }
 
 }  // namespace
 

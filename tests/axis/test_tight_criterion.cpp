@@ -25,17 +25,7 @@ namespace {
 
 constexpr int kFootLevel = 3;  // as test_eps_sampling.cpp: coarse medial axis, for speed
 
-TriMesh shapeMesh(const std::string& name) {
-    if (name == "torus24x12") return makeTorus(3, 1, 24, 12);
-    return loadControlMesh(asset(name + ".off")).mesh;
-}
-
-const AxisRun& axisOf(const std::string& name) {
-    static std::map<std::string, AxisRun> runs;
-    auto it = runs.find(name);
-    if (it == runs.end()) it = runs.emplace(name, runAxis(shapeMesh(name), kFootLevel)).first;
-    return it->second;
-}
+const AxisRun& axisOf(const std::string& name) { return sharedAxis(name, kFootLevel); }
 
 EpsSampling sample(const AxisRun& run, double eps, EpsCriterion c) {
     EpsSamplingOptions o;
@@ -184,7 +174,7 @@ TEST(TightCriterion, CriterionNamesRoundTrip) {
 // a guarantee (run with --gtest_also_run_disabled_tests).
 TEST(TightCriterion, DISABLED_AgainstAFinerOracle) {
     const AxisRun& run = axisOf("eight400");
-    const AxisRun fine = runAxis(shapeMesh("eight400"), 5);
+    const AxisRun fine = runAxis(namedShape("eight400"), 5);
     for (double eps : {1.0, 0.5})
         for (EpsCriterion c : {EpsCriterion::Seed, EpsCriterion::Tight}) {
             const EpsSampling s = sample(run, eps, c);
