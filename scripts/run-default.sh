@@ -33,4 +33,5 @@ render surface,lfs ui "--ui"
 # Gregory caps; and lfs(exact) - lfs(Bfr) on the surface.
 render ev-panel,ma-inner-status,surface,gregory ev_panel "--ui --compare --opacity surface=0.3"
 render lfs-diff,extraordinary lfs_diff
+render ma-inner,surface slice "--slice --clip 0,90,0.28 --pick-vertex 126 --opacity surface=0.35"
 echo "main job done: results in $OUT/ (axis/, sample/, *.png)"
