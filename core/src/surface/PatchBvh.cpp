@@ -5,6 +5,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/squared_distance_3.h>
 #include <Eigen/LU>
 #include <boost/iterator/counting_iterator.hpp>
@@ -71,10 +72,13 @@ struct CoarseLevel {
     int level = 1;
     std::vector<int> vertices;  // grid sample index of each coarse vertex
     std::vector<Tri> triangles;  // over coarse vertex indices
+    // Per triangle, the triangles of the next finer level (or of the grid, after the finest
+    // coarse level) that tile it: the regions a descent visits below it.
+    std::vector<std::vector<int>> children;
 };
 
 // Best-first queue entry: a lower bound on patch K's distance from the query, from the bound
-// of STAGE (0 surface box, 1..coarse levels, then the grid itself).
+// of STAGE (0 surface box, 1 coarsest level, the last: the grid itself, see finalBound).
 struct PendingPatch {
     double lb;
     int patch;
@@ -84,9 +88,12 @@ struct PendingPatch {
     }
 };
 
-double triangleSquaredDistance(const Kernel::Point_3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
-    return CGAL::squared_distance(q, Kernel::Triangle_3({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()},
-                                                        {c.x(), c.y(), c.z()}));
+// Plain double arithmetic: a bound's round-off is far below the 1e-9 D every sag carries, and
+// the filtered predicates of Epick cost a third of a certification.
+using PlainKernel = CGAL::Simple_cartesian<double>;
+double triangleSquaredDistance(const PlainKernel::Point_3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+    return CGAL::squared_distance(q, PlainKernel::Triangle_3({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()},
+                                                             {c.x(), c.y(), c.z()}));
 }
 
 }  // namespace
@@ -109,25 +116,65 @@ struct PatchBvh::Impl {
     std::vector<Kernel::Point_3> patchCentres;
     std::unique_ptr<cgal::IndexedTree> centreTree;
 
-    // Lower bound on the distance from Q to patch K at stage S >= 1 (see PendingPatch).
-    double stageBound(const PatchSampleGrid& g, int k, int s, const Kernel::Point_3& q) const {
+    // Lower bound on the distance from Q to patch K from its coarsest level (stage 1; the patch
+    // has coarse levels).
+    double coarsestBound(const PatchSampleGrid& g, int k, const Kernel::Point_3& query) const {
+        const PlainKernel::Point_3 q(query.x(), query.y(), query.z());
         const auto& P = g.positions[k];
-        const auto& levels = coarse[g.patchDomain[k]];
+        const CoarseLevel& c = coarse[g.patchDomain[k]].front();
         double d2 = std::numeric_limits<double>::infinity();
-        double levelSag;
-        if (s <= int(levels.size())) {
-            const CoarseLevel& c = levels[s - 1];
-            for (const Tri& t : c.triangles)
-                d2 = std::min(d2, triangleSquaredDistance(q, P[c.vertices[t[0]]], P[c.vertices[t[1]]], P[c.vertices[t[2]]]));
-            levelSag = coarseSag[k][s - 1];
-        } else {
-            for (const Tri& t : g.domain(k).triangles)
-                d2 = std::min(d2, triangleSquaredDistance(q, P[t[0]], P[t[1]], P[t[2]]));
-            levelSag = sag[k];
-        }
-        return std::max(0.0, std::sqrt(d2) - levelSag);
+        for (const Tri& t : c.triangles)
+            d2 = std::min(d2, triangleSquaredDistance(q, P[c.vertices[t[0]]], P[c.vertices[t[1]]], P[c.vertices[t[2]]]));
+        return std::max(0.0, std::sqrt(d2) - coarseSag[k].front());
     }
     int finalStage(const PatchSampleGrid& g, int k) const { return int(coarse[g.patchDomain[k]].size()) + 1; }
+
+    // The final stage's bound, min over grid triangles of d(Q, triangle) - sag, found by descending
+    // the coarse levels region by region: a region's coarse bound never exceeds the bound of a
+    // grid triangle inside it (which lies within the level's sag of the coarse triangle tiling
+    // it), so a region at THRESHOLD or beyond, or beyond the smallest bound found so far, is
+    // skipped. The full minimum when that is below THRESHOLD, else THRESHOLD; the patch search
+    // discards those either way, so it pops the same patches in the same order as with a full
+    // measurement, for a sixth of the triangles (hand480, l = 8). (Depth first: a best-first
+    // heap measured fewer triangles and ran slower.)
+    double finalBound(const PatchSampleGrid& g, int k, const Kernel::Point_3& query, double threshold) const {
+        const PlainKernel::Point_3 q(query.x(), query.y(), query.z());
+        const auto& P = g.positions[k];
+        const auto& levels = coarse[g.patchDomain[k]];
+        const auto& grid = g.domain(k).triangles;
+        const int L = int(levels.size());
+        double best = threshold;
+        auto gridBound = [&](int t) {
+            const Tri& tri = grid[t];
+            return std::sqrt(triangleSquaredDistance(q, P[tri[0]], P[tri[1]], P[tri[2]])) - sag[k];
+        };
+        if (L == 0) {
+            for (int t = 0; t < int(grid.size()); ++t) best = std::min(best, gridBound(t));
+            return std::max(0.0, best);
+        }
+        // Depth first over (level, triangle); the grid's triangles are level L.
+        thread_local std::vector<std::pair<int, int>> stack;  // no allocation per query
+        stack.clear();
+        for (int t = 0; t < int(levels[0].triangles.size()); ++t) stack.emplace_back(0, t);
+        while (!stack.empty()) {
+            const auto [l, t] = stack.back();
+            stack.pop_back();
+            const CoarseLevel& c = levels[l];
+            const Tri& tri = c.triangles[t];
+            const double limit = best;
+            const double b = std::sqrt(triangleSquaredDistance(q, P[c.vertices[tri[0]]], P[c.vertices[tri[1]]],
+                                                               P[c.vertices[tri[2]]])) - coarseSag[k][l];
+            if (!(b < limit)) continue;
+            for (int child : c.children[t]) {
+                if (l + 1 < L) {
+                    stack.emplace_back(l + 1, child);
+                } else {
+                    best = std::min(best, gridBound(child));
+                }
+            }
+        }
+        return std::max(0.0, best);
+    }
 };
 
 PatchBvh::~PatchBvh() = default;
@@ -225,6 +272,32 @@ void PatchBvh::buildCertificationBounds() {
             }
             impl_->coarse[di].push_back(std::move(c));
             where[di].push_back(std::move(at));
+        }
+        // Each finer triangle (coarse, then the grid's) under the coarser triangle holding its
+        // centroid: the levels divide one another, so it lies wholly inside it.
+        auto& levels = impl_->coarse[di];
+        for (std::size_t l = 0; l < levels.size(); ++l) {
+            CoarseLevel& parent = levels[l];
+            parent.children.assign(parent.triangles.size(), {});
+            const bool toGrid = l + 1 == levels.size();
+            const std::vector<Tri>& fine = toGrid ? dom.triangles : levels[l + 1].triangles;
+            auto fineUv = [&](int v) { return toGrid ? dom.uv[v] : dom.uv[levels[l + 1].vertices[v]]; };
+            for (int f = 0; f < int(fine.size()); ++f) {
+                const Vec2 x = (fineUv(fine[f][0]) + fineUv(fine[f][1]) + fineUv(fine[f][2])) / 3;
+                int bestT = 0;
+                double bestOut = std::numeric_limits<double>::infinity();
+                for (int t = 0; t < int(parent.triangles.size()); ++t) {
+                    const Vec2 a = dom.uv[parent.vertices[parent.triangles[t][0]]],
+                               b = dom.uv[parent.vertices[parent.triangles[t][1]]],
+                               d = dom.uv[parent.vertices[parent.triangles[t][2]]];
+                    Eigen::Matrix2d A;
+                    A << b - a, d - a;
+                    const Vec2 w = A.inverse() * (x - a);
+                    const double out = -std::min({0.0, 1 - w.x() - w.y(), w.x(), w.y()});
+                    if (out < bestOut) bestOut = out, bestT = t;
+                }
+                parent.children[bestT].push_back(f);
+            }
         }
     }
     // The grid interpolant minus a coarse level's is linear on every grid triangle, so its
@@ -335,7 +408,7 @@ struct BallCollector {
         if (!(lbBox < radius)) return;
         const int k = p.id();
         const int stage = impl.finalStage(grid, k) > 1 ? 1 : 0;
-        const double lb = stage ? std::max(lbBox, impl.stageBound(grid, k, 1, c)) : lbBox;
+        const double lb = stage ? std::max(lbBox, impl.coarsestBound(grid, k, c)) : lbBox;
         if (lb < radius) out.push_back({lb, k, stage});
     }
     template <class Node> bool do_intersect(const Kernel::Point_3&, const Node& node) const {
@@ -364,10 +437,13 @@ SurfaceHit PatchBvh::search(const Vec3& q, double radius, const ClosestPointOpti
         const PendingPatch top = heap.back();
         heap.pop_back();
         if (top.lb >= best.distance) break;  // no patch left can be closer
-        if (top.stage < impl_->finalStage(grid_, top.patch)) {
-            const double lb = std::max(top.lb, impl_->stageBound(grid_, top.patch, top.stage + 1, c));
+        const int last = impl_->finalStage(grid_, top.patch);
+        if (top.stage < last) {
+            // The intermediate stages' bounds never exceed the final one, so jumping to it pops
+            // the patches for the closest-point search in the same order.
+            const double lb = std::max(top.lb, impl_->finalBound(grid_, top.patch, c, best.distance));
             if (lb < best.distance) {
-                heap.push_back({lb, top.patch, top.stage + 1});
+                heap.push_back({lb, top.patch, last});
                 std::push_heap(heap.begin(), heap.end(), later);
             }
             continue;
