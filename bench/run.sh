@@ -5,7 +5,8 @@
 # satisfy the same eps-condition.   Usage: bash bench/run.sh [MESH ...]
 # LARGE=1 (or only LARGE=only) adds the issue-11 figures: CGAL's armadillo and bunny00 at l = 1
 # and the generated icosphere level 3 at l = 4, with 1 and 2 threads (wall and user CPU time,
-# peak memory, time per stage), and the 1-vs-2-thread byte comparison of their outputs. The
+# peak memory, time per stage), the 1-vs-2-thread byte comparison of their outputs and the
+# emptiness check against a level-8 tessellation (axis --check-emptiness). The
 # meshes come from scripts/setup.sh (<build>/cgal-data/meshes).
 # CURVE=1 (or CURVE=only) adds the cost per foot point from l = 4 to l = 32 (see curve below).
 set -euo pipefail
@@ -35,6 +36,9 @@ large() {
     same=yes
     for f in spheres_inner.csv spheres_outer.csv ma_inner.ma ma_outer.ma; do cmp -s "$TMP/large-1/$f" "$TMP/large-2/$f" || same=no; done
     echo "$(basename "$mesh"): outputs byte-identical with 1 and 2 threads: $same"
+    # The definition check: no sample of a level-8 tessellation inside any sphere (axis --check-emptiness).
+    "$BIN" -q -j 2 axis "$mesh" -l "$level" --no-cache --check-emptiness 8 -o "$TMP/empty"
+    j "$TMP/empty/summary.json" "'{}: emptiness check at level {dense_level}: {dense_points} samples, worst penetration {worst_penetration_D:.3g} D, {spheres_penetrating} of {spheres_checked} spheres beyond {tolerance_D:.3g} D'.format('$(basename "$mesh")', **d['emptiness_check'])"
   done
 }
 # CURVE=1 (or only CURVE=only): the cost per foot point from l = 4 to l = 32 on the first mesh,

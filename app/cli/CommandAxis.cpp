@@ -1,7 +1,11 @@
 #include "PipelineOptions.h"
 #include "medialoop/mesh/MeshIO.h"
 #include "medialoop/io/ResultIO.h"
+#include "medialoop/medial/SphereEmptiness.h"
+#include "medialoop/base/Geometry.h"
+#include "medialoop/base/Parameters.h"
 
+#include <cstdio>
 #include <filesystem>
 
 namespace medialoop::cli {
@@ -13,12 +17,17 @@ constexpr IntRange kSphereMeshes{"number of sphere meshes", 0, 10000};
 void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto a = std::make_shared<PipelineArgs>();
     auto spheres = std::make_shared<int>(0);
+    auto emptinessLevel = std::make_shared<int>(0);
     auto* sub = app.add_subcommand("axis", "Compute the inner and outer medial axis (spheres, MA soups) and write them");
     addPipelineOptions(sub, *a, false);
     sub->add_option("--spheres", *spheres,
                     "Also write sphere meshes for N foot points per side, spread over the bounded spheres (at most " +
                         std::to_string(kSphereMeshes.hi) + ")")
         ->check(rangeOf(kSphereMeshes));
+    sub->add_option("--check-emptiness", *emptinessLevel,
+                    "Check every bounded sphere against the level-L uniform tessellation of the limit surface: no sample "
+                    "inside by more than 50 tau_mesh (summary.json: emptiness_check)")
+        ->check(rangeOf(kTessellationLevel));
     cmds.add(sub, [=, &g] {
         a->params.computeSampling = false;
         checkOutDir(a->outDir);
@@ -53,6 +62,20 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
         if (*spheres > 0) j["sphere_meshes"] = sphereMeshes;
+        std::string emptinessText;
+        if (*emptinessLevel > 0) {
+            const double tol = 50 * tauMesh(1.0, r->params.tolExp);
+            ProgressBar bar(!g.quiet);
+            const SphereEmptinessReport e = checkSphereEmptiness(*r->surface, *r->spheres, *emptinessLevel, tol, bar.callback());
+            bar.done();
+            j["emptiness_check"] = {{"dense_level", e.denseLevel},         {"dense_points", e.densePoints},
+                                    {"spheres_checked", e.spheresChecked}, {"worst_penetration_D", e.worstPenetration},
+                                    {"tolerance_D", e.tolerance},          {"spheres_penetrating", e.penetrating}};
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "emptiness check at level %d (%ld samples): worst penetration %.3g D, %ld of %ld spheres beyond %.3g D\n",
+                          e.denseLevel, e.densePoints, e.worstPenetration, e.penetrating, e.spheresChecked, e.tolerance);
+            emptinessText = buf;
+        }
         writeTextFile(out("summary.json"), j.dump(2) + "\n");
         publishOutDir(staged);
         const auto& ms = j["medial_axis"];
@@ -61,7 +84,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                    std::to_string(r->foot->vertices.size()) + " foot points" + (r->axisFromCache ? " (cached)" : "") +
                    "\n  inner: " + ms["inner"]["status"].dump() + ", " + ms["inner"]["triangles"].dump() +
                    " triangles\n  outer: " + ms["outer"]["status"].dump() + ", " + ms["outer"]["triangles"].dump() +
-                   " triangles\n" + sphereText + "wrote " + a->outDir + "/{spheres_*.csv, ma_*.obj, ma_*.ma, summary.json}\n",
+                   " triangles\n" + sphereText + emptinessText + "wrote " + a->outDir + "/{spheres_*.csv, ma_*.obj, ma_*.ma, summary.json}\n",
                j);
     });
 }

@@ -98,6 +98,24 @@ TEST(AxisCli, OneAndTwoThreadsWriteIdenticalFiles) {
         EXPECT_EQ(slurp(t.path / "one" / f), slurp(t.path / "two" / f)) << f;
 }
 
+// --check-emptiness L: every bounded sphere against a level-L tessellation, in summary.json.
+TEST(AxisCli, EmptinessCheckCountsEveryBoundedSphere) {
+    TempDir t;
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2 --no-cache --check-emptiness 10 -o " + (t.path / "o").string()), 0);
+    const nlohmann::json j = nlohmann::json::parse(slurp(t.path / "o" / "summary.json"));
+    const nlohmann::json& e = j.at("emptiness_check");
+    long bounded = 0;
+    for (const char* side : {"inner", "outer"})
+        for (const auto& [status, n] : j["medial_axis"][side]["status"].items())
+            if (status != "unbounded") bounded += n.get<long>();
+    EXPECT_EQ(e.at("spheres_checked").get<long>(), bounded);
+    EXPECT_EQ(e.at("dense_level").get<int>(), 10);
+    EXPECT_EQ(e.at("spheres_penetrating").get<long>(), 0);
+    EXPECT_LT(e.at("worst_penetration_D").get<double>(), e.at("tolerance_D").get<double>());
+    EXPECT_EQ(runQuiet("axis " + kMesh + " -l 2 --check-emptiness 0 -o " + (t.path / "x").string()), 2);
+    EXPECT_FALSE(fs::exists(t.path / "x"));
+}
+
 TEST(AxisCli, ImpossibleParametersAreErrors) {
     TempDir t;
     for (const char* p : {"-l 0", "-l -3", "--start-level 0", "-m 0", "-m 40", "--approx-level 11"})
