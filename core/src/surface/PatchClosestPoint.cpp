@@ -50,10 +50,23 @@ Vec2 clipToT(const Vec2& a, const Vec2& b) {
     return c;
 }
 
-// Start value: q projected onto the grid triangles around the nearest grid sample.
-Vec2 startValue(const PatchSampleGrid& g, int patch, const Vec3& q, double tauUV, double& startDist2) {
+// Squared distances from Q to the grid samples of PATCH, in a per-thread buffer (the start
+// value and the multi-start both read them) and the index of the nearest.
+const std::vector<double>& sampleDistances(const PatchSampleGrid& g, int patch, const Vec3& q, int& nearest) {
+    thread_local std::vector<double> d;
+    const auto& pos = g.positions[patch];
+    d.resize(pos.size());
+    nearest = 0;
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+        d[i] = (pos[i] - q).squaredNorm();
+        if (d[i] < d[nearest]) nearest = int(i);
+    }
+    return d;
+}
+
+// Start value: q projected onto the grid triangles around grid sample I, the nearest.
+Vec2 startValue(const PatchSampleGrid& g, int patch, const Vec3& q, int i, double tauUV, double& startDist2) {
     const SampleDomain& dom = g.domain(patch);
-    const int i = g.nearestSample(patch, q);
     const auto& pos = g.positions[patch];
     Vec2 best = dom.uv[i];
     startDist2 = (pos[i] - q).squaredNorm();
@@ -342,17 +355,16 @@ PatchPoint solveFrom(const LimitSurface& s, const PatchSampleGrid& g, int patch,
 
 // Grid samples that are local minima of the distance to Q among their grid neighbours,
 // nearest first: one Newton start per valley the grid resolves.
-std::vector<int> localMinimaSamples(const PatchSampleGrid& g, int patch, const Vec3& q, int maxCount) {
-    const auto& pos = g.positions[patch];
+std::vector<int> localMinimaSamples(const PatchSampleGrid& g, int patch, const std::vector<double>& d, int maxCount) {
     const SampleDomain& dom = g.domain(patch);
-    std::vector<double> d(pos.size());
-    for (std::size_t i = 0; i < pos.size(); ++i) d[i] = (pos[i] - q).squaredNorm();
     std::vector<std::pair<double, int>> minima;
-    for (std::size_t i = 0; i < pos.size(); ++i) {
+    for (std::size_t i = 0; i < d.size(); ++i) {
         bool isMin = true;
-        for (int t : dom.vertexTriangles[i])
-            for (int j : dom.triangles[t])
-                if (d[j] < d[i]) isMin = false;
+        for (int j : dom.vertexNeighbours[i])
+            if (d[j] < d[i]) {
+                isMin = false;
+                break;
+            }
         if (isMin) minima.emplace_back(d[i], int(i));
     }
     std::sort(minima.begin(), minima.end());
@@ -366,10 +378,11 @@ std::vector<int> localMinimaSamples(const PatchSampleGrid& g, int patch, const V
 PatchPoint closestPointOnPatch(const LimitSurface& s, const PatchSampleGrid& g, int patch, const Vec3& q,
                                const ClosestPointOptions& o) {
     double startD2 = 0;
-    PatchPoint best = solveFrom(s, g, patch, q, startValue(g, patch, q, o.tauUV, startD2), o);
+    int nearest = 0;
+    const std::vector<double>& d = sampleDistances(g, patch, q, nearest);
+    PatchPoint best = solveFrom(s, g, patch, q, startValue(g, patch, q, nearest, o.tauUV, startD2), o);
     if (o.multiStart > 1 && best.stop != ClosestPointStop::EarlyExit) {
-        const int nearest = g.nearestSample(patch, q);
-        for (int i : localMinimaSamples(g, patch, q, o.multiStart)) {
+        for (int i : localMinimaSamples(g, patch, d, o.multiStart)) {
             if (i == nearest) continue;
             PatchPoint other = solveFrom(s, g, patch, q, nudgeIntoTriangle(g.domain(patch).uv[i], 2 * o.tauUV), o);
             best.iterations += other.iterations;

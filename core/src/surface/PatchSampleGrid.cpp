@@ -36,6 +36,13 @@ SampleDomain makeDomain(int level) {
     d.vertexTriangles.assign(d.uv.size(), {});
     for (int t = 0; t < int(d.triangles.size()); ++t)
         for (int v : d.triangles[t]) d.vertexTriangles[v].push_back(t);
+    d.vertexNeighbours.assign(d.uv.size(), {});
+    for (std::size_t v = 0; v < d.uv.size(); ++v) {
+        auto& n = d.vertexNeighbours[v];
+        for (int t : d.vertexTriangles[v])
+            for (int w : d.triangles[t])
+                if (w != int(v) && std::find(n.begin(), n.end(), w) == n.end()) n.push_back(w);
+    }
     return d;
 }
 

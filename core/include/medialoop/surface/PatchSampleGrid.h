@@ -14,6 +14,7 @@ struct SampleDomain {
     std::vector<Vec2> uv;
     std::vector<Tri> triangles;                     // local triangles over uv
     std::vector<std::vector<int>> vertexTriangles;  // local vertex -> incident triangles
+    std::vector<std::vector<int>> vertexNeighbours;  // local vertex -> the other vertices of those triangles
 };
 
 struct PatchSampleGrid {
