@@ -8,7 +8,8 @@
 # peak memory, time per stage), the 1-vs-2-thread byte comparison of their outputs and the
 # emptiness check against a level-8 tessellation (axis --check-emptiness). The
 # meshes come from scripts/setup.sh (<build>/cgal-data/meshes).
-# CURVE=1 (or CURVE=only) adds the cost per foot point from l = 4 to l = 32 (see curve below).
+# CURVE=1 (or CURVE=only) adds the cost per foot point from l = 4 to l = 32 (see curve below),
+# each level also with the built-in Voronoi-pole baseline (axis --method poles) on the same points.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin/medialoop}
@@ -54,6 +55,12 @@ curve() {
     spheres=$(j "$out/summary.json" "d['timings_s']['medial spheres']")
     printf "l=%-2d %7d foot points: %6.2f s wall, %6.2f s user, %5.1f us user per foot point, spheres %5.1f us per foot point, peak %5.0f MiB\n" \
       "$level" "$n" "$wall" "$user" "$(python3 -c "print(1e6*$user/$n)")" "$(python3 -c "print(1e6*$spheres/$n)")" "$(python3 -c "print($kb/1024)")"
+    # The power-crust-free comparison on the same foot points: the built-in Voronoi poles
+    # (CGAL Delaunay; power crust's first stage) through the same command and writers.
+    /usr/bin/time -f "%e %U %M" -o "$TMP/time" "$BIN" -q -j 1 axis "$mesh" -l "$level" --no-cache --method poles -o "$out-poles"
+    read -r pwall puser pkb < "$TMP/time"
+    printf "      Voronoi poles, same points: %6.2f s wall, %6.2f s user, peak %5.0f MiB; smooth / poles user time %.2f\n" \
+      "$pwall" "$puser" "$(python3 -c "print($pkb/1024)")" "$(python3 -c "print($user/max($puser,1e-3))")"
   done
 }
 [ -n "${LARGE:-}" ] && large
