@@ -110,6 +110,11 @@ struct PatchBvh::Impl {
     Tree surfaceTree;
     std::vector<std::vector<CoarseLevel>> coarse;  // per sample domain, coarsest first
     std::vector<std::vector<double>> coarseSag;    // per patch, per coarse level of its domain
+    // Per patch, per coarse triangle (levels one after the other, from regionOffset of its
+    // domain): the sag of the region it tiles alone, which the descent prunes with; flat
+    // regions of a curved patch get their own, smaller sag.
+    std::vector<std::vector<double>> regionSag;
+    std::vector<std::vector<int>> regionOffset;    // per sample domain, per coarse level
     std::vector<double> sag;                       // of the grid itself
     // One grid sample per patch (nearest the domain centre) in a kd-tree: a surface point
     // inside a ball that is far from empty, without deciding every patch in it.
@@ -163,7 +168,7 @@ struct PatchBvh::Impl {
             const Tri& tri = c.triangles[t];
             const double limit = best;
             const double b = std::sqrt(triangleSquaredDistance(q, P[c.vertices[tri[0]]], P[c.vertices[tri[1]]],
-                                                               P[c.vertices[tri[2]]])) - coarseSag[k][l];
+                                                               P[c.vertices[tri[2]]])) - regionSag[k][regionOffset[g.patchDomain[k]][l] + t];
             if (!(b < limit)) continue;
             for (int child : c.children[t]) {
                 if (l + 1 < L) {
@@ -316,6 +321,54 @@ void PatchBvh::buildCertificationBounds() {
                 s = std::max(s, (P[i] - lin).norm());
             }
             impl_->coarseSag[k].push_back(s + impl_->sag[k] + 1e-9 * surface_.diameter());
+        }
+    });
+    // Region sags: the same maximum over the vertices of the grid triangles each coarse triangle
+    // holds (at a vertex shared with a neighbouring region both interpolants agree).
+    std::vector<std::vector<std::vector<int>>> gridAncestor(g.domains.size());  // per domain, level, grid triangle
+    impl_->regionOffset.assign(g.domains.size(), {});
+    std::vector<int> regionCount(g.domains.size(), 0);
+    for (std::size_t di = 0; di < g.domains.size(); ++di) {
+        const auto& levels = impl_->coarse[di];
+        const int L = int(levels.size());
+        gridAncestor[di].assign(L, std::vector<int>(g.domains[di].triangles.size(), -1));
+        for (int l = 0; l < L; ++l) {
+            impl_->regionOffset[di].push_back(regionCount[di]);
+            regionCount[di] += int(levels[l].triangles.size());
+            for (int t = 0; t < int(levels[l].triangles.size()); ++t) {
+                std::vector<std::pair<int, int>> todo{{l, t}};
+                while (!todo.empty()) {
+                    const auto [ll, tt] = todo.back();
+                    todo.pop_back();
+                    for (int child : levels[ll].children[tt]) {
+                        if (ll + 1 < L) todo.emplace_back(ll + 1, child);
+                        else gridAncestor[di][l][child] = t;
+                    }
+                }
+            }
+        }
+    }
+    impl_->regionSag.assign(K, {});
+    tbb::parallel_for(0, K, [&](int k) {
+        const int di = g.patchDomain[k];
+        const auto& P = g.positions[k];
+        const SampleDomain& dom = g.domains[di];
+        std::vector<double>& rs = impl_->regionSag[k];
+        rs.assign(regionCount[di], 0.0);
+        std::vector<double> dev(P.size());
+        for (std::size_t l = 0; l < impl_->coarse[di].size(); ++l) {
+            const CoarseLevel& c = impl_->coarse[di][l];
+            for (std::size_t i = 0; i < P.size(); ++i) {
+                const Tri& t = c.triangles[where[di][l][i].first];
+                const Vec3& w = where[di][l][i].second;
+                dev[i] = (P[i] - (w[0] * P[c.vertices[t[0]]] + w[1] * P[c.vertices[t[1]]] + w[2] * P[c.vertices[t[2]]])).norm();
+            }
+            const int off = impl_->regionOffset[di][l];
+            for (std::size_t gt = 0; gt < dom.triangles.size(); ++gt) {
+                double& r = rs[off + gridAncestor[di][l][gt]];
+                for (int v : dom.triangles[gt]) r = std::max(r, dev[v]);
+            }
+            for (std::size_t t = 0; t < c.triangles.size(); ++t) rs[off + t] += impl_->sag[k] + 1e-9 * surface_.diameter();
         }
     });
     // The surface of patch k lies in the box of its grid samples grown by its sag.
