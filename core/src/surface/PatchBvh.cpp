@@ -96,6 +96,21 @@ double triangleSquaredDistance(const PlainKernel::Point_3& q, const Vec3& a, con
                                                              {c.x(), c.y(), c.z()}));
 }
 
+// The signed-distance range [lo, hi] of a region's surface about the plane of its coarse
+// triangle ABC (through A, unit normal along (B - A) x (C - A)).
+struct Slab {
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+};
+// Lower bound on the distance from Q to a region in SLAB about triangle ABC's plane; 0 where
+// the triangle is degenerate (its slab is then unbounded anyway).
+double slabBound(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, const Slab& slab) {
+    const Vec3 n = (b - a).cross(c - a);
+    const double len = n.norm();
+    if (!(len > 0)) return 0;
+    const double t = n.dot(q - a) / len;
+    return std::max({0.0, slab.lo - t, t - slab.hi});
+}
+
 }  // namespace
 
 struct PatchBvh::Impl {
@@ -115,6 +130,10 @@ struct PatchBvh::Impl {
     // regions of a curved patch get their own, smaller sag.
     std::vector<std::vector<double>> regionSag;
     std::vector<std::vector<int>> regionOffset;    // per sample domain, per coarse level
+    // Per region, the range of the signed distance of its surface from its coarse triangle's
+    // plane: a region bulging away from the query is no nearer than the plane, with no sag to
+    // subtract, and one dot product says so.
+    std::vector<std::vector<Slab>> regionSlab;
     std::vector<double> sag;                       // of the grid itself
     // One grid sample per patch (nearest the domain centre) in a kd-tree: a surface point
     // inside a ball that is far from empty, without deciding every patch in it.
@@ -127,10 +146,14 @@ struct PatchBvh::Impl {
         const PlainKernel::Point_3 q(query.x(), query.y(), query.z());
         const auto& P = g.positions[k];
         const CoarseLevel& c = coarse[g.patchDomain[k]].front();
-        double d2 = std::numeric_limits<double>::infinity();
-        for (const Tri& t : c.triangles)
-            d2 = std::min(d2, triangleSquaredDistance(q, P[c.vertices[t[0]]], P[c.vertices[t[1]]], P[c.vertices[t[2]]]));
-        return std::max(0.0, std::sqrt(d2) - coarseSag[k].front());
+        const Vec3 qv(query.x(), query.y(), query.z());
+        double lb = std::numeric_limits<double>::infinity();
+        for (std::size_t t = 0; t < c.triangles.size(); ++t) {
+            const Vec3 &A = P[c.vertices[c.triangles[t][0]]], &B = P[c.vertices[c.triangles[t][1]]], &C = P[c.vertices[c.triangles[t][2]]];
+            lb = std::min(lb, std::max(slabBound(qv, A, B, C, regionSlab[k][t]),
+                                       std::sqrt(triangleSquaredDistance(q, A, B, C)) - regionSag[k][t]));
+        }
+        return std::max(0.0, lb);
     }
     int finalStage(const PatchSampleGrid& g, int k) const { return int(coarse[g.patchDomain[k]].size()) + 1; }
 
@@ -148,6 +171,7 @@ struct PatchBvh::Impl {
         const auto& levels = coarse[g.patchDomain[k]];
         const auto& grid = g.domain(k).triangles;
         const int L = int(levels.size());
+        const Vec3 qv(query.x(), query.y(), query.z());
         double best = threshold;
         auto gridBound = [&](int t) {
             const Tri& tri = grid[t];
@@ -166,10 +190,10 @@ struct PatchBvh::Impl {
             stack.pop_back();
             const CoarseLevel& c = levels[l];
             const Tri& tri = c.triangles[t];
-            const double limit = best;
-            const double b = std::sqrt(triangleSquaredDistance(q, P[c.vertices[tri[0]]], P[c.vertices[tri[1]]],
-                                                               P[c.vertices[tri[2]]])) - regionSag[k][regionOffset[g.patchDomain[k]][l] + t];
-            if (!(b < limit)) continue;
+            const Vec3 &A = P[c.vertices[tri[0]]], &B = P[c.vertices[tri[1]]], &C = P[c.vertices[tri[2]]];
+            const int region = regionOffset[g.patchDomain[k]][l] + t;
+            if (!(slabBound(qv, A, B, C, regionSlab[k][region]) < best)) continue;
+            if (!(std::sqrt(triangleSquaredDistance(q, A, B, C)) - regionSag[k][region] < best)) continue;
             for (int child : c.children[t]) {
                 if (l + 1 < L) {
                     stack.emplace_back(l + 1, child);
@@ -349,6 +373,7 @@ void PatchBvh::buildCertificationBounds() {
         }
     }
     impl_->regionSag.assign(K, {});
+    impl_->regionSlab.assign(K, {});
     tbb::parallel_for(0, K, [&](int k) {
         const int di = g.patchDomain[k];
         const auto& P = g.positions[k];
@@ -369,6 +394,28 @@ void PatchBvh::buildCertificationBounds() {
                 for (int v : dom.triangles[gt]) r = std::max(r, dev[v]);
             }
             for (std::size_t t = 0; t < c.triangles.size(); ++t) rs[off + t] += impl_->sag[k] + 1e-9 * surface_.diameter();
+        }
+        // Slabs: the grid vertices of each region about its triangle's plane (the grid
+        // interpolant over the region lies in their hull), widened by the grid's sag.
+        std::vector<Slab>& slabs = impl_->regionSlab[k];
+        slabs.assign(regionCount[di], Slab{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
+        for (std::size_t l = 0; l < impl_->coarse[di].size(); ++l) {
+            const CoarseLevel& c = impl_->coarse[di][l];
+            const int off = impl_->regionOffset[di][l];
+            for (std::size_t gt = 0; gt < dom.triangles.size(); ++gt) {
+                const int t = gridAncestor[di][l][gt];
+                const Vec3 &A = P[c.vertices[c.triangles[t][0]]], &B = P[c.vertices[c.triangles[t][1]]], &C = P[c.vertices[c.triangles[t][2]]];
+                const Vec3 n = (B - A).cross(C - A);
+                const double len = n.norm();
+                Slab& sl = slabs[off + t];
+                for (int v : dom.triangles[gt]) {
+                    const double h = len > 0 ? n.dot(P[v] - A) / len : 0;
+                    sl.lo = std::min(sl.lo, h);
+                    sl.hi = std::max(sl.hi, h);
+                }
+            }
+            const double margin = impl_->sag[k] + 1e-9 * surface_.diameter();
+            for (std::size_t t = 0; t < c.triangles.size(); ++t) slabs[off + t].lo -= margin, slabs[off + t].hi += margin;
         }
     });
     // The surface of patch k lies in the box of its grid samples grown by its sag.
