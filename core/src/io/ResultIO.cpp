@@ -3,6 +3,8 @@
 #include "medialoop/mesh/MeshIO.h"
 #include "medialoop/mesh/ShapeGenerators.h"
 
+#include "medialoop/base/NumberText.h"
+
 #include <algorithm>
 #include <iomanip>
 #include <set>
@@ -15,10 +17,12 @@ std::ostringstream precise() {
     o << std::setprecision(17);
     return o;
 }
+
 }  // namespace
 
 void writeSpheresCsv(const std::string& path, const Tessellation& foot, const std::vector<MedialSphere>& spheres) {
-    auto o = precise();
+    NumberText o;
+    o.text.reserve(spheres.size() * 320);
     o << "patch,u,v,fx,fy,fz,nx,ny,nz,cx,cy,cz,r,tpatch,tu,tv,tx,ty,tz,status\n";
     for (std::size_t i = 0; i < spheres.size(); ++i) {
         const SurfaceSample& f = foot.vertices[i];
@@ -29,7 +33,7 @@ void writeSpheresCsv(const std::string& path, const Tessellation& foot, const st
           << m.centre.z() << ',' << m.radius << ',' << m.touchPatch << ',' << m.touchU << ',' << m.touchV << ','
           << m.touch.x() << ',' << m.touch.y() << ',' << m.touch.z() << ',' << toString(m.status) << '\n';
     }
-    writeTextFile(path, o.str());
+    writeTextFile(path, o.text);
 }
 
 void writeSoupObj(const std::string& path, const MedialSoup& soup) {
@@ -44,14 +48,14 @@ void writeSoupMa(const std::string& path, const MedialSoup& soup) {
     std::set<std::pair<int, int>> edges;
     for (const Tri& t : soup.triangles)
         for (int i = 0; i < 3; ++i) edges.insert(std::minmax(t[i], t[(i + 1) % 3]));
-    auto o = precise();
+    NumberText o;
     o << soup.points.size() << ' ' << edges.size() << ' ' << soup.triangles.size() << '\n';
     for (std::size_t i = 0; i < soup.points.size(); ++i)
         o << "v " << soup.points[i].x() << ' ' << soup.points[i].y() << ' ' << soup.points[i].z() << ' '
           << soup.radii[i] << '\n';
     for (const auto& [a, b] : edges) o << "e " << a << ' ' << b << '\n';
     for (const Tri& t : soup.triangles) o << "f " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-    writeTextFile(path, o.str());
+    writeTextFile(path, o.text);
 }
 
 int writeSphereMeshes(const std::string& path, const std::vector<MedialSphere>& spheres, int count) {

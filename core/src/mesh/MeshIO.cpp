@@ -3,6 +3,7 @@
 #include "mesh/MeshHeaderCheck.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
+#include "medialoop/base/NumberText.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -10,7 +11,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <sstream>
 
 namespace medialoop {
@@ -71,8 +71,8 @@ PolygonSoup readPolygonSoup(const std::string& path) {
 }
 
 void writeObj(const std::string& path, const TriMesh& mesh, const ObjWriteOptions& opts) {
-    std::ostringstream out;
-    out << std::setprecision(17);
+    NumberText out;
+    out.text.reserve(mesh.points.size() * 64 + mesh.faces.size() * 24);
     std::istringstream header(opts.header);
     for (std::string line; std::getline(header, line);) out << "# " << line << '\n';
     for (std::size_t i = 0; i < mesh.points.size(); ++i) {
@@ -80,7 +80,10 @@ void writeObj(const std::string& path, const TriMesh& mesh, const ObjWriteOption
         out << "v " << p.x() << ' ' << p.y() << ' ' << p.z();
         if (opts.colors) {
             const Vec3& c = (*opts.colors)[i];
-            out << std::setprecision(4) << ' ' << c.x() << ' ' << c.y() << ' ' << c.z() << std::setprecision(17);
+            out << ' ';
+            out.rounded(c.x(), 4) << ' ';
+            out.rounded(c.y(), 4) << ' ';
+            out.rounded(c.z(), 4);
         }
         out << '\n';
     }
@@ -94,7 +97,7 @@ void writeObj(const std::string& path, const TriMesh& mesh, const ObjWriteOption
         }
         out << '\n';
     }
-    writeTextFile(path, out.str());
+    writeTextFile(path, out.text);
 }
 
 void writeMesh(const std::string& path, const TriMesh& mesh) {

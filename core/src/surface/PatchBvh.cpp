@@ -96,20 +96,18 @@ double triangleSquaredDistance(const PlainKernel::Point_3& q, const Vec3& a, con
                                                              {c.x(), c.y(), c.z()}));
 }
 
-// The signed-distance range [lo, hi] of a region's surface about the plane of its coarse
-// triangle ABC (through A, unit normal along (B - A) x (C - A)).
+// A region's surface between two parallel planes: n.x in [lo, hi] for its coarse triangle's
+// unit normal n. A region bulging away from the query is no nearer than the plane, with no
+// sag to subtract, and one dot product says so.
 struct Slab {
-    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    Vec3 n = Vec3::Zero();  // zero for a degenerate triangle: no bound
+    Vec3 origin = Vec3::Zero();  // the triangle's first corner: offsets stay translation-invariant
+    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+    double bound(const Vec3& q) const {
+        const double t = n.dot(q - origin);
+        return std::max({0.0, lo - t, t - hi});
+    }
 };
-// Lower bound on the distance from Q to a region in SLAB about triangle ABC's plane; 0 where
-// the triangle is degenerate (its slab is then unbounded anyway).
-double slabBound(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, const Slab& slab) {
-    const Vec3 n = (b - a).cross(c - a);
-    const double len = n.norm();
-    if (!(len > 0)) return 0;
-    const double t = n.dot(q - a) / len;
-    return std::max({0.0, slab.lo - t, t - slab.hi});
-}
 
 }  // namespace
 
@@ -150,7 +148,7 @@ struct PatchBvh::Impl {
         double lb = std::numeric_limits<double>::infinity();
         for (std::size_t t = 0; t < c.triangles.size(); ++t) {
             const Vec3 &A = P[c.vertices[c.triangles[t][0]]], &B = P[c.vertices[c.triangles[t][1]]], &C = P[c.vertices[c.triangles[t][2]]];
-            lb = std::min(lb, std::max(slabBound(qv, A, B, C, regionSlab[k][t]),
+            lb = std::min(lb, std::max(regionSlab[k][t].bound(qv),
                                        std::sqrt(triangleSquaredDistance(q, A, B, C)) - regionSag[k][t]));
         }
         return std::max(0.0, lb);
@@ -192,7 +190,7 @@ struct PatchBvh::Impl {
             const Tri& tri = c.triangles[t];
             const Vec3 &A = P[c.vertices[tri[0]]], &B = P[c.vertices[tri[1]]], &C = P[c.vertices[tri[2]]];
             const int region = regionOffset[g.patchDomain[k]][l] + t;
-            if (!(slabBound(qv, A, B, C, regionSlab[k][region]) < best)) continue;
+            if (!(regionSlab[k][region].bound(qv) < best)) continue;
             if (!(std::sqrt(triangleSquaredDistance(q, A, B, C)) - regionSag[k][region] < best)) continue;
             for (int child : c.children[t]) {
                 if (l + 1 < L) {
@@ -398,24 +396,31 @@ void PatchBvh::buildCertificationBounds() {
         // Slabs: the grid vertices of each region about its triangle's plane (the grid
         // interpolant over the region lies in their hull), widened by the grid's sag.
         std::vector<Slab>& slabs = impl_->regionSlab[k];
-        slabs.assign(regionCount[di], Slab{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
+        slabs.assign(regionCount[di], Slab{});
         for (std::size_t l = 0; l < impl_->coarse[di].size(); ++l) {
             const CoarseLevel& c = impl_->coarse[di][l];
             const int off = impl_->regionOffset[di][l];
-            for (std::size_t gt = 0; gt < dom.triangles.size(); ++gt) {
-                const int t = gridAncestor[di][l][gt];
+            for (std::size_t t = 0; t < c.triangles.size(); ++t) {
                 const Vec3 &A = P[c.vertices[c.triangles[t][0]]], &B = P[c.vertices[c.triangles[t][1]]], &C = P[c.vertices[c.triangles[t][2]]];
                 const Vec3 n = (B - A).cross(C - A);
-                const double len = n.norm();
-                Slab& sl = slabs[off + t];
+                if (n.norm() > 0) slabs[off + t].n = n.normalized();
+                slabs[off + t].origin = A;
+            }
+            for (std::size_t gt = 0; gt < dom.triangles.size(); ++gt) {
+                Slab& sl = slabs[off + gridAncestor[di][l][gt]];
                 for (int v : dom.triangles[gt]) {
-                    const double h = len > 0 ? n.dot(P[v] - A) / len : 0;
+                    const double h = sl.n.dot(P[v] - sl.origin);
                     sl.lo = std::min(sl.lo, h);
                     sl.hi = std::max(sl.hi, h);
                 }
             }
+            // The grid's sag, and the dot products' round-off.
             const double margin = impl_->sag[k] + 1e-9 * surface_.diameter();
-            for (std::size_t t = 0; t < c.triangles.size(); ++t) slabs[off + t].lo -= margin, slabs[off + t].hi += margin;
+            for (std::size_t t = 0; t < c.triangles.size(); ++t) {
+                Slab& sl = slabs[off + t];
+                if (sl.n.isZero()) sl.lo = -std::numeric_limits<double>::infinity(), sl.hi = std::numeric_limits<double>::infinity();
+                else sl.lo -= margin, sl.hi += margin;
+            }
         }
     });
     // The surface of patch k lies in the box of its grid samples grown by its sag.
@@ -466,10 +471,41 @@ double PatchBvh::patchDistanceLowerBound(int k, const Vec3& q) const {
     return std::max(lb, std::sqrt(bx));
 }
 
+namespace {
+double boxDistance2(const Vec3& q, const double* lo, const double* hi) {
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i) {
+        const double d = std::max({lo[i] - q[i], 0.0, q[i] - hi[i]});
+        d2 += d * d;
+    }
+    return d2;
+}
+
+// Patch-box tree traversal in plain doubles (CGAL's ball-box test runs filtered exact
+// predicates, a few percent of the sphere search for a set the lower bounds filter anyway):
+// the ids of the boxes within RADIUS of Q.
+struct BoxCollector {
+    Vec3 q;
+    double radius;
+    std::vector<int>& out;
+    bool go_further() const { return true; }
+    template <class Primitive> void intersection(const Kernel::Point_3&, const Primitive& p) {
+        const auto& box = p.datum();
+        const double lo[3] = {box.xmin(), box.ymin(), box.zmin()}, hi[3] = {box.xmax(), box.ymax(), box.zmax()};
+        if (boxDistance2(q, lo, hi) <= radius * radius) out.push_back(p.id());
+    }
+    template <class Node> bool do_intersect(const Kernel::Point_3&, const Node& node) const {
+        const CGAL::Bbox_3& b = node.bbox();
+        const double lo[3] = {b.xmin(), b.ymin(), b.zmin()}, hi[3] = {b.xmax(), b.ymax(), b.zmax()};
+        return boxDistance2(q, lo, hi) <= radius * radius;
+    }
+};
+}  // namespace
+
 std::vector<std::pair<double, int>> PatchBvh::candidates(const Vec3& c, double r) const {
     std::vector<int> ids;
-    const Kernel::Sphere_3 ball(Kernel::Point_3(c.x(), c.y(), c.z()), r * r);
-    impl_->tree.all_intersected_primitives(ball, std::back_inserter(ids));
+    BoxCollector collect{c, r, ids};
+    if (impl_->tree.size() > 0) impl_->tree.traversal(cgal::toPoint(c), collect);
     std::vector<std::pair<double, int>> out;
     out.reserve(ids.size());
     for (int k : ids) {
@@ -493,14 +529,6 @@ struct BallCollector {
     double radius;
     std::vector<PendingPatch>& out;
     bool go_further() const { return true; }
-    static double boxDistance2(const Vec3& q, const double* lo, const double* hi) {
-        double d2 = 0;
-        for (int i = 0; i < 3; ++i) {
-            const double d = std::max({lo[i] - q[i], 0.0, q[i] - hi[i]});
-            d2 += d * d;
-        }
-        return d2;
-    }
     template <class Primitive> void intersection(const Kernel::Point_3&, const Primitive& p) {
         const auto& box = p.datum();
         const double lo[3] = {box.xmin(), box.ymin(), box.zmin()}, hi[3] = {box.xmax(), box.ymax(), box.zmax()};
