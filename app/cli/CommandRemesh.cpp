@@ -10,6 +10,7 @@
 #include "medialoop/sampling/LfsRemesh.h"
 #include "medialoop/sampling/TriangleBudget.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -90,6 +91,9 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         if (!bvh) bvh = std::make_shared<PatchBvh>(*r->surface, a->params.startLevel, bar.callback(), &interruptToken());
         nlohmann::json budget = nullptr;
         Remesh m;
+        // The remeshing alone (all Mesh_3 runs of a budget fit), without the pipeline and the
+        // analysis: what the benchmark compares with the sampling's and the rates' stage times.
+        const auto t0 = std::chrono::steady_clock::now();
         if (*triangles > 0) {
             RemeshBudgetFit fit = fitRemeshBudget(*bvh, *r->lfs, *triangles, o, bar.callback(), &interruptToken());
             nlohmann::json probes = nlohmann::json::array();
@@ -99,6 +103,7 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         } else {
             m = remeshLimitSurface(*bvh, *r->lfs, o, bar.callback(), &interruptToken());
         }
+        const double remeshSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const TriMesh mesh = m.vertices.mesh();
         const double D = r->surface->diameter();
         std::string text = "remesh (size " + std::to_string(m.sizeScale) + " lfs): " +
@@ -137,7 +142,8 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                               {"outward", m.quality.outward},
                               {"self_intersecting", m.quality.selfIntersecting},
                               {"max_projection_over_D", m.quality.maxProjection / D},
-                              {"delta", m.singularRadius}}},
+                              {"delta", m.singularRadius},
+                              {"seconds", remeshSeconds}}},
                             {"analysis", analysis},
                             {"triangle_budget", budget},
                             {"from_cache", r->axisFromCache},
@@ -151,7 +157,8 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             const int ul = uniformLevelForTriangles(int(faces), *triangles);
             uniform = tessellate(*r->surface, ul);
             const double hRemesh = hausdorffToSurface(*bvh, mesh, D), hUniform = hausdorffToSurface(*bvh, uniform->mesh(), D);
-            nlohmann::json u = {{"level", ul}, {"triangles", uniform->triangles.size()}, {"hausdorff_over_D", hUniform}};
+            // hausdorffToSurface is in model units; the summary, as its key says, in units of D.
+            nlohmann::json u = {{"level", ul}, {"triangles", uniform->triangles.size()}, {"hausdorff_over_D", hUniform / D}};
             if (*level > 0) {
                 EpsSampling us;
                 us.singularRadius = m.singularRadius;
@@ -163,7 +170,7 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                         std::to_string(hUniform / D) + " D; remesh Hausdorff " + std::to_string(hRemesh / D) + " D\n";
             }
             j["triangle_budget"]["uniform"] = u;
-            j["remesh"]["hausdorff_over_D"] = hRemesh;
+            j["remesh"]["hausdorff_over_D"] = hRemesh / D;
             if (an && an->maxRatio >= 1)
                 j["triangle_budget"]["note"] = "budget too small for any eps <= 1: the mesh is lfs-graded, but its "
                                                "largest d(p,Q)/lfs(p) is " + std::to_string(an->maxRatio);

@@ -57,13 +57,7 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
     }
 }
 
-void addCriterionOption(CLI::App* sub, PipelineArgs& a) {
-    sub->add_option("--criterion", a.criterion,
-                    "When a sub-patch is eps-sampled: tight (sup of d(p, corners) - eps lfs(p) < 0, certified; "
-                    "docs/EPS_CRITERION.md) or seed (the seed's lfs(c) > 3r/eps, Eq. 3.13)")
-        ->check(CLI::IsMember({"seed", "tight"}))
-        ->capture_default_str();
-}
+void addCriterionOption(CLI::App* sub, PipelineArgs& a) { addCriterionOption(sub, a.criterion); }
 
 std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g,
                                                       std::shared_ptr<const PipelineResult> previous) {

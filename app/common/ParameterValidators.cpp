@@ -34,4 +34,12 @@ void addEvaluatorOption(CLI::App* sub, std::string& evaluator) {
         ->capture_default_str();
 }
 
+void addCriterionOption(CLI::App* sub, std::string& criterion) {
+    sub->add_option("--criterion", criterion,
+                    "When a sub-patch is eps-sampled: tight (sup of d(p, corners) - eps lfs(p) < 0, certified; "
+                    "docs/EPS_CRITERION.md) or seed (the seed's lfs(c) > 3r/eps, Eq. 3.13)")
+        ->check(CLI::IsMember({"seed", "tight"}))
+        ->capture_default_str();
+}
+
 }  // namespace medialoop::cli

@@ -14,4 +14,8 @@ CLI::Validator epsRange();
 // --approx-level) or the exact Loop limit surface.
 void addEvaluatorOption(CLI::App* sub, std::string& evaluator);
 
+// --criterion seed|tight: when a sub-patch of the eps-sampling is done (EpsSampling.h's
+// EpsCriterion; docs/EPS_CRITERION.md).
+void addCriterionOption(CLI::App* sub, std::string& criterion);
+
 }  // namespace medialoop::cli

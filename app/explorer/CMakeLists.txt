@@ -52,6 +52,7 @@ add_library(medialoop_explorer_lib STATIC
   layers/GregoryLayer.cpp
   layers/MedialAxisLayer.cpp
   layers/EpsLayer.cpp
+  layers/OverlayLayer.cpp
   layers/SpheresLayer.cpp
   Renderer.cpp
   Panel.cpp

@@ -43,13 +43,18 @@ PipelineParams Explorer::editedParams() const {
     PipelineParams p = opt.params;
     p.meshPath = meshPathBuf;
     p.displayLevel = opt.displayLevel;
+    p.computeRates = scene.wantsRates();
     return p;
 }
 
 bool Explorer::parametersStale() const {
     const PipelineParams edited = editedParams();
     if (edited.meshPath.empty()) return false;  // nothing to run
-    return !shown || !sameRun(edited, shown->params);
+    if (!shown) return true;
+    // Rates the shown run has but no layer shows any more do not make it out of date.
+    PipelineParams shownParams = shown->params;
+    if (!edited.computeRates) shownParams.computeRates = false;
+    return !sameRun(edited, shownParams);
 }
 
 void Explorer::tick() {
@@ -57,6 +62,18 @@ void Explorer::tick() {
     const PipelineParams edited = editedParams();
     autoRun.observe(edited, now);
     if (!edited.meshPath.empty() && autoRun.due(edited, requested.get(), now)) runPipeline(false);
+    ensureRates();
+}
+
+void Explorer::ensureRates() {
+    if (!scene.wantsRates() || !shown || !shown->finished || !shown->error.empty() || shown->params.computeRates) return;
+    if (requested && requested->computeRates) return;  // already asked for
+    // The shown run's parameters, not the panel's edited ones: every stage is reused and only
+    // the rates are computed (in the worker).
+    PipelineParams p = shown->params;
+    p.computeRates = true;
+    requested = std::make_unique<PipelineParams>(p);
+    model.run(p);
 }
 
 bool Explorer::animating() const {
@@ -69,6 +86,7 @@ void Explorer::runPipeline(bool synchronous) {
     opt.meshPath = meshPathBuf;
     opt.params.meshPath = opt.meshPath;
     opt.params.displayLevel = opt.displayLevel;
+    opt.params.computeRates = scene.wantsRates();
     requested = std::make_unique<PipelineParams>(opt.params);
     // In the window the pipeline leaves a core to the renderer (llvmpipe draws on the CPU), so
     // that frames keep coming while it computes; headless runs use every core.
@@ -107,6 +125,7 @@ PipelineParams Explorer::comparisonParams(const PipelineParams& params) {
     p.evaluator = params.evaluator == LimitSurface::Evaluator::Exact ? LimitSurface::Evaluator::Bfr
                                                                       : LimitSurface::Evaluator::Exact;
     p.computeSampling = false;
+    p.computeRates = false;  // shown for the main run only
     return p;
 }
 
@@ -115,6 +134,7 @@ void Explorer::setDisplayLevel(int level) {
     if (!shown) return;
     PipelineParams p = shown->params;  // not the panel's edited, not yet run parameters
     p.displayLevel = level;
+    p.computeRates = p.computeRates || scene.wantsRates();
     requested = std::make_unique<PipelineParams>(p);
     model.run(p);
     if (comparisonWanted()) startComparison(p, false);

@@ -50,6 +50,10 @@ public:
     // Starts the comparison run of the shown result if it is wanted and not yet run for it
     // (a layer switched to the difference map after the run); window mode, once a frame.
     void ensureComparison();
+    // Starts a rerun of the shown result with the tessellation rates when a visible layer
+    // shows them and the shown run has none (a layer switched to the rate colouring); once a
+    // frame in the window, from tick().
+    void ensureRates();
     // PARAMS with the other evaluator, no eps-sampling: what the comparison model runs.
     static medialoop::PipelineParams comparisonParams(const medialoop::PipelineParams& params);
     // Display tessellation level: recomputed (with its lfs) by the worker from the shown

@@ -76,6 +76,13 @@ void Explorer::drawPanel(int w, int h) {
         intParameter("tol exp m", p.tolExp, kTolExp);
         float eps = float(p.eps);
         if (ImGui::SliderFloat("eps", &eps, 0.05f, 1.0f, "%.2f")) p.eps = eps;
+        int criterion = p.criterion == EpsCriterion::Seed ? 1 : 0;
+        const char* criteria[] = {toString(EpsCriterion::Tight), toString(EpsCriterion::Seed)};
+        if (ImGui::Combo("eps criterion", &criterion, criteria, 2))
+            p.criterion = criterion == 1 ? EpsCriterion::Seed : EpsCriterion::Tight;
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("tight: sup d(p, corners) - eps lfs(p) < 0, certified (default); "
+                              "seed: lfs(c) > 3r/eps, Eq. 3.13 (8-10x more triangles)");
         int evaluator = p.evaluator == LimitSurface::Evaluator::Exact ? 1 : 0;
         const char* evaluators[] = {LimitSurface::toString(LimitSurface::Evaluator::Bfr),
                                     LimitSurface::toString(LimitSurface::Evaluator::Exact)};

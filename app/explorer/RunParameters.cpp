@@ -8,9 +8,9 @@ using namespace medialoop;
 
 namespace {
 auto runKey(const PipelineParams& p) {
-    return std::make_tuple(p.meshPath, p.level, p.singularRings, p.startLevel, p.tolExp, p.eps, p.delta,
-                           p.approxLevelSmooth, int(p.evaluator), p.computeAxis, p.computeSampling, p.useCache,
-                           int(p.search), int(p.method), p.displayLevel);
+    return std::make_tuple(p.meshPath, p.level, p.singularRings, p.startLevel, p.tolExp, p.eps, int(p.criterion),
+                           p.delta, p.approxLevelSmooth, int(p.evaluator), p.computeAxis, p.computeSampling,
+                           p.computeRates, p.useCache, int(p.search), int(p.method), p.displayLevel);
 }
 }  // namespace
 

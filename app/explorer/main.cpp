@@ -259,8 +259,9 @@ int main(int argc, char** argv) {
     cli.add_option("--approx-level", opt.params.approxLevelSmooth, "Bfr approximation level")
         ->check(rangeOf(medialoop::kApproxLevel))
         ->capture_default_str();
-    std::string evaluator = "bfr";
+    std::string evaluator = "bfr", criterion = "tight";
     medialoop::cli::addEvaluatorOption(&cli, evaluator);
+    medialoop::cli::addCriterionOption(&cli, criterion);
     cli.add_option("--display-level", opt.displayLevel, "Tessellation level of the displayed surface")
         ->capture_default_str();
     cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")
@@ -275,6 +276,10 @@ int main(int argc, char** argv) {
     float outerBox = 1.5f;
     cli.add_option("--outer-box", outerBox, "Outer MA is clipped to this multiple of the bounding box")->capture_default_str();
     cli.add_option("--clip", clip, "Clipping plane AZIMUTH,ELEVATION,OFFSET");
+    std::string overlay;
+    cli.add_option("--overlay", overlay,
+                   "Mesh file (OBJ, OFF, PLY, STL) to show as the overlay layer, e.g. a remesh, rates or sample "
+                   "output; layer 'overlay' (with edges) or 'overlay-shaded'");
     bool slice = false;
     int sliceDiscs = SliceView{}.discCount;
     cli.add_flag("--slice", slice, "Open the slice view: the section by the clipping plane (set by --clip), in 2D");
@@ -314,6 +319,7 @@ int main(int argc, char** argv) {
         if (!meshPos.empty() && !meshOpt.empty() && meshPos != meshOpt) throw InputError("two different meshes given");
         opt.meshPath = meshOpt.empty() ? meshPos : meshOpt;
         opt.params.evaluator = medialoop::LimitSurface::parseEvaluator(evaluator);
+        opt.params.criterion = medialoop::parseEpsCriterion(criterion);
         if (noCache) opt.params.useCache = false;
         int w = 0, h = 0;
         parseSize(size, w, h);
@@ -325,6 +331,17 @@ int main(int argc, char** argv) {
         if (!(outerBox >= 1.0f)) throw InputError("--outer-box must be >= 1");
         app.settings.outerBoxScale = outerBox;
         if (!layerList.empty()) app.scene.applyLayerList(layerList);  // before --opacity
+        if (!overlay.empty()) {
+            // Headless, a bad file is an error like any bad input; the window opens anyway and
+            // the layer's row says what is wrong with the file.
+            const std::string error = app.scene.find("overlay")->openFile(overlay);
+            if (!error.empty()) {
+                if (headless) throw InputError(error);
+                std::fprintf(stderr, "medialoop-explorer: %s\n", error.c_str());
+                app.status = error;  // and in the panel (the layer's row too)
+                app.statusIsError = true;
+            }
+        }
         for (const std::string& o : opacities) {
             const auto eq = o.find('=');
             bool ok = false;

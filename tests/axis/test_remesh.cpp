@@ -62,8 +62,11 @@ TEST_P(RemeshShapes, ClosedWellShapedAndAnEpsSample) {
 
 INSTANTIATE_TEST_SUITE_P(Shapes, RemeshShapes, ::testing::Values("eight400", "bunny440", "torus"));
 
+// On the default mesh, as the issue asks: 3500 is the seed's Fig. 1.1 budget, which the
+// eps-sampling cannot reach on hand480 (eps = 1 needs about 3,500 with the tight criterion at
+// l = 3, about 30,000 with the seed's).
 TEST(RemeshBudget, LandsWithinTenPercent) {
-    const AxisRun& run = axisOf("eight400");
+    const AxisRun& run = axisOf("hand480");
     for (long n : {3500L, 20000L}) {
         RemeshOptions o;
         o.eps = 1;

@@ -20,7 +20,9 @@ TEST(RunParameters, EditsThatChangeTheResultAreStaleThreadsAndCacheFolderAreNot)
                       +[](PipelineParams& p) { p.approxLevelSmooth = 2; }, +[](PipelineParams& p) { p.singularRings = 0; },
                       +[](PipelineParams& p) { p.displayLevel = 7; },
                       +[](PipelineParams& p) { p.evaluator = medialoop::LimitSurface::Evaluator::Exact; },
-                      +[](PipelineParams& p) { p.method = medialoop::MedialMethod::VoronoiPoles; }}) {
+                      +[](PipelineParams& p) { p.method = medialoop::MedialMethod::VoronoiPoles; },
+                      +[](PipelineParams& p) { p.criterion = medialoop::EpsCriterion::Seed; },
+                      +[](PipelineParams& p) { p.computeRates = true; }}) {
         PipelineParams c = a;
         edit(c);
         EXPECT_FALSE(explorer::sameRun(a, c));

@@ -12,6 +12,8 @@
 // (cmake --build build --target update-screenshots, or scripts/update-screenshots.sh).
 #include "medialoop/mesh/MeshIO.h"
 #include "medialoop/mesh/ShapeGenerators.h"
+#include "medialoop/surface/LimitSurface.h"
+#include "medialoop/surface/Tessellation.h"
 
 #include <gtest/gtest.h>
 #include <stb_image.h>
@@ -124,10 +126,14 @@ protected:
         writeObj((out() / "cuboid.obj").string(), makeCuboid(2, 1, 1));
         writeObj((out() / "cross.obj").string(), crossPrism());
         writeObj((out() / "bipyramid8.obj").string(), bipyramid8());
+        // A mesh file for the overlay: the cuboid's limit surface as a coarse uniform
+        // tessellation (what `medialoop tessellate --level 3` writes), 108 triangles.
+        writeObj((out() / "cuboid-level3.obj").string(), tessellate(LimitSurface(makeCuboid(2, 1, 1)), 3).mesh());
         // A fixed camera per scene, so the references do not depend on framing code.
         writeCamera("cam-cuboid.json", "[0, 0, 0]", 4.6, 0.7, 0.45);
         writeCamera("cam-cuboid-close.json", "[0, 0, 0]", 2.9, 0.7, 0.45);
         writeCamera("cam-cross.json", "[0, 0, 0]", 8.5, 0.45, 0.95);
+        writeCamera("cam-cross-close.json", "[0, 0, 0]", 5.5, 0.45, 0.95);
         writeCamera("cam-bipyramid.json", "[0, 0, 0]", 2.6, 0.7, 0.35);
         writeCamera("cam-bipyramid-far.json", "[0, 0, 0]", 3.4, 0.7, 0.35);
     }
@@ -513,6 +519,79 @@ TEST_F(ExplorerScreenshots, SliceViewOfTheDefaultMesh) {
     });
 }
 
+// The overlay layer (issue 12): a mesh file read with core's reader, shaded in the layer's
+// orange with its edges dark over it; alone in --layers, so the orange can only come from it.
+double darkFraction(const Image& im) {
+    long dark = 0;
+    for (int i = 0; i < im.pixels(); ++i) {
+        float h, s, v;
+        hsv(im.at(i), h, s, v);
+        if (v < 0.45f) ++dark;
+    }
+    return double(dark) / im.pixels();
+}
+
+TEST_F(ExplorerScreenshots, OverlayShowsAMeshFileWithItsEdges) {
+    const Image img = render("overlay", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers overlay "
+                                        "--overlay cuboid-level3.obj");
+    compare("overlay", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
+        EXPECT_GT(hueFraction(im, 22, 45, 0.3f, 0.35f), 0.10) << "the overlay's shaded orange";
+    });
+    // Without edges (alias overlay-shaded) the same view has only its shading's dark pixels:
+    // the edges are the difference.
+    const Image shaded = render("overlay-shaded", "--mesh cuboid.obj --camera cam-cuboid-close.json "
+                                                  "--layers overlay-shaded --overlay cuboid-level3.obj");
+    EXPECT_GT(hueFraction(shaded, 22, 45, 0.3f, 0.35f), 0.10) << "the shaded overlay";
+    EXPECT_GT(darkFraction(img), darkFraction(shaded) + 0.01) << "the overlay's edges";
+}
+
+// A file the reader refuses: one line naming the layer and the reason, exit 2, no image.
+TEST_F(ExplorerScreenshots, OverlayOfABadFileFailsWithOneLine) {
+    {
+        std::ofstream f(out() / "bad-overlay.obj");
+        f << "v 0 0 0\nv 1 0 0\nf 1 2 7\n";
+    }
+    const fs::path log = out() / "bad-overlay.log", png = out() / "bad-overlay.png";
+    fs::remove(png);
+    const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
+                            "' --headless --mesh cuboid.obj --layers overlay --overlay bad-overlay.obj --screenshot '" +
+                            png.string() + "' > '" + log.string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc));
+    EXPECT_EQ(WEXITSTATUS(rc), 2);
+    std::ifstream f(log);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.rfind("medialoop-explorer: error: overlay: corrupt mesh: ", 0), 0u) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+    EXPECT_FALSE(fs::exists(png));
+}
+
+// The limit surface coloured by the per-patch Bfr rate of `rates --from min` (computed by the
+// worker because the colouring is shown): several viridis colours, and none of the grey the
+// layer falls back to without rates.
+TEST_F(ExplorerScreenshots, TessellationRateColouring) {
+    const Image img = render("rates", "--mesh cross.obj --camera cam-cross-close.json --layers rates --eps 1");
+    compare("rates", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
+        // Its patches have rates 9 and 10 (`medialoop rates cross.obj --eps 1 -l 4`): the two ends
+        // of the map, viridis yellow and purple.
+        EXPECT_GT(hueFraction(im, 48, 62, 0.6f, 0.6f), 0.02) << "the largest rate, viridis yellow";
+        EXPECT_GT(hueFraction(im, 265, 300, 0.5f, 0.1f), 0.005) << "the smallest rate, viridis purple";
+        long grey = 0, shape = 0;
+        for (int i = 0; i < im.pixels(); ++i) {
+            const unsigned char* p = im.at(i);
+            if (p[0] >= 250 && p[1] >= 250 && p[2] >= 250) continue;
+            ++shape;
+            float h, s, v;
+            hsv(p, h, s, v);
+            if (s < 0.12f && v > 0.2f) ++grey;
+        }
+        ASSERT_GT(shape, 0);
+        EXPECT_LT(double(grey) / double(shape), 0.02) << "patches without a rate (grey)";
+    });
+}
+
 // An installed binary finds its shaders in <exe dir>/../share/medialoop/shaders (the layout
 // cmake --install writes), a build tree's binary the source tree's; both render.
 TEST_F(ExplorerScreenshots, ShadersNextToAnInstalledBinary) {
@@ -553,8 +632,8 @@ TEST_F(ExplorerScreenshots, UnknownLayerListsTheRegistry) {
     std::ifstream f(log);
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("medialoop-explorer: error: unknown layer 'nope' (known: control, extraordinary, ev-panel, "
-                        "surface, patches, ev-patches, lfs, lfs-diff, tess-wire, gregory, ma-inner, ma-inner-status, "
-                        "ma-outer, ma-outer-status, eps, spheres)"),
+                        "surface, patches, ev-patches, lfs, lfs-diff, rates, tess-wire, gregory, ma-inner, "
+                        "ma-inner-status, ma-outer, ma-outer-status, eps, overlay, overlay-shaded, spheres)"),
               std::string::npos)
         << text;
     EXPECT_FALSE(fs::exists(out() / "unknown-layer.png"));

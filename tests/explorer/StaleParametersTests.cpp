@@ -75,3 +75,35 @@ TEST(StaleParameters, ASecondSessionOnTheSameParametersReadsTheMedialAxisFromThe
     EXPECT_TRUE(second.shown->axisFromCache) << "the panel's green 'medial axis from the cache' line";
     EXPECT_FALSE(second.parametersStale());
 }
+
+// The rate colouring (issue 12): a visible layer showing the rates makes the worker compute
+// them; switched on after a run, the rerun reuses the medial axis and adds only the rates; the
+// criterion is a parameter of the run (another criterion is another eps-sampling).
+TEST(StaleParameters, TheRateColouringHasTheWorkerComputeTheRates) {
+    explorer::HeadlessContext gl(64, 64);
+    explorer::ExplorerOptions o = smallRun("", false);
+    o.params.eps = 1;
+    explorer::Explorer app(o);
+    app.runPipeline(true);
+    app.syncWithModel();
+    ASSERT_TRUE(app.shown && app.shown->error.empty());
+    EXPECT_FALSE(app.shown->rates) << "no layer shows the rates";
+    const auto axis = app.shown->axis;
+    app.scene.applyLayerList("rates");
+    EXPECT_TRUE(app.scene.wantsRates());
+    EXPECT_TRUE(app.parametersStale()) << "the shown run has no rates";
+    app.runPipeline(true);
+    app.syncWithModel();
+    ASSERT_TRUE(app.shown && app.shown->error.empty());
+    ASSERT_TRUE(app.shown->rates);
+    EXPECT_EQ(app.shown->axis, axis) << "the medial axis is reused, only the rates are new";
+    EXPECT_EQ(app.shown->rates->patches.size(), std::size_t(app.shown->surface->numPatches()));
+    EXPECT_EQ(app.shown->rates->eps, 1.0);
+    EXPECT_FALSE(app.parametersStale());
+    // Rates no layer shows any more do not make the view out of date.
+    app.scene.applyLayerList("ma-inner");
+    EXPECT_FALSE(app.scene.wantsRates());
+    EXPECT_FALSE(app.parametersStale());
+    app.opt.params.criterion = EpsCriterion::Seed;
+    EXPECT_TRUE(app.parametersStale()) << "criterion edited";
+}

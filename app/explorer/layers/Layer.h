@@ -105,6 +105,12 @@ public:
     // True while the layer shows something of the comparison run (Scene::comparison()), so
     // that the explorer computes it.
     virtual bool wantsComparison() const { return false; }
+    // True while the layer shows the per-patch tessellation rates (PipelineResult::rates), so
+    // that the explorer has the worker compute them.
+    virtual bool wantsRates() const { return false; }
+    // A layer that shows a file (the overlay): reads PATH and shows it; the error line, or
+    // empty on success. Needs no GL context (the upload waits for the next build or frame).
+    virtual std::string openFile(const std::string& path) { return std::string("layer '") + key_ + "' shows no file: " + path; }
 
     // --- data -----------------------------------------------------------------------
     // Called with every new snapshot, in registry order: rebuild what depends on changed

@@ -20,6 +20,7 @@ namespace explorer {
     X(makeInnerMedialAxisLayer, "ma-inner",      "Inner medial axis",         true,  (0.86f, 0.22f, 0.18f), 1.0f,   1.0f)  \
     X(makeOuterMedialAxisLayer, "ma-outer",      "Outer medial axis",         false, (0.18f, 0.42f, 0.92f), 1.0f,   1.0f)  \
     X(makeEpsLayer,             "eps",           "eps-sampled mesh (depth)",  false, (0.9f, 0.9f, 0.9f),    1.0f,   1.0f)  \
+    X(makeOverlayLayer,         "overlay",       "Mesh file (overlay)",       false, (0.93f, 0.72f, 0.45f), 1.0f,   1.0f)  \
     X(makeSpheresLayer,         "spheres",       "Medial spheres (pick)",     true,  (1.0f, 1.0f, 1.0f),    0.35f,  0.35f)
 
 #define EXPLORER_DECLARE_LAYER(factory, ...) std::unique_ptr<Layer> factory(const LayerSpec&);

@@ -62,6 +62,12 @@ bool Scene::wantsComparison() const {
     return false;
 }
 
+bool Scene::wantsRates() const {
+    for (const auto& l : layers_)
+        if (l->visible && l->wantsRates()) return true;
+    return false;
+}
+
 namespace {
 // A comparison run goes with R when it is of the same mesh file and parameters except the
 // evaluator (the worker may still be on an older run).
@@ -70,6 +76,7 @@ bool matches(const PipelineResult& r, const PipelineResult& c) {
     b.evaluator = r.params.evaluator;
     b.eps = r.params.eps;
     b.computeSampling = r.params.computeSampling;
+    b.computeRates = r.params.computeRates;
     return sameRun(r.params, b) && r.params.evaluator != c.params.evaluator && r.mesh && c.mesh &&
            r.mesh->mesh.points == c.mesh->mesh.points;
 }

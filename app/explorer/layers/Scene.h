@@ -43,6 +43,8 @@ public:
     const medialoop::PipelineResult* comparison() const { return comparison_.get(); }
     // Some visible layer shows the comparison run.
     bool wantsComparison() const;
+    // Some visible layer shows the per-patch tessellation rates (PipelineParams::computeRates).
+    bool wantsRates() const;
     double rebuildSeconds = 0;
 
     // Scene box: union of the layers' bounds (control mesh, display tessellation).

@@ -2,7 +2,10 @@
 // (PipelineResult::display), coloured uniformly, per patch, by extraordinary patches, or by
 // lfs at its vertices (PipelineResult::displayLfs, viridis, with legend, range and log), or by
 // lfs(exact) - lfs(Bfr) against the comparison run (LfsDifference.h, diverging map symmetric
-// about 0). Aliases "patches", "ev-patches", "lfs" and "lfs-diff" switch it on in that colouring.
+// about 0), or by the per-patch tessellation rate of `medialoop rates --from min`
+// (PipelineResult::rates, computed by the worker while this colouring is shown; viridis over
+// log2 of the rate, with legend). Aliases "patches", "ev-patches", "lfs", "lfs-diff" and "rates"
+// switch it on in that colouring.
 #include "layers/Layer.h"
 #include "PanelText.h"
 
@@ -28,20 +31,22 @@ using namespace medialoop;
 
 namespace {
 
-enum class Coloring { Uniform, Patches, Extraordinary, Lfs, LfsDiff };
+enum class Coloring { Uniform, Patches, Extraordinary, Lfs, LfsDiff, Rates };
 
 class SurfaceLayer final : public Layer {
 public:
     using Layer::Layer;
 
-    std::vector<std::string> aliases() const override { return {"patches", "ev-patches", "lfs", "lfs-diff"}; }
+    std::vector<std::string> aliases() const override { return {"patches", "ev-patches", "lfs", "lfs-diff", "rates"}; }
     void applyAlias(const std::string& name) override {
         coloring_ = name == "patches"      ? Coloring::Patches
                     : name == "ev-patches" ? Coloring::Extraordinary
                     : name == "lfs"        ? Coloring::Lfs
+                    : name == "rates"      ? Coloring::Rates
                                            : Coloring::LfsDiff;
     }
     bool wantsComparison() const override { return coloring_ == Coloring::LfsDiff; }
+    bool wantsRates() const override { return coloring_ == Coloring::Rates; }
 
     void build(const PipelineResult& r, const Scene& scene) override {
         const PipelineResult* other = scene.comparison();
@@ -66,7 +71,10 @@ public:
             buildLfs();
             if (keepRange && hasLfs_) lfsMin_ = keepMin, lfsMax_ = keepMax;
         }
-        if (lfsChanged || diffChanged) uploadColors();
+        const bool ratesChanged = geomChanged || r.rates != rates_;
+        rates_ = r.rates;
+        if (ratesChanged) buildRates();
+        if (lfsChanged || diffChanged || ratesChanged) uploadColors();
     }
 
     bool bounds(glm::vec3& lo, glm::vec3& hi) const override {
@@ -120,8 +128,8 @@ public:
     void panelSettings(PanelContext& ctx) override {
         int c = int(coloring_);
         const char* modes[] = {"uniform", "patch colours", "extraordinary patches", "lfs (viridis)",
-                               "lfs exact - bfr"};
-        if (ImGui::Combo("surface colour", &c, modes, 5)) {
+                               "lfs exact - bfr", "tessellation rate"};
+        if (ImGui::Combo("surface colour", &c, modes, 6)) {
             coloring_ = Coloring(c);
             uploadColors();
         }
@@ -129,7 +137,8 @@ public:
         ImGui::InputInt("display level", &dl, 1, 1);  // +/- one level (a slider jumped several)
         dl = std::clamp(dl, 2, 16);
         if (dl != ctx.displayLevel && ctx.setDisplayLevel) ctx.setDisplayLevel(dl);
-        if (hasLfs_ && coloring_ != Coloring::LfsDiff) {  // the difference map has its own range
+        // The difference map and the rates have their own legends.
+        if (hasLfs_ && coloring_ != Coloring::LfsDiff && coloring_ != Coloring::Rates) {
             ImGui::Checkbox("log lfs", &lfsLog_);
             ImGui::DragFloatRange2("lfs range", &lfsMin_, &lfsMax_, (lfsDataMax_ - lfsDataMin_) / 200.0f,
                                    lfsDataMin_ * 0.0f, lfsDataMax_ * 2.0f, "%.4g");
@@ -142,6 +151,7 @@ public:
             legend();
         }
         if (coloring_ == Coloring::LfsDiff) diffPanel();
+        if (coloring_ == Coloring::Rates) ratesPanel(ctx);
     }
 
     void panelStatistics(PanelContext&) override {
@@ -248,6 +258,11 @@ private:
                     break;
                 }
                 case Coloring::Lfs: v.color = glm::vec4(base, 1.0f); break;
+                case Coloring::Rates:
+                    v.color = patchRate_.empty() || std::size_t(k) >= patchRate_.size()
+                                  ? glm::vec4(base * 0.6f, 1.0f)
+                                  : glm::vec4(viridis(rateFraction(patchRate_[std::size_t(k)])), 1.0f);
+                    break;
                 case Coloring::LfsDiff: {
                     const int g = globalVertex_[i];
                     v.color = diff_.perVertex.empty() ? glm::vec4(base * 0.6f, 1.0f)
@@ -259,6 +274,44 @@ private:
             v.scalar = g < int(lfsPerVertex_.size()) ? lfsPerVertex_[std::size_t(g)] : 0.0f;
         }
         mesh3_.upload(cpu_, GL_TRIANGLES);
+    }
+
+    // The patches' inner rates (of a run of the same limit surface) and their range.
+    void buildRates() {
+        patchRate_.clear();
+        if (!rates_ || !surface_ || rates_->patches.size() != std::size_t(surface_->numPatches())) return;
+        rateMin_ = std::numeric_limits<int>::max();
+        rateMax_ = 1;
+        for (const PatchRateInfo& p : rates_->patches) {
+            patchRate_.push_back(p.rate);
+            rateMin_ = std::min(rateMin_, p.rate);
+            rateMax_ = std::max(rateMax_, p.rate);
+        }
+    }
+
+    // Position of RATE on the legend: log2, since the rates of one mesh span 1 to 256 and
+    // the cost of a patch grows with the rate squared.
+    float rateFraction(int rate) const {
+        if (rateMax_ <= rateMin_) return 0.5f;
+        return float((std::log2(double(rate)) - std::log2(double(rateMin_))) /
+                     (std::log2(double(rateMax_)) - std::log2(double(rateMin_))));
+    }
+
+    void ratesPanel(const PanelContext& ctx) const {
+        if (patchRate_.empty()) {
+            const bool running = ctx.shown && ctx.shown->params.computeRates && !ctx.shown->finished;
+            ImGui::TextDisabled("%s", running || !ctx.shown || !ctx.shown->params.computeRates
+                                          ? "tessellation rates: computing..."
+                                          : "tessellation rates: none (see the error above)");
+            return;
+        }
+        const double mid = std::exp2(0.5 * (std::log2(double(rateMin_)) + std::log2(double(rateMax_))));
+        colourBar(viridis, std::to_string(rateMin_), number("%.0f", float(mid)), std::to_string(rateMax_));
+        const TessellationRates& r = *rates_;
+        textWrapped(format("Bfr inner rate per patch at eps %.3g (from the minimum lfs, certified): %d..%d; "
+                           "%ld facets certified, %ld unproven within delta, %ld failing at the rate cap",
+                           r.eps, rateMin_, rateMax_, r.facetsCertified, r.facetsUnprovenWithinDelta,
+                           r.facetsFailingAtRateCap));
     }
 
     // The viridis bar with the range's ends and middle.
@@ -313,6 +366,9 @@ private:
     std::shared_ptr<const LimitSurface> surface_;
     std::shared_ptr<const std::vector<double>> lfs_;
     std::shared_ptr<const ValidatedMesh> mesh_;
+    std::shared_ptr<const TessellationRates> rates_;
+    std::vector<int> patchRate_;  // per patch, empty without rates
+    int rateMin_ = 1, rateMax_ = 1;
     GpuMesh mesh3_;
     glm::vec3 lo_{0.0f}, hi_{0.0f};
     // Per triangle corner: the vertex buffer, (1-u-v, u, v) in the triangle's patch, the

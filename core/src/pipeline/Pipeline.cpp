@@ -178,6 +178,20 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 });
             }
         }
+        if (params.computeRates) {
+            const bool sameRates = sameAxis && prev->rates && pp->eps == params.eps && pp->delta == params.delta;
+            if (sameRates) res->rates = prev->rates;
+            else {
+                timed("tessellation rates", [&] {
+                    TessellationRateOptions o;
+                    o.eps = params.eps;
+                    o.tolExp = params.tolExp;
+                    o.singularRadius = params.delta * res->surface->diameter();
+                    res->rates = std::make_shared<TessellationRates>(
+                        computeTessellationRates(*res->surface, *res->lfs, o, progress, cancel));
+                });
+            }
+        }
     } catch (const Cancelled& e) {
         res->cancelled = true;
         res->error = e.what();

@@ -5,6 +5,7 @@
 #include "medialoop/medial/LfsOracle.h"
 #include "medialoop/mesh/MeshValidation.h"
 #include "medialoop/sampling/EpsSampling.h"
+#include "medialoop/sampling/TessellationRates.h"
 #include "medialoop/surface/SelfIntersection.h"
 
 #include <functional>
@@ -35,6 +36,9 @@ struct PipelineParams {
     LimitSurface::Evaluator evaluator = LimitSurface::Evaluator::Bfr;  // Bfr (Gregory caps) or exact Loop
     bool computeAxis = true;
     bool computeSampling = true;
+    // Also the per-patch tessellation rates at eps (TessellationRates.h, from the minimum lfs,
+    // certified), for viewers that colour the surface by rate.
+    bool computeRates = false;
     bool useCache = true;
     std::string cacheDir;     // empty: default cache folder
     RadiusSearch search = RadiusSearch::ShrinkingBall;
@@ -56,6 +60,7 @@ struct PipelineResult {
     std::shared_ptr<const MedialAxis> axis;
     std::shared_ptr<const LfsOracle> lfs;
     std::shared_ptr<const EpsSampling> eps;
+    std::shared_ptr<const TessellationRates> rates;  // PipelineParams::computeRates
     // For viewers (PipelineParams::displayLevel): computed here so that no UI thread waits.
     std::shared_ptr<const Tessellation> display;
     std::shared_ptr<const std::vector<double>> displayLfs;  // per display vertex, with lfs
