@@ -39,7 +39,8 @@ medialoop_layer(medial
   SOURCES src/medial/MedialSpheres.cpp src/medial/MedialAxis.cpp src/medial/LfsOracle.cpp
           src/medial/MedialAxisCache.cpp src/medial/EvStudy.cpp src/medial/SphereStatistics.cpp
           src/medial/PointBaselines.cpp src/medial/SoupDistance.cpp
-          src/medial/SliceDiscs.cpp src/medial/SphereEmptiness.cpp
+          src/medial/SliceDiscs.cpp src/medial/RadiusSensitivity.cpp src/medial/ConvergenceStudy.cpp
+          src/medial/TorusStudy.cpp src/medial/ShrinkingCircle2d.cpp src/medial/SphereEmptiness.cpp
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
 
 medialoop_layer(sampling

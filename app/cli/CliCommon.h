@@ -93,6 +93,9 @@ void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerRates(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerStudyCompare(CLI::App* study, const GlobalOptions& g, Commands& cmds);  // under `study`
+void registerStudyConvergence(CLI::App* study, const GlobalOptions& g, Commands& cmds);  // under `study`
+void registerStudyTolerance(CLI::App* study, const GlobalOptions& g, Commands& cmds);    // under `study`
+void registerStudyTorus(CLI::App* study, const GlobalOptions& g, Commands& cmds);        // under `study`
 void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 
 }  // namespace medialoop::cli

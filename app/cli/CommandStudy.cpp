@@ -256,6 +256,9 @@ void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("--cache-dir", a->cacheDir, "Medial-axis cache folder (default: ~/.cache/medialoop)");
     cmds.add(sub, [a, &g] { runStudy(*a, g); });
     registerStudyCompare(study, g, cmds);
+    registerStudyConvergence(study, g, cmds);
+    registerStudyTolerance(study, g, cmds);
+    registerStudyTorus(study, g, cmds);
 }
 
 }  // namespace medialoop::cli

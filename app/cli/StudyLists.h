@@ -1,0 +1,16 @@
+#pragma once
+// The studies' parameter lists: "2,4,8,12,16" or a range "3..15", every item in a parameter's
+// range and strictly increasing; checked before anything is computed or written.
+#include "medialoop/base/Parameters.h"
+
+#include <string>
+#include <vector>
+
+namespace medialoop::cli {
+
+// Throws InputError naming FLAG for an empty list, a non-integer, a value out of RANGE, or a
+// list that is not strictly increasing; fewer than MIN_COUNT items is an error too.
+std::vector<int> parseIncreasingList(const std::string& text, const char* flag, const IntRange& range,
+                                     std::size_t minCount = 1);
+
+}  // namespace medialoop::cli
