@@ -4,6 +4,7 @@
 // the soups sampled by area, with time and memory per run.
 #include "PipelineOptions.h"
 #include "PlotScript.h"
+#include "StudyLists.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/medial/SoupDistance.h"
@@ -43,19 +44,10 @@ std::vector<int> parseLevels(const std::string& text) {
     return out;
 }
 
-std::vector<MedialMethod> parseMethods(const std::string& text) {
-    std::vector<MedialMethod> out;
-    std::stringstream ss(text);
-    for (std::string item; std::getline(ss, item, ',');)
-        if (!item.empty()) out.push_back(parseMedialMethod(item));
-    if (out.empty()) throw InputError("--methods: no method given");
-    return out;
-}
-
 void runCompare(CompareArgs& a, const GlobalOptions& g) {
     using Clock = std::chrono::steady_clock;
     const std::vector<int> levels = parseLevels(a.levels);
-    const std::vector<MedialMethod> methods = parseMethods(a.methods);
+    const std::vector<MedialMethod> methods = parseMethodList(a.methods);
     checkRange(kFootLevel, a.referenceLevel);
     checkOutDir(a.pipeline.outDir);
 

@@ -49,18 +49,9 @@ struct SectionStats {
     double xMin = 0, xMax = 0, zMin = 0, zMax = 0;
 };
 
-std::vector<MedialMethod> parseMethods(const std::string& text) {
-    std::vector<MedialMethod> out;
-    std::stringstream ss(text);
-    for (std::string item; std::getline(ss, item, ',');)
-        if (!item.empty()) out.push_back(parseMedialMethod(item));
-    if (out.empty()) throw InputError("--methods: no method given");
-    return out;
-}
-
 void runTorus(const TorusArgs& a, const GlobalOptions& g) {
     using Clock = std::chrono::steady_clock;
-    const std::vector<MedialMethod> methods = parseMethods(a.methods);
+    const std::vector<MedialMethod> methods = parseMethodList(a.methods);
     if (!(a.R > a.r && a.r > 0)) throw InputError("--R and --r: need R > r > 0");
     if (a.nu < 8 || a.nv < 8) throw InputError("--u and --v must be at least 8");
     const double faces = 2.0 * a.nu * a.nv;

@@ -51,4 +51,13 @@ std::vector<int> parseIncreasingList(const std::string& text, const char* flag, 
     return out;
 }
 
+std::vector<MedialMethod> parseMethodList(const std::string& text) {
+    std::vector<MedialMethod> out;
+    std::stringstream ss(text);
+    for (std::string item; std::getline(ss, item, ',');)
+        if (!item.empty()) out.push_back(parseMedialMethod(item));
+    if (out.empty()) throw InputError("--methods: no method given");
+    return out;
+}
+
 }  // namespace medialoop::cli

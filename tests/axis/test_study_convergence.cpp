@@ -23,12 +23,6 @@ std::vector<std::vector<double>> csvRows(const fs::path& file, std::string* head
     for (std::size_t i = 1; i < rows.size(); ++i) out.push_back(numbers(rows[i], ','));
     return out;
 }
-std::vector<std::string> fields(const std::string& line) {
-    std::vector<std::string> out;
-    std::istringstream in(line);
-    for (std::string f; std::getline(in, f, ',');) out.push_back(f);
-    return out;
-}
 }  // namespace
 
 TEST(StudyConvergenceCli, LfsRmseFallsWithTheLevelAndControlVertexMedialPointsStay) {

@@ -19,14 +19,6 @@ using namespace medialoop;
 using namespace axistest;
 using namespace mltest;
 
-namespace {
-std::vector<std::string> fields(const std::string& line) {
-    std::vector<std::string> out;
-    std::istringstream in(line);
-    for (std::string f; std::getline(in, f, ',');) out.push_back(f);
-    return out;
-}
-}  // namespace
 
 TEST(ShrinkingCircle2d, CircleCentreAndEllipseMajorAxis) {
     std::vector<Vec2> circle, ellipse;

@@ -31,6 +31,14 @@ inline std::vector<std::string> lines(const std::string& text) {
     return out;
 }
 
+// The comma-separated fields of a CSV line, empty ones included.
+inline std::vector<std::string> fields(const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+    return out;
+}
+
 inline std::vector<double> numbers(const std::string& line, char sep) {
     std::vector<double> out;
     std::istringstream in(line);
