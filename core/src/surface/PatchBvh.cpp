@@ -116,13 +116,13 @@ struct PatchBvh::Impl {
     std::vector<SlabBounds> slabs;
     Tree tree;
     // Certification bounds, tightening from level to level: d(q, patch k) >= d(q, box of its
-    // grid samples grown by sag[k]) and >= d(q, interpolant at each level) - that level's sag.
-    // Most patches of a near-conforming sphere are decided by the box or the one-triangle level,
-    // so a certification no longer measures every grid triangle of the surface.
+    // grid samples grown by sag[k]) and, region by region, >= d(q, interpolant at each level) -
+    // the region's sag (and >= its slab distance). Most patches of a near-conforming sphere are
+    // decided by the box or the one-triangle level, so a certification no longer measures every
+    // grid triangle of the surface.
     std::vector<PatchBox> surfaceBoxes;
     Tree surfaceTree;
     std::vector<std::vector<CoarseLevel>> coarse;  // per sample domain, coarsest first
-    std::vector<std::vector<double>> coarseSag;    // per patch, per coarse level of its domain
     // Per patch, per coarse triangle (levels one after the other, from regionOffset of its
     // domain): the sag of the region it tiles alone, which the descent prunes with; flat
     // regions of a curved patch get their own, smaller sag.
@@ -327,26 +327,10 @@ void PatchBvh::buildCertificationBounds() {
             }
         }
     }
-    // The grid interpolant minus a coarse level's is linear on every grid triangle, so its
-    // largest norm is at a grid sample; the surface adds the grid's own sag.
-    impl_->coarseSag.assign(K, {});
-    tbb::parallel_for(0, K, [&](int k) {
-        const int di = g.patchDomain[k];
-        const auto& P = g.positions[k];
-        for (std::size_t l = 0; l < impl_->coarse[di].size(); ++l) {
-            const CoarseLevel& c = impl_->coarse[di][l];
-            double s = 0;
-            for (std::size_t i = 0; i < P.size(); ++i) {
-                const Tri& t = c.triangles[where[di][l][i].first];
-                const Vec3& w = where[di][l][i].second;
-                const Vec3 lin = w[0] * P[c.vertices[t[0]]] + w[1] * P[c.vertices[t[1]]] + w[2] * P[c.vertices[t[2]]];
-                s = std::max(s, (P[i] - lin).norm());
-            }
-            impl_->coarseSag[k].push_back(s + impl_->sag[k] + 1e-9 * surface_.diameter());
-        }
-    });
-    // Region sags: the same maximum over the vertices of the grid triangles each coarse triangle
-    // holds (at a vertex shared with a neighbouring region both interpolants agree).
+    // Region sags: the grid interpolant minus a coarse level's is linear on every grid triangle,
+    // so over a region its largest norm is at a vertex of the grid triangles it holds (at a vertex
+    // shared with a neighbouring region both interpolants agree); the surface adds the grid's
+    // own sag.
     std::vector<std::vector<std::vector<int>>> gridAncestor(g.domains.size());  // per domain, level, grid triangle
     impl_->regionOffset.assign(g.domains.size(), {});
     std::vector<int> regionCount(g.domains.size(), 0);
