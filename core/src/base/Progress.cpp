@@ -18,14 +18,21 @@ void StageProgress::step(long n) {
     long done = done_.fetch_add(n, std::memory_order_relaxed) + n;
     checkCancelled();
     if (!cb_) return;
-    long percent = done * 100 / total_;
-    long last = lastReported_.load(std::memory_order_relaxed);
-    if (percent > last && lastReported_.compare_exchange_strong(last, percent))
-        cb_(stage_, std::min(1.0, double(done) / double(total_)));
+    const long percent = done * 100 / total_;
+    if (percent <= lastReported_.load(std::memory_order_relaxed)) return;
+    // Under the lock: a worker that claimed a percent could otherwise report after one that
+    // claimed the next, and the stage would seem to go back (seen under ASan's slowdown).
+    // A larger percent means a larger count, so the fractions reported only grow.
+    std::lock_guard<std::mutex> lock(reporting_);
+    if (percent <= lastReported_.load(std::memory_order_relaxed)) return;
+    lastReported_.store(percent, std::memory_order_relaxed);
+    cb_(stage_, std::min(1.0, double(done) / double(total_)));
 }
 
 void StageProgress::finish() {
-    if (cb_) cb_(stage_, 1.0);
+    if (!cb_) return;
+    std::lock_guard<std::mutex> lock(reporting_);
+    cb_(stage_, 1.0);
 }
 
 }  // namespace medialoop

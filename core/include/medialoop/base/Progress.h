@@ -1,6 +1,7 @@
 #pragma once
 // Progress reporting and cooperative cancellation shared by every stage.
 #include <atomic>
+#include <mutex>
 #include <functional>
 #include <string>
 
@@ -34,6 +35,7 @@ private:
     const CancelToken* cancel_;
     std::atomic<long> done_{0};
     std::atomic<long> lastReported_{-1};
+    std::mutex reporting_;  // one report at a time, so that fractions never go back
 };
 
 }  // namespace medialoop
