@@ -6,8 +6,9 @@
 #   uniform       the smallest uniform tessellation level whose vertices pass `analyze`
 #   sample-seed   `sample --criterion seed` (the seed's lfs(c) > 3r/eps, Eq. 3.13)
 #   sample-tight  `sample --criterion tight` (the default, docs/EPS_CRITERION.md)
-#   remesh        `remesh` (CGAL Mesh_3, facet size 0.9 eps/(1+eps) lfs)
-#   rates-min     `rates --from min` (per-patch Bfr rates, certified)
+#   remesh        `remesh` (CGAL Mesh_3, facet size 0.8 eps lfs, refined until the eps
+#                 certificate holds; the row says after how many rounds)
+#   rates-min     `rates --from min` (per-patch Bfr rates, every facet passing the tight criterion)
 #
 #   Usage: bash bench/eps_compare.sh [MESH ...]
 #   (default: assets/hand480.off assets/eight400.off assets/bunny440.off and the torus of the
@@ -17,7 +18,8 @@
 # odd, so that the check points are not the vertices of a uniform candidate of even level),
 # EPS (default "1 0.5 0.25"), TIMEOUT (seconds per command, default 900), KEEP (folder to keep
 # every output in, for pictures; default a temporary folder, removed at the end), UNIFORM_START
-# (the smallest uniform level tried, default 2).
+# (the smallest uniform level tried, default 2), METHODS (default "uniform sample remesh rates":
+# the rows to make).
 #
 # Figures: d(p, Q)/lfs(p) is measured by the same check for every method (EpsAnalysis: the
 # vertices of a level-ALEVEL tessellation of the limit surface, lfs from the same medial axis),
@@ -33,6 +35,8 @@ LEVEL=${LEVEL:-3}
 ALEVEL=${ALEVEL:-33}
 EPS_LIST=${EPS:-1 0.5 0.25}
 TIMEOUT=${TIMEOUT:-900}
+METHODS=${METHODS:-uniform sample remesh rates}
+want() { [[ " $METHODS " == *" $1 "* ]]; }
 [ -x "$BIN" ] || { echo "eps_compare: no medialoop binary at $BIN (set BIN)" >&2; exit 2; }
 if [ -n "${KEEP:-}" ]; then WORK=$KEEP; mkdir -p "$WORK"; else WORK=$(mktemp -d); trap 'rm -rf "$WORK"' EXIT; fi
 CACHE="$WORK/cache"
@@ -93,7 +97,8 @@ for mesh in "${MESHES[@]}"; do
     common=(-l "$LEVEL" --cache-dir "$CACHE")
     # --- uniform: levels upward from the one that passed at the larger eps --------------
     found=""
-    for L in 2 3 4 6 8 12 16 24 32 48 64 96 128; do
+    want uniform || found=skip
+    [ "$found" = skip ] || for L in 2 3 4 6 8 12 16 24 32 48 64 96 128; do
       [ "$L" -lt "$uniform_start" ] && continue
       d="$out/uniform-$eps-$L"
       if ! why=$(run "$d.log" "$BIN" -q analyze "$mesh" --eps "$eps" "${common[@]}" --analysis-level "$ALEVEL" \
@@ -103,7 +108,8 @@ for mesh in "${MESHES[@]}"; do
       if [ "$(j "$d/summary.json" "d['violations']")" = "0" ]; then found=$L; break; fi
       found="> level $L"
     done
-    if [[ "$found" =~ ^[0-9]+$ ]]; then
+    if [ "$found" = skip ]; then :
+    elif [[ "$found" =~ ^[0-9]+$ ]]; then
       uniform_start=$found
       d="$out/uniform-$eps-$found"
       s0=$(date +%s.%N)
@@ -117,6 +123,7 @@ for mesh in "${MESHES[@]}"; do
     fi
     # --- sample with either criterion --------------------------------------------------
     for crit in seed tight; do
+      want sample || continue
       d="$out/sample-$crit-$eps"
       if ! why=$(run "$d.log" "$BIN" -q sample "$mesh" --eps "$eps" --criterion "$crit" "${common[@]}" -o "$d"); then
         row "$name" "$eps" "sample --criterion $crit" "$why" "" "" "" ""; continue
@@ -131,14 +138,18 @@ for mesh in "${MESHES[@]}"; do
     done
     # --- remesh ----------------------------------------------------------------------
     d="$out/remesh-$eps"
-    if why=$(run "$d.log" "$BIN" -q remesh "$mesh" --eps "$eps" "${common[@]}" --analysis-level "$ALEVEL" -o "$d"); then
-      row "$name" "$eps" "remesh" "$(j "$d/summary.json" "d['remesh']['triangles']")" \
+    if ! want remesh; then :
+    elif why=$(run "$d.log" "$BIN" -q remesh "$mesh" --eps "$eps" "${common[@]}" --analysis-level "$ALEVEL" -o "$d"); then
+      rounds=$(j "$d/summary.json" "len(d['certificate']['rounds']) if d.get('certificate') else 0")
+      proven=$(j "$d/summary.json" "'certified' if d.get('certificate') and d['certificate']['certified'] else 'NOT certified'")
+      row "$name" "$eps" "remesh ($proven, $rounds round$([ "$rounds" = 1 ] || echo s))" "$(j "$d/summary.json" "d['remesh']['triangles']")" \
         "$(j "$d/summary.json" "round(d['remesh']['seconds'], 2)")" "$(j "$d/summary.json" "round(d['analysis']['ratio_max'], 3)")" \
         "$(j "$d/summary.json" "d['analysis']['violations']")" "$(j "$d/summary.json" "round(d['remesh']['min_angle_deg'], 1)")"
     else row "$name" "$eps" "remesh" "$why" "" "" "" ""; fi
     # --- rates --from min --------------------------------------------------------------
     d="$out/rates-$eps"
-    if why=$(run "$d.log" "$BIN" -q rates "$mesh" --eps "$eps" --from min "${common[@]}" --analysis-level "$ALEVEL" -o "$d"); then
+    if ! want rates; then :
+    elif why=$(run "$d.log" "$BIN" -q rates "$mesh" --eps "$eps" --from min "${common[@]}" --analysis-level "$ALEVEL" -o "$d"); then
       row "$name" "$eps" "rates --from min" "$(j "$d/summary.json" "d['mesh']['triangles']")" \
         "$(j "$d/summary.json" "round(d['rates']['seconds'], 2)")" "$(j "$d/summary.json" "round(d['analysis']['ratio_max'], 3)")" \
         "$(j "$d/summary.json" "d['analysis']['violations']")" "$(minangle "$d/rates_mesh.obj")"

@@ -47,7 +47,7 @@ medialoop_layer(sampling
   SOURCES src/sampling/EnclosingSphere.cpp src/sampling/CoveringRadius.cpp src/sampling/EpsSampling.cpp src/sampling/EpsTriangulation.cpp
           src/sampling/EpsAnalysis.cpp src/sampling/TriangleBudget.cpp
           src/sampling/EpsSizeEstimate.cpp src/sampling/TessellationRates.cpp src/sampling/LfsRemesh.cpp
-          src/sampling/ReconstructionError.cpp
+          src/sampling/ReconstructionError.cpp src/sampling/EpsCertificate.cpp
   PUBLIC medialoop_medial PRIVATE CGAL::CGAL)
 
 medialoop_layer(pipeline

@@ -13,14 +13,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 
 namespace medialoop::cli {
 namespace {
-namespace fs = std::filesystem;
-
-std::string join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
 
 std::string ratesCsv(const TriMesh& ctrl, const TessellationRates& tr, const Tessellation& t) {
     std::vector<long> trianglesOf(tr.patches.size(), 0);
@@ -63,10 +59,11 @@ void registerRates(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto* sub = app.add_subcommand("rates", "Per-patch Bfr tessellation rates from lfs, and the mesh they give");
     addPipelineOptions(sub, *a, true);
     sub->add_option("--from", *from,
-                    "min: certified rates (every facet meets lfs(c) > 3r/eps); mean: one rate from the mean lfs "
-                    "over the patch (uncertified)")
+                    "min: certified rates (every facet passes --criterion: tight, or the seed's lfs(c) > 3r/eps); "
+                    "mean: one rate from the mean lfs over the patch (uncertified)")
         ->check(CLI::IsMember({"min", "mean"}))
         ->capture_default_str();
+    addCriterionOption(sub, *a);
     sub->add_option("--analysis-level", *level, "Level of the independent eps-sample check of rates_mesh.obj (0: skip)")
         ->check(CLI::Range(0, kTessellationLevel.hi))
         ->capture_default_str();
@@ -87,6 +84,7 @@ void registerRates(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         TessellationRateOptions o;
         o.eps = a->params.eps;
         o.from = *from == "mean" ? RateSource::MeanLfs : RateSource::MinLfs;
+        o.criterion = r->params.criterion;
         o.tolExp = a->params.tolExp;
         o.maxRate = *maxRate;
         o.singularRadius = a->params.delta * r->surface->diameter();
@@ -120,20 +118,22 @@ void registerRates(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         }
         bar.done();
 
-        prepareOutDir(a->outDir);
+        // Staged: the folder gets every file or, on an error or interrupt, none.
+        StagedOutputFolder staged = stageOutDir(a->outDir);
         const TriMesh& ctrl = r->surface->controlMesh();
-        writeTextFile(join(a->outDir, "rates.csv"), ratesCsv(ctrl, tr, t));
-        writeTextFile(join(a->outDir, "rates.json"), ratesJson(ctrl, tr).dump(1) + "\n");
+        writeTextFile(staged.path("rates.csv"), ratesCsv(ctrl, tr, t));
+        writeTextFile(staged.path("rates.json"), ratesJson(ctrl, tr).dump(1) + "\n");
         std::vector<Vec3> normals = t.normals();
         ObjWriteOptions w;
         w.normals = &normals;
         w.header = "medialoop rates: Bfr tessellation at per-patch rates (" + std::string(toString(o.from)) +
                    " lfs, eps = " + std::to_string(o.eps) + ")";
-        writeObj(join(a->outDir, "rates_mesh.obj"), t.mesh(), w);
+        writeObj(staged.path("rates_mesh.obj"), t.mesh(), w);
         nlohmann::json j = {{"parameters", paramsJson(r->params)},
                             {"control_mesh", controlMeshJson(*r->mesh)},
                             {"rates",
                              {{"from", toString(o.from)},
+                              {"criterion", toString(o.criterion)},
                               {"eps", o.eps},
                               {"min_rate", minRate},
                               {"max_rate", maxUsed},
@@ -149,7 +149,8 @@ void registerRates(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"from_cache", r->axisFromCache},
                             {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
-        writeTextFile(join(a->outDir, "summary.json"), j.dump(2) + "\n");
+        writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+        publishOutDir(staged);
         report(g, text + "wrote " + a->outDir + "/{rates.csv, rates.json, rates_mesh.obj, summary.json}\n", j);
     });
 }

@@ -12,14 +12,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <optional>
 
 namespace medialoop::cli {
 namespace {
-namespace fs = std::filesystem;
-
-std::string join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
 
 nlohmann::json analysisJson(const EpsAnalysis& an, int level) {
     return {{"analysis_level", level},     {"analysis_points", an.points.size()}, {"ratio_max", an.maxRatio},
@@ -49,9 +45,11 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto a = std::make_shared<PipelineArgs>();
     auto triangles = std::make_shared<long>(0);
     auto level = std::make_shared<int>(32);
-    auto domainLevel = std::make_shared<int>(8);
+    auto domainLevel = std::make_shared<int>(0);
     auto angle = std::make_shared<double>(25);
     auto scale = std::make_shared<double>(0);
+    auto rounds = std::make_shared<int>(5);
+    auto noCertify = std::make_shared<bool>(false);
     auto* sub = app.add_subcommand("remesh", "lfs-aware restricted-Delaunay remeshing of the limit surface (CGAL Mesh_3)");
     addPipelineOptions(sub, *a, true);
     sub->add_option("--triangles", *triangles, "Instead of --eps: the size scale whose mesh has about N triangles")
@@ -60,14 +58,20 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("--analysis-level", *level, "Level of the independent eps-sample check (0: skip)")
         ->check(CLI::Range(0, kTessellationLevel.hi))
         ->capture_default_str();
-    sub->add_option("--domain-level", *domainLevel, "Uniform tessellation level of the polyhedral domain")
-        ->check(CLI::Range(1, 32))
+    sub->add_option("--domain-level", *domainLevel, "Uniform tessellation level of the polyhedral domain (0: the finest up to 16 with about 120,000 "
+                    "triangles at most)")
+        ->check(CLI::Range(0, 32))
         ->capture_default_str();
     sub->add_option("--facet-angle", *angle, "Lower bound of the facets' angles in degrees, (0, 30]")
         ->check(CLI::Range(1.0, 30.0))
         ->capture_default_str();
-    sub->add_option("--size-scale", *scale, "Facet size = SCALE lfs (0: 0.9 eps / (1 + eps))")
+    sub->add_option("--size-scale", *scale, "Facet size = SCALE lfs (0: 0.8 eps, or 0.9 eps / (1 + eps) with --no-certify)")
         ->check(CLI::Range(0.0, 10.0))
+        ->excludes(sub->get_option("--triangles"));
+    sub->add_option("--rounds", *rounds, "Meshing rounds: each refines where the eps certificate failed")
+        ->check(CLI::Range(1, 20))
+        ->capture_default_str();
+    sub->add_flag("--no-certify", *noCertify, "One meshing round with the a-priori size, no eps certificate")
         ->excludes(sub->get_option("--triangles"));
     cmds.add(sub, [=, &g] {
         if (*triangles > 0) checkCountLimit("--triangles", std::to_string(*triangles), double(*triangles), "triangles", a->force);
@@ -77,13 +81,17 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         const double faces = double(r->mesh->mesh.faces.size());
         if (*level > 0)
             checkCountLimit("--analysis-level", std::to_string(*level), 0.5 * faces * std::pow(*level, 2), "analysis points", a->force);
-        checkCountLimit("--domain-level", std::to_string(*domainLevel), faces * std::pow(*domainLevel, 2), "domain triangles", a->force);
+        if (*domainLevel > 0)
+            checkCountLimit("--domain-level", std::to_string(*domainLevel), faces * std::pow(*domainLevel, 2),
+                            "domain triangles", a->force);
         RemeshOptions o;
         o.eps = a->params.eps;
         o.sizeScale = *scale;
         o.facetAngle = *angle;
         o.domainLevel = *domainLevel;
         o.tolExp = a->params.tolExp;
+        o.certify = !*noCertify;
+        o.maxRounds = *rounds;
         o.singularRadius = a->params.delta * r->surface->diameter();
         ProgressBar bar(!g.quiet);
         // The closest-point structure: the pipeline's, or built here when the medial axis came from the cache.
@@ -114,6 +122,34 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                            (m.quality.closed && m.quality.manifold && m.quality.outward && !m.quality.selfIntersecting
                                 ? "closed, manifold, outward, no self-intersections\n"
                                 : "NOT closed/manifold/outward/intersection-free\n");
+        nlohmann::json certificate = nullptr;
+        if (o.certify && *triangles == 0) {
+            const EpsCertificate& c = m.certificate;
+            nlohmann::json perRound = nlohmann::json::array();
+            for (const RemeshRound& rr : m.rounds)
+                perRound.push_back({{"triangles", rr.triangles}, {"violations", rr.violations}, {"undecided", rr.undecided}});
+            // Where the proof failed (the first few, in patch order), for a look in the explorer.
+            nlohmann::json where = nlohmann::json::array();
+            for (std::size_t i = 0; i < c.failures.size() && i < 20; ++i) {
+                const EpsCertificateFailure& f = c.failures[i];
+                where.push_back({{"patch", f.patch}, {"point", {f.p.x(), f.p.y(), f.p.z()}}, {"g", f.g},
+                                 {"lfs", f.lfs}, {"violation", f.violation}});
+            }
+            certificate = {{"certified", c.certified()},
+                           {"failures", where},
+                           {"sub_patches_certified", c.subPatchesCertified},
+                           {"sub_patches_within_delta", c.subPatchesExcluded},
+                           {"violations", c.violations},
+                           {"undecided", c.undecided},
+                           {"evaluations", c.evaluations},
+                           {"rounds", perRound}};
+            text += c.certified() ? "eps certificate: proven an eps-sample of eps = " + std::to_string(o.eps) +
+                                        " outside the delta-disks (" + std::to_string(m.rounds.size()) + " round" +
+                                        (m.rounds.size() > 1 ? "s" : "") + ")\n"
+                                  : "eps certificate: NOT proven after " + std::to_string(m.rounds.size()) +
+                                        " rounds: " + std::to_string(c.violations) + " sub-patches violate, " +
+                                        std::to_string(c.undecided) + " undecided (--rounds for more)\n";
+        }
         nlohmann::json analysis = nullptr;
         std::optional<EpsAnalysis> an;
         if (*level > 0) {
@@ -131,7 +167,7 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"remesh",
                              {{"size_scale", m.sizeScale},
                               {"facet_angle_bound", o.facetAngle},
-                              {"domain_level", o.domainLevel},
+                              {"domain_level", m.domainLevel},
                               {"triangles", m.vertices.triangles.size()},
                               {"vertices", m.vertices.samples.size()},
                               {"min_angle_deg", m.quality.minAngleDeg},
@@ -144,6 +180,7 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                               {"max_projection_over_D", m.quality.maxProjection / D},
                               {"delta", m.singularRadius},
                               {"seconds", remeshSeconds}}},
+                            {"certificate", certificate},
                             {"analysis", analysis},
                             {"triangle_budget", budget},
                             {"from_cache", r->axisFromCache},
@@ -177,12 +214,14 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             files.push_back("uniform_mesh.obj");
         }
         bar.done();
-        prepareOutDir(a->outDir);
+        // Staged: the folder gets every file or, on an error or interrupt, none.
+        StagedOutputFolder staged = stageOutDir(a->outDir);
         ObjWriteOptions w;
         w.header = "medialoop remesh: restricted Delaunay, facet size " + std::to_string(m.sizeScale) + " lfs";
-        writeObj(join(a->outDir, "remesh.obj"), mesh, w);
-        if (uniform) writeObj(join(a->outDir, "uniform_mesh.obj"), uniform->mesh());
-        writeTextFile(join(a->outDir, "summary.json"), j.dump(2) + "\n");
+        writeObj(staged.path("remesh.obj"), mesh, w);
+        if (uniform) writeObj(staged.path("uniform_mesh.obj"), uniform->mesh());
+        writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+        publishOutDir(staged);
         std::string list;
         for (const auto& f : files) list += (list.empty() ? "" : ", ") + f;
         report(g, text + "wrote " + a->outDir + "/{" + list + "}\n", j);

@@ -202,6 +202,28 @@ TEST(CertifiedRatesGrading, SmallFeaturesGetHigherRates) {
     EXPECT_GT(low, 1.5 * high);
 }
 
+// The tight criterion accepts every facet the seed's accepts, so starting lower it reaches a
+// certified tessellation with fewer triangles; both pass the independent check.
+TEST(CertifiedRatesCriterion, TightNeedsFewerTrianglesThanTheSeeds) {
+    const AxisRun& run = axisOf("torus");
+    long triangles[2] = {0, 0};
+    for (EpsCriterion c : {EpsCriterion::Tight, EpsCriterion::Seed}) {
+        TessellationRateOptions o = optionsFor(run, "torus", 0.5);
+        o.criterion = c;
+        const TessellationRates tr = computeTessellationRates(*run.surface, *run.lfs, o);
+        EXPECT_EQ(tr.facetsFailingAtRateCap, 0);
+        const Tessellation t = tessellateWithRates(*run.surface, tr.rates);
+        triangles[c == EpsCriterion::Seed] = long(t.triangles.size());
+        EpsSampling q;
+        q.eps = o.eps;
+        for (const auto& v : t.vertices) q.samples.push_back({v.patch, v.u, v.v, v.geom.p, 0, 0.0});
+        const EpsAnalysis an = analyzeEpsSampling(*run.surface, q, *run.lfs, 33);
+        std::printf("torus eps 0.5, %s: %zu triangles, max ratio %.3f\n", toString(c), t.triangles.size(), an.maxRatio);
+        EXPECT_EQ(an.violations, 0) << toString(c);
+    }
+    EXPECT_LT(2 * triangles[0], triangles[1]);
+}
+
 TEST(CertifiedRatesOptions, RejectsBadEpsAndRateCap) {
     const AxisRun& run = axisOf("torus");
     TessellationRateOptions o;

@@ -27,6 +27,8 @@ TEST(RemeshCli, WritesAClosedWellShapedEpsSample) {
     EXPECT_FALSE(r.at("self_intersecting").get<bool>());
     EXPECT_GE(r.at("fraction_min_angle_at_least_25").get<double>(), 0.99);
     EXPECT_EQ(j.at("analysis").at("violations").get<long>(), 0);
+    EXPECT_TRUE(j.at("certificate").at("certified").get<bool>());
+    EXPECT_GE(j.at("certificate").at("rounds").size(), 1u);
     std::map<std::pair<long, long>, int> directed;
     long v = 0, f = 0;
     for (const std::string& l : lines(slurp(t.path / "o" / "remesh.obj"))) {
@@ -49,7 +51,8 @@ TEST(RemeshCli, BadParametersFailWithOneLineAndWriteNothing) {
     TempDir t;
     const fs::path err = t.path / "err.txt";
     for (const std::string args : {"--eps 0", "--eps 1 --triangles 100", "--eps 1 --facet-angle 40",
-                                   "--triangles 0", "--eps 1 --domain-level 0", "--triangles 100 --size-scale 0.3"}) {
+                                   "--triangles 0", "--eps 1 --domain-level 40", "--triangles 100 --size-scale 0.3",
+                                   "--eps 1 --rounds 0", "--triangles 3000 --no-certify"}) {
         EXPECT_EQ(runQuiet("remesh " + kEight + " -l 3 " + args + t.cache() + " -o " + t.str("o"), err), 2) << args;
         const std::vector<std::string> msg = lines(slurp(err));
         ASSERT_EQ(msg.size(), 1u) << slurp(err);

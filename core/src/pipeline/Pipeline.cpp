@@ -179,7 +179,8 @@ std::shared_ptr<const PipelineResult> runPipeline(
             }
         }
         if (params.computeRates) {
-            const bool sameRates = sameAxis && prev->rates && pp->eps == params.eps && pp->delta == params.delta;
+            const bool sameRates = sameAxis && prev->rates && pp->eps == params.eps && pp->delta == params.delta &&
+                                   pp->criterion == params.criterion;
             if (sameRates) res->rates = prev->rates;
             else {
                 timed("tessellation rates", [&] {
@@ -187,6 +188,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
                     o.eps = params.eps;
                     o.tolExp = params.tolExp;
                     o.singularRadius = params.delta * res->surface->diameter();
+                    o.criterion = params.criterion;
                     res->rates = std::make_shared<TessellationRates>(
                         computeTessellationRates(*res->surface, *res->lfs, o, progress, cancel));
                 });

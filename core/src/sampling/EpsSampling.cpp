@@ -42,21 +42,10 @@ double minHeight(const Vec3& a, const Vec3& b, const Vec3& c) {
     return longest > 0 ? area2 / longest : 0.0;
 }
 
-// Limit points of the patch's corners that are singular extraordinary vertices.
-std::vector<Vec3> singularCorners(const LimitSurface& s, int patch) {
-    static const double cu[3] = {0, 1, 0}, cv[3] = {0, 0, 1};
-    const PatchInfo& info = s.patch(patch);
-    std::vector<Vec3> out;
-    for (int i = 0; i < 3; ++i)
-        if (info.cornerExtraordinary[i] && !loopEigenstructure(info.cornerValence[i]).boundedCurvature)
-            out.push_back(s.position(patch, cu[i], cv[i]));
-    return out;
-}
-
 PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch, const EpsSamplingOptions& o,
                          double tau, double delta, int centreLevel, const CancelToken* cancel) {
     PatchSamples out;
-    const std::vector<Vec3> singular = singularCorners(s, patch);
+    const std::vector<Vec3> singular = singularCornerPoints(s, patch);
     auto withinDelta = [&](const Vec3& c, double r) {
         for (const Vec3& p : singular)
             if ((c - p).norm() + r <= delta) return true;
@@ -149,6 +138,16 @@ EpsCriterion parseEpsCriterion(const std::string& name) {
     if (name == "seed") return EpsCriterion::Seed;
     if (name == "tight") return EpsCriterion::Tight;
     throw InputError("unknown eps criterion '" + name + "' (seed or tight)");
+}
+
+std::vector<Vec3> singularCornerPoints(const LimitSurface& s, int patch) {
+    static const double cu[3] = {0, 1, 0}, cv[3] = {0, 0, 1};
+    const PatchInfo& info = s.patch(patch);
+    std::vector<Vec3> out;
+    for (int i = 0; i < 3; ++i)
+        if (info.cornerExtraordinary[i] && !loopEigenstructure(info.cornerValence[i]).boundedCurvature)
+            out.push_back(s.position(patch, cu[i], cv[i]));
+    return out;
 }
 
 double singularRadius(const EpsSamplingOptions& o, double diameter) {

@@ -29,14 +29,9 @@ int estimateLevel(int patches) {
 }
 
 std::vector<Vec3> singularLimitPoints(const LimitSurface& s) {
-    static const double cu[3] = {0, 1, 0}, cv[3] = {0, 0, 1};
     std::vector<Vec3> out;
-    for (int k = 0; k < s.numPatches(); ++k) {
-        const PatchInfo& info = s.patch(k);
-        for (int i = 0; i < 3; ++i)
-            if (info.cornerExtraordinary[i] && !loopEigenstructure(info.cornerValence[i]).boundedCurvature)
-                out.push_back(s.position(k, cu[i], cv[i]));
-    }
+    for (int k = 0; k < s.numPatches(); ++k)
+        for (const Vec3& p : singularCornerPoints(s, k)) out.push_back(p);
     return out;
 }
 

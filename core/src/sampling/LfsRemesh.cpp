@@ -5,8 +5,10 @@
 #include "medialoop/base/Parameters.h"
 #include "medialoop/mesh/ExtraordinaryVertices.h"
 #include "medialoop/surface/Tessellation.h"
+#include "base/CgalKernel.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
@@ -18,10 +20,12 @@
 #include <CGAL/facets_in_complex_3_to_triangle_mesh.h>
 #include <CGAL/make_mesh_3.h>
 
+#include <boost/iterator/counting_iterator.hpp>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace medialoop {
 namespace {
@@ -37,23 +41,71 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 Vec3 toVec(const Point3& p) { return Vec3(p.x(), p.y(), p.z()); }
 
-// size(p) = scale lfs(p), at most maxSize; at least minSize only within delta of a singular
-// EV (where lfs -> 0 and nothing is guaranteed), elsewhere at least floorSize (a guard against
-// endless refinement). Mesh_3 asks it at the surface Delaunay balls' centres.
+// Where the certificate failed in the earlier rounds: each round's failures make a layer of
+// balls, and sizes inside any ball of a layer are multiplied by that layer's factor once (so
+// a point that fails again is refined again, but a cluster of failures does not compound).
+class SizeRefinements {
+public:
+    void addLayer(const std::vector<Vec3>& centres, const std::vector<double>& radii, double factor) {
+        auto layer = std::make_unique<Layer>();
+        for (const Vec3& c : centres) layer->centres.push_back(cgal::toPoint(c));
+        layer->radius = radii;
+        layer->factor = factor;
+        for (double r : radii) layer->rmax = std::max(layer->rmax, r);
+        layer->tree = std::make_unique<cgal::IndexedTree>(
+            boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(layer->centres.size()),
+            cgal::IndexedTree::Splitter(), cgal::IndexedTraits(cgal::IndexedPointMap{&layer->centres}));
+        layer->tree->build();  // now, so that Mesh_3's queries only read
+        layers_.push_back(std::move(layer));
+    }
+    double at(const Point3& p) const {
+        double f = 1;
+        std::vector<std::size_t> hits;
+        for (const auto& l : layers_) {
+            hits.clear();
+            const cgal::IndexedTraits traits(cgal::IndexedPointMap{&l->centres});
+            l->tree->search(std::back_inserter(hits), CGAL::Fuzzy_sphere<cgal::IndexedTraits>(p, l->rmax, 0, traits));
+            for (std::size_t i : hits)
+                if (CGAL::squared_distance(p, l->centres[i]) < l->radius[i] * l->radius[i]) {
+                    f *= l->factor;
+                    break;
+                }
+        }
+        return f;
+    }
+
+private:
+    struct Layer {
+        std::vector<cgal::Point> centres;
+        std::vector<double> radius;
+        double factor = 1, rmax = 0;
+        std::unique_ptr<cgal::IndexedTree> tree;
+    };
+    std::vector<std::unique_ptr<Layer>> layers_;
+};
+
+// size(p) = scale lfs(p) (times the refinements' factors), at most maxSize; at least minSize
+// only within delta / 2 of a singular EV (lfs -> 0 there and nothing is guaranteed within
+// delta; a facet of size minSize <= delta / 4 centred there stays inside the disk, so the
+// facets at the disk's rim follow lfs), elsewhere at
+// least floorSize (a guard against endless refinement). Mesh_3 asks it at the surface
+// Delaunay balls' centres.
 struct LfsSizeField {
     using FT = K::FT;
     using Point_3 = Point3;
     using Index = Domain::Index;
     const LfsOracle* lfs;
     const std::vector<Vec3>* singular;
+    const SizeRefinements* refinements;
     double scale, minSize, maxSize, floorSize, delta, fraction;
-    FT operator()(const Point_3& p, const int, const Index&) const {
+    double size(const Point_3& p) const {
         const Vec3 x = toVec(p);
         double lower = floorSize;
         for (const Vec3& e : *singular)
-            if ((x - e).norm() < delta) lower = minSize;
-        return fraction * std::clamp(scale * lfs->lfs(x), lower, maxSize);
+            if ((x - e).norm() < 0.5 * delta) lower = minSize;
+        return std::clamp(scale * refinements->at(p) * lfs->lfs(x), lower, maxSize);
     }
+    FT operator()(const Point_3& p, const int, const Index&) const { return fraction * size(p); }
 };
 
 double smallestAngleDeg(const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -64,68 +116,21 @@ double smallestAngleDeg(const Vec3& a, const Vec3& b, const Vec3& c) {
     return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
 }
 
-}  // namespace
-
-Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const RemeshOptions& o,
-                          const ProgressCallback& progress, const CancelToken* cancel) {
-    checkEps(o.eps);
-    if (!(o.facetAngle > 0 && o.facetAngle <= 30))
-        throw InputError("facet angle " + std::to_string(o.facetAngle) + " outside (0, 30] degrees");
-    if (!(o.sizeScale >= 0) || !std::isfinite(o.sizeScale)) throw InputError("size scale must be >= 0");
-    checkRange(kTessellationLevel, o.domainLevel);
-    const LimitSurface& s = bvh.surface();
-    const double D = s.diameter();
-    EpsSamplingOptions so;
-    so.tolExp = o.tolExp;
-    so.singularRadius = o.singularRadius;
-    const double delta = singularRadius(so, D);
-
-    Remesh out;
-    out.eps = o.eps;
-    out.sizeScale = o.sizeScale > 0 ? o.sizeScale : 0.9 * o.eps / (1 + o.eps);
-    out.singularRadius = delta;
-
-    // The polyhedral domain: a fine uniform tessellation (closed, outward).
-    StageProgress stage("remesh: Delaunay refinement", 3, progress, cancel);
-    const Tessellation fine = tessellate(s, o.domainLevel);
-    SurfaceMesh domainMesh;
-    {
-        std::vector<SurfaceMesh::Vertex_index> vi;
-        for (const auto& v : fine.vertices) vi.push_back(domainMesh.add_vertex(Point3(v.geom.p.x(), v.geom.p.y(), v.geom.p.z())));
-        for (const Tri& t : fine.triangles) domainMesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
-    }
-    stage.step();
-    Domain domain(domainMesh);
-    const double minSize = o.minSize > 0 ? o.minSize : delta / 4, maxSize = o.maxSize > 0 ? o.maxSize : D / 4;
-    std::vector<Vec3> singular;  // limit points of the singular EVs (vertex i of FINE is control vertex i)
-    for (const ExtraordinaryVertex& ev : extraordinaryVertices(s.controlMesh()))
-        if (ev.singular()) singular.push_back(fine.vertices[ev.vertex].geom.p);
-    const double floorSize = 10 * tauMesh(D, o.tolExp);
-    const LfsSizeField size{&lfs, &singular, out.sizeScale, minSize, maxSize, floorSize, delta, 1.0};
-    const LfsSizeField distance{&lfs, &singular, out.sizeScale, minSize, maxSize, floorSize, delta, o.distanceFraction};
-    namespace params = CGAL::parameters;
-    const Criteria criteria(params::facet_angle = o.facetAngle, params::facet_size = size,
-                            params::facet_distance = distance,
-                            params::facet_topology = CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH);
-    const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(),
-                                              params::manifold());
-    SurfaceMesh sm;
-    CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, sm);
-    stage.step();
-    if (sm.number_of_faces() == 0) throw InputError("remesh: Delaunay refinement produced no facets");
-
+// The refined complex's facets as a closed outward mesh with every vertex moved onto the limit
+// surface (the nearest point, found from the domain point), and its shape and topology checks.
+void finishRemesh(const PatchBvh& bvh, SurfaceMesh& sm, double D, int tolExp, Remesh& out) {
     RemeshQuality& q = out.quality;
+    q = {};
     q.closed = CGAL::is_closed(sm);
     q.manifold = true;
     for (auto v : sm.vertices()) q.manifold &= !PMP::is_non_manifold_vertex(v, sm);
     if (q.closed && !PMP::is_outward_oriented(sm)) PMP::reverse_face_orientations(sm);
     q.outward = q.closed && PMP::is_outward_oriented(sm);
 
-    // Every vertex onto the limit surface: the nearest point, found from the domain point.
     std::vector<SurfaceMesh::Vertex_index> verts(sm.vertices().begin(), sm.vertices().end());
     std::vector<EpsSample> samples(verts.size());
     ClosestPointOptions cp;
-    cp.tauMesh = tauMesh(D, o.tolExp);
+    cp.tauMesh = tauMesh(D, tolExp);
     cp.multiStart = 4;
     tbb::parallel_for(std::size_t(0), verts.size(), [&](std::size_t i) {
         const Vec3 p = toVec(sm.point(verts[i]));
@@ -140,31 +145,132 @@ Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const Remes
     }
     q.selfIntersecting = PMP::does_self_intersect(sm);
 
-    out.vertices.eps = o.eps;
-    out.vertices.singularRadius = delta;
-    out.vertices.samples = samples;
+    out.vertices.samples = std::move(samples);
+    out.vertices.triangles.clear();
     std::vector<double> angles;
+    const auto& smp = out.vertices.samples;
     for (auto f : sm.faces()) {
         Tri t{};
         int j = 0;
         for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) t[j++] = int(v.idx());
         out.vertices.triangles.push_back(t);
-        angles.push_back(smallestAngleDeg(samples[t[0]].p, samples[t[1]].p, samples[t[2]].p));
+        angles.push_back(smallestAngleDeg(smp[t[0]].p, smp[t[1]].p, smp[t[2]].p));
     }
     std::sort(angles.begin(), angles.end());
     q.minAngleDeg = angles.front();
     q.angleQ01 = angles[std::size_t(0.01 * double(angles.size() - 1))];
     q.fractionAtLeast25 = double(angles.end() - std::lower_bound(angles.begin(), angles.end(), 25.0)) / double(angles.size());
-    stage.step();
-    stage.finish();
-    return out;
+}
+
+}  // namespace
+
+int remeshDomainLevel(const RemeshOptions& o, int controlFaces) {
+    if (o.domainLevel > 0) return o.domainLevel;
+    return std::clamp(int(std::sqrt(120000.0 / std::max(controlFaces, 1))), 2, 16);
+}
+
+double defaultRemeshSizeScale(const RemeshOptions& o) {
+    if (o.sizeScale > 0) return o.sizeScale;
+    return o.certify ? 0.8 * o.eps : 0.9 * o.eps / (1 + o.eps);
+}
+
+Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const RemeshOptions& o,
+                          const ProgressCallback& progress, const CancelToken* cancel) {
+    checkEps(o.eps);
+    if (!(o.facetAngle > 0 && o.facetAngle <= 30))
+        throw InputError("facet angle " + std::to_string(o.facetAngle) + " outside (0, 30] degrees");
+    if (!(o.sizeScale >= 0) || !std::isfinite(o.sizeScale)) throw InputError("size scale must be >= 0");
+    if (o.maxRounds < 1) throw InputError("remesh rounds must be >= 1");
+    if (!(o.refineFactor > 0 && o.refineFactor < 1)) throw InputError("remesh refinement factor outside (0, 1)");
+    const LimitSurface& s = bvh.surface();
+    const int domainLevel = remeshDomainLevel(o, int(s.controlMesh().faces.size()));
+    checkRange(kTessellationLevel, domainLevel);
+    const double D = s.diameter();
+    EpsSamplingOptions so;
+    so.tolExp = o.tolExp;
+    so.singularRadius = o.singularRadius;
+    const double delta = singularRadius(so, D);
+
+    Remesh out;
+    out.eps = o.eps;
+    out.sizeScale = defaultRemeshSizeScale(o);
+    out.singularRadius = delta;
+    out.vertices.eps = o.eps;
+    out.vertices.singularRadius = delta;
+
+    // The polyhedral domain: a fine uniform tessellation (closed, outward), the same every round.
+    const Tessellation fine = tessellate(s, domainLevel);
+    out.domainLevel = domainLevel;
+    SurfaceMesh domainMesh;
+    {
+        std::vector<SurfaceMesh::Vertex_index> vi;
+        for (const auto& v : fine.vertices) vi.push_back(domainMesh.add_vertex(Point3(v.geom.p.x(), v.geom.p.y(), v.geom.p.z())));
+        for (const Tri& t : fine.triangles) domainMesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
+    }
+    Domain domain(domainMesh);
+    const double minSize = o.minSize > 0 ? std::min(o.minSize, delta / 4) : delta / 4, maxSize = o.maxSize > 0 ? o.maxSize : D / 4;
+    std::vector<Vec3> singular;  // limit points of the singular EVs (vertex i of FINE is control vertex i)
+    for (const ExtraordinaryVertex& ev : extraordinaryVertices(s.controlMesh()))
+        if (ev.singular()) singular.push_back(fine.vertices[ev.vertex].geom.p);
+    const double floorSize = 10 * tauMesh(D, o.tolExp);
+    SizeRefinements refinements;
+
+    for (int round = 1;; ++round) {
+        StageProgress stage("remesh: Delaunay refinement (round " + std::to_string(round) + ")", 2, progress, cancel);
+        const LfsSizeField size{&lfs, &singular, &refinements, out.sizeScale, minSize, maxSize, floorSize, delta, 1.0};
+        const LfsSizeField distance{&lfs,     &singular, &refinements, out.sizeScale,
+                                    minSize,  maxSize,   floorSize,    delta,
+                                    o.distanceFraction};
+        namespace params = CGAL::parameters;
+        const Criteria criteria(params::facet_angle = o.facetAngle, params::facet_size = size,
+                                params::facet_distance = distance,
+                                params::facet_topology = CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH);
+        const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(),
+                                                  params::manifold());
+        SurfaceMesh sm;
+        CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, sm);
+        stage.step();
+        if (sm.number_of_faces() == 0) throw InputError("remesh: Delaunay refinement produced no facets");
+        finishRemesh(bvh, sm, D, o.tolExp, out);
+        stage.step();
+        stage.finish();
+        RemeshRound r{long(out.vertices.triangles.size()), 0, 0};
+        if (!o.certify) {
+            out.rounds.push_back(r);
+            return out;
+        }
+        EpsCertificateOptions co;
+        co.eps = o.eps;
+        co.singularRadius = delta;
+        co.tolExp = o.tolExp;
+        std::vector<Vec3> points;
+        for (const EpsSample& e : out.vertices.samples) points.push_back(e.p);
+        out.certificate = certifyEpsSample(s, lfs, points, co, progress, cancel);
+        r.violations = out.certificate.violations;
+        r.undecided = out.certificate.undecided;
+        out.rounds.push_back(r);
+        if (out.certificate.certified() || round >= o.maxRounds) return out;
+        // Refine around every failure: a ball a few local sizes wide, one per cluster of
+        // failures (the first failure of the fixed order stands for the ones near it).
+        std::vector<Vec3> centres;
+        std::vector<double> radii;
+        for (const EpsCertificateFailure& f : out.certificate.failures) {
+            bool covered = false;
+            for (std::size_t i = 0; i < centres.size() && !covered; ++i)
+                covered = (centres[i] - f.p).norm() < 0.5 * radii[i];
+            if (!covered) centres.push_back(f.p), radii.push_back(2 * size.size(cgal::toPoint(f.p)));
+        }
+        refinements.addLayer(centres, radii, o.refineFactor);
+    }
 }
 
 RemeshBudgetFit fitRemeshBudget(const PatchBvh& bvh, const LfsOracle& lfs, long triangles, RemeshOptions o,
                                 const ProgressCallback& progress, const CancelToken* cancel) {
     if (triangles < 1) throw InputError("triangle budget must be positive");
     RemeshBudgetFit fit;
-    double scale = o.sizeScale > 0 ? o.sizeScale : 0.9 * o.eps / (1 + o.eps);
+    // A budget sets the size, not eps: no certificate rounds (the analysis reports the eps reached).
+    o.certify = false;
+    double scale = defaultRemeshSizeScale(o);
     double bestError = std::numeric_limits<double>::infinity();
     // Triangles ~ scale^-2 while lfs governs the sizes; the exponent is re-fitted from the
     // last two probes (it flattens once the size clamp or the facet angle takes over).

@@ -16,16 +16,6 @@
 namespace medialoop {
 namespace {
 
-std::vector<Vec3> singularCornerPoints(const LimitSurface& s, int patch) {
-    static const double cu[3] = {0, 1, 0}, cv[3] = {0, 0, 1};
-    const PatchInfo& info = s.patch(patch);
-    std::vector<Vec3> out;
-    for (int i = 0; i < 3; ++i)
-        if (info.cornerExtraordinary[i] && !loopEigenstructure(info.cornerValence[i]).boundedCurvature)
-            out.push_back(s.position(patch, cu[i], cv[i]));
-    return out;
-}
-
 // Edge rates: the larger rate of the edge's two patches.
 void shareEdgeRates(const TriMesh& ctrl, TessellationRates& out) {
     out.rates.edge.clear();
@@ -44,7 +34,7 @@ struct PatchCheck {
     double worst = 0;  // largest 3 r / (eps lfs(c)) over the failing facets
 };
 
-// Eq. (3.13) on every facet of patch K's Bfr tessellation at its current rates.
+// The criterion on every facet of patch K's Bfr tessellation at its current rates.
 PatchCheck checkPatch(const LimitSurface& s, const LfsOracle& lfs, const TessellationRates& tr, int k,
                       const TessellationRateOptions& o, double tau, double delta) {
     const PatchRateInfo& p = tr.patches[k];
@@ -52,8 +42,14 @@ PatchCheck checkPatch(const LimitSurface& s, const LfsOracle& lfs, const Tessell
     std::vector<Tri> facets;
     tessellateDomainWithRates({p.edges[0], p.edges[1], p.edges[2], p.rate}, uv, facets);
     const std::vector<Vec3> singular = singularCornerPoints(s, k);
+    CertifiedMaxOptions cover = o.cover;
+    cover.pad = std::max(cover.pad, 1e-9 * s.diameter());  // as EpsSampling: corners evaluated twice
     PatchCheck c;
     for (const Tri& f : facets) {
+        if (o.criterion == EpsCriterion::Tight && epsCovered(s, lfs, k, uv[f[0]], uv[f[1]], uv[f[2]], o.eps, cover)) {
+            ++c.certified;
+            continue;
+        }
         const EnclosingSphere ball = enclosingSphere(s, k, uv[f[0]], uv[f[1]], uv[f[2]], o.centreLevel, tau);
         const double need = 3 * ball.radius / o.eps, have = lfs.lfs(ball.centre);
         if (have > need) {
@@ -123,7 +119,9 @@ TessellationRates computeTessellationRates(const LimitSurface& s, const LfsOracl
             p.lfsMean = n ? sum / n : 0;
             p.patchRadius = enclosingSphere(s, k, Vec2(0, 0), Vec2(1, 0), Vec2(0, 1), o.centreLevel, tau).radius;
             const double l = o.from == RateSource::MinLfs ? p.lfsMin : p.lfsMean;
-            const double guess = l > 0 ? std::ceil(3 * p.patchRadius / (o.eps * l)) : double(o.maxRate);
+            // The tight criterion accepts facets about 3 times wider (docs/EPS_CRITERION.md).
+            const double need = (o.criterion == EpsCriterion::Tight ? 1 : 3) * p.patchRadius / o.eps;
+            const double guess = l > 0 ? std::ceil(need / l) : double(o.maxRate);
             p.rate = int(std::clamp(guess, 1.0, double(o.maxRate)));
             out.rates.inner[k] = p.rate;
             stage.step();
@@ -150,7 +148,10 @@ TessellationRates computeTessellationRates(const LimitSurface& s, const LfsOracl
         for (int k = 0; k < K; ++k) {
             if (checks[k].failing == 0 || out.rates.inner[k] >= o.maxRate) continue;
             const int r = out.rates.inner[k];
-            const double factor = std::isfinite(checks[k].worst) ? 1.1 * checks[k].worst : 2.0;
+            // The seed's shortfall; the tight criterion's is about a third of it, and every
+            // round raises the rate by at least a quarter.
+            const double worst = checks[k].worst / (o.criterion == EpsCriterion::Tight ? 3 : 1);
+            const double factor = std::isfinite(worst) ? std::max(1.25, 1.1 * worst) : 2.0;
             out.rates.inner[k] = std::min(o.maxRate, std::max(r + 1, int(std::ceil(r * factor))));
             out.patches[k].rate = out.rates.inner[k];
             raised = true;

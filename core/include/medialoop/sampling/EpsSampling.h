@@ -58,6 +58,10 @@ struct EpsSampling {
 // delta = OPTIONS.singularRadius, or its default 1000 tau_mesh.
 double singularRadius(const EpsSamplingOptions& options, double diameter);
 
+// The limit points of patch PATCH's corners that are singular extraordinary vertices (the
+// centres of its delta-disks).
+std::vector<Vec3> singularCornerPoints(const LimitSurface& surface, int patch);
+
 EpsSampling computeEpsSampling(const LimitSurface& surface, const LfsOracle& lfs,
                                const EpsSamplingOptions& options, const ProgressCallback& progress = {},
                                const CancelToken* cancel = nullptr);

@@ -4,13 +4,19 @@
 // field  scale * lfs  and a lower bound on the facets' angles, then every vertex moved onto
 // the limit surface by the project's closest point (PatchBvh).
 //
-// The size field bounds the radius r_f of every facet's surface Delaunay ball B(c_f, r_f):
-// r_f <= s lfs(c_f). The restricted Delaunay balls cover the surface (every surface point
-// lies in the restricted Voronoi cell of its nearest vertex, whose farthest points are
-// centres c_f), so d(x, Q) <= r_f, and lfs(x) >= lfs(c_f) - r_f (1-Lipschitz); hence
-// d(x, Q) < eps lfs(x) as soon as s < eps / (1 + eps). The default scale is 0.9 of that
-// bound; analyzeEpsSampling checks the result independently.
+// Why the result is an eps-sample: a certificate, not the size field. Each round meshes with
+// the facet size s lfs (s = 0.8 eps by default: on the bundled meshes the largest measured
+// d(p, Q) / lfs(p) of such a mesh is about s), then certifyEpsSample proves d(p, Q) < eps lfs(p)
+// on every sub-patch or returns where it could not; the next round shrinks the sizes around
+// those points, until the proof holds or the rounds run out (Remesh::certificate says which).
+// The a-priori bound of the size field alone (every surface point lies in a restricted
+// Delaunay ball B(c, r), r <= s lfs(c), so d(x, Q) <= r and lfs(x) >= lfs(c) - r, whence
+// s < eps / (1 + eps) would do) needs the restricted Delaunay balls to cover the surface,
+// which the sampling theory of Delaunay refinement only guarantees for small eps; it is the
+// size used without the certificate (certify = false). analyzeEpsSampling checks either
+// independently.
 #include "medialoop/medial/LfsOracle.h"
+#include "medialoop/sampling/EpsCertificate.h"
 #include "medialoop/sampling/EpsSampling.h"
 #include "medialoop/surface/PatchBvh.h"
 
@@ -18,13 +24,20 @@ namespace medialoop {
 
 struct RemeshOptions {
     double eps = 0.5;
-    double sizeScale = 0;        // s in size = s lfs; 0: 0.9 eps / (1 + eps)
+    double sizeScale = 0;        // s in size = s lfs; 0: defaultRemeshSizeScale
+    bool certify = true;         // prove the result an eps-sample, refining where the proof fails
+    int maxRounds = 5;           // meshing rounds (each after the first refines around failures)
+    double refineFactor = 0.6;   // sizes around a failure are multiplied by this each round
     double facetAngle = 25;      // degrees, lower bound of the Delaunay refinement (<= 30)
     double distanceFraction = 0.1;  // facet distance bound, as a fraction of the local size
-    int domainLevel = 8;         // uniform tessellation level of the polyhedral domain
+    // Uniform tessellation level of the polyhedral domain; 0: remeshDomainLevel. Where the
+    // domain is coarse against lfs, its projection onto the limit surface leaves gaps that
+    // the certificate finds but size refinement cannot close.
+    int domainLevel = 0;
     int tolExp = 6;              // tau_mesh = D 10^-m
     // Sizes are at most maxSize and, within delta of a singular extraordinary vertex (lfs -> 0,
-    // no finite sampling exists, EpsSampling.h), at least minSize (absolute; 0: D / 4, delta / 4).
+    // no finite sampling exists, EpsSampling.h), at least minSize (absolute, at most delta / 4;
+    // 0: D / 4, delta / 4).
     double minSize = 0, maxSize = 0;
     double singularRadius = 0;   // delta (absolute; 0: 1000 tau_mesh)
 };
@@ -37,13 +50,25 @@ struct RemeshQuality {
     double maxProjection = 0;      // largest distance a vertex moved onto the limit surface
 };
 
+struct RemeshRound {
+    long triangles = 0;
+    long violations = 0, undecided = 0;  // the certificate's failing sub-patches
+};
+
 struct Remesh {
     double eps = 0;
     double sizeScale = 0;
     EpsSampling vertices;          // the vertices (on the limit surface) and triangles
     RemeshQuality quality;
     double singularRadius = 0;
+    int domainLevel = 0;           // used
+    std::vector<RemeshRound> rounds;
+    EpsCertificate certificate;    // of the last round (empty when certify = false)
 };
+
+// The size scale s used: OPTIONS.sizeScale, else 0.8 eps with the certificate and
+// 0.9 eps / (1 + eps) without.
+double defaultRemeshSizeScale(const RemeshOptions& options);
 
 Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const RemeshOptions& options,
                           const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);

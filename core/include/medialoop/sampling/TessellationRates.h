@@ -5,14 +5,17 @@
 // form an eps-sample.
 //
 // Why the rate gives an eps-sample: every facet of the tessellation is a sub-patch whose
-// corners are vertices. If its enclosing ball B(c, r) satisfies lfs(c) > 3r/eps (seed
-// Eq. 3.13, the test EpsSampling makes), every point x of the facet is within 2r of a
-// corner and lfs(x) >= lfs(c) - r (lfs is 1-Lipschitz), so d(x, Q) <= 2r < eps lfs(x) for
-// eps <= 1. RateSource::MinLfs certifies exactly that on every facet of the final
-// tessellation (EnclosingSphere, the lfs at its centre), raising a patch's rate until all
-// its facets pass; RateSource::MeanLfs is the renderer's cheap rule (one rate from the mean
-// lfs, uncertified) and may violate the condition where lfs varies over a patch.
+// corners are vertices, so a facet that passes EpsSampling's test is eps-covered by its own
+// corners: with the tight criterion (the default) sup over the facet of d(p, corners) -
+// eps lfs(p) < 0, certified (CoveringRadius.h, docs/EPS_CRITERION.md); failing that, or with
+// the seed's criterion, its enclosing ball B(c, r) satisfies lfs(c) > 3r/eps (seed Eq. 3.13:
+// every point x of the facet is within 2r of a corner and lfs(x) >= lfs(c) - r, so
+// d(x, Q) <= 2r < eps lfs(x) for eps <= 1). RateSource::MinLfs certifies exactly that on every
+// facet of the final tessellation, raising a patch's rate until all its facets pass;
+// RateSource::MeanLfs is the renderer's cheap rule (one rate from the mean lfs, uncertified)
+// and may violate the condition where lfs varies over a patch.
 #include "medialoop/medial/LfsOracle.h"
+#include "medialoop/sampling/EpsSampling.h"
 #include "medialoop/surface/RateTessellation.h"
 
 namespace medialoop {
@@ -22,6 +25,8 @@ enum class RateSource { MinLfs, MeanLfs };
 struct TessellationRateOptions {
     double eps = 0.5;
     RateSource from = RateSource::MinLfs;
+    EpsCriterion criterion = EpsCriterion::Tight;  // the facets' test (MinLfs)
+    CertifiedMaxOptions cover;                     // the tight criterion's certified maximisation
     int probeLevel = 4;     // lfs probes per patch: the vertices of a level-4 tessellation
     int centreLevel = 8;    // sampling of a facet for its enclosing-ball centre (EnclosingSphere)
     int tolExp = 6;         // tau_mesh = D 10^-m
@@ -44,7 +49,7 @@ struct TessellationRates {
     PatchTessellationRates rates;    // what Bfr is fed
     std::vector<PatchRateInfo> patches;
     int rounds = 0;                  // certification rounds (MinLfs)
-    long facetsCertified = 0;        // facets of the final tessellation passing Eq. (3.13)
+    long facetsCertified = 0;        // facets of the final tessellation passing the criterion
     long facetsUnprovenWithinDelta = 0;
     long facetsFailingAtRateCap = 0; // patches at maxRate with facets still failing
     double singularRadius = 0;       // delta used
