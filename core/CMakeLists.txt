@@ -32,13 +32,13 @@ medialoop_layer(surface
   SOURCES src/surface/LimitSurface.cpp src/surface/BfrEvaluator.cpp src/surface/ExactLoopEvaluator.cpp src/surface/Tessellation.cpp
           src/surface/PatchSampleGrid.cpp src/surface/PatchClosestPoint.cpp src/surface/PatchBvh.cpp
           src/surface/TessellationLocator.cpp src/surface/GregoryFootprint.cpp src/surface/SelfIntersection.cpp
-          src/surface/SingularGrading.cpp src/surface/RateTessellation.cpp
+          src/surface/SingularGrading.cpp src/surface/RateTessellation.cpp src/surface/SurfaceCurvature.cpp
   PUBLIC medialoop_mesh PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 
 medialoop_layer(medial
   SOURCES src/medial/MedialSpheres.cpp src/medial/MedialAxis.cpp src/medial/LfsOracle.cpp
           src/medial/MedialAxisCache.cpp src/medial/EvStudy.cpp src/medial/SphereStatistics.cpp
-          src/medial/PointBaselines.cpp src/medial/SoupDistance.cpp
+          src/medial/PointBaselines.cpp src/medial/PowerShape.cpp src/medial/SoupDistance.cpp
           src/medial/SliceDiscs.cpp src/medial/RadiusSensitivity.cpp src/medial/ConvergenceStudy.cpp
           src/medial/TorusStudy.cpp src/medial/ShrinkingCircle2d.cpp src/medial/SphereEmptiness.cpp
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)

@@ -5,7 +5,9 @@ in vec3 vNormal;
 in vec4 vColor;
 in float vScalar;
 
-uniform int uColorMode;      // 0: uColor, 1: vertex colour, 2: colour map of the scalar
+uniform int uColorMode;      // 0: uColor, 1: vertex colour, 2: colour map of the scalar,
+                             // 3: zebra (reflection lines), 4: isophotes
+uniform float uStripes;      // modes 3, 4: black-white stripe pairs over the half circle
 uniform vec4 uColor;
 uniform float uOpacity;
 uniform sampler2D uColormap; // 256 x 1 viridis
@@ -18,6 +20,14 @@ uniform vec3 uBoxMin;
 uniform vec3 uBoxMax;
 
 out vec4 fragColor;
+
+// Black-white stripes of the parameter S (one pair per unit), antialiased over a pixel's
+// change of S; 1 white, 0 black.
+float stripes(float s) {
+    float w = clamp(fwidth(s), 1e-4, 0.5);
+    float d = abs(fract(s) - 0.5);  // 0 in the middle of a pair, 0.5 at its ends
+    return clamp((0.25 - d) / w + 0.5, 0.0, 1.0);
+}
 
 void main() {
     if (uBoxClip == 1 && (any(lessThan(vWorld, uBoxMin)) || any(greaterThan(vWorld, uBoxMax))))
@@ -47,6 +57,25 @@ void main() {
     } else {
         n = normalize(vNormal);
         if (!gl_FrontFacing) { n = -n; back = true; }
+    }
+
+    if (uColorMode == 3 || uColorMode == 4) {
+        // Zebra: the eye ray reflected off the surface looks into an environment of horizontal
+        // light bands fixed to the camera (as in CAD zebra tools); the stripe is the
+        // reflection's elevation angle (poles only where it points straight up or down). Isophotes: stripes of constant angle
+        // between the normal and a fixed view-space direction. Both follow the normal, so a
+        // kink or jump of a stripe is a G1 (tangent-plane) defect, a kink of its width G2.
+        float s;
+        if (uColorMode == 3) {
+            vec3 r = reflect(-V, n);
+            s = (asin(clamp(r.y, -1.0, 1.0)) / 3.14159265 + 0.5) * uStripes;
+        } else {
+            s = acos(clamp(dot(n, normalize(vec3(0.3, 0.5, 0.81))), -1.0, 1.0)) / 3.14159265 * uStripes;
+        }
+        vec3 zc = mix(vec3(0.06), vec3(0.97), stripes(s));
+        if (back) zc *= 0.55;
+        fragColor = vec4(zc, uOpacity);
+        return;
     }
 
     // Head light plus a weaker fill light, both in view space.

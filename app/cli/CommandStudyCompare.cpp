@@ -19,7 +19,7 @@ struct CompareArgs {
     PipelineArgs pipeline;  // mesh, out, l', m, evaluator, cache
     std::string levels = "2,4,8";
     int referenceLevel = 12;
-    std::string methods = "smooth,poles,shrinking-points";
+    std::string methods = "smooth,poles,shrinking-points,power-shape";
     std::size_t points = 1000000;
     bool noPlots = false;
 };
@@ -127,7 +127,7 @@ void registerStudyCompare(CLI::App* study, const GlobalOptions& g, Commands& cmd
     sub->add_option("--reference-level", a->referenceLevel, "Level of the smooth reference MA")
         ->check(rangeOf(kFootLevel))
         ->capture_default_str();
-    sub->add_option("--methods", a->methods, "Comma-separated: smooth, poles, shrinking-points")->capture_default_str();
+    sub->add_option("--methods", a->methods, "Comma-separated: smooth, poles, shrinking-points, power-shape")->capture_default_str();
     sub->add_option("--points", a->points, "Area samples per soup")
         ->check(CLI::Range(std::size_t(1000), std::size_t(100000000)))
         ->capture_default_str();

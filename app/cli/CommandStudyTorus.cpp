@@ -11,6 +11,7 @@
 #include "medialoop/base/Errors.h"
 #include "medialoop/base/Geometry.h"
 #include "medialoop/medial/PointBaselines.h"
+#include "medialoop/medial/PowerShape.h"
 #include "medialoop/medial/ShrinkingCircle2d.h"
 #include "medialoop/medial/TorusStudy.h"
 #include "medialoop/mesh/ShapeGenerators.h"
@@ -131,12 +132,13 @@ void runTorus(const TorusArgs& a, const GlobalOptions& g) {
             o.startLevel = a.startLevel;
             o.tolExp = a.tolExp;
             spheres = computeMedialSpheres(surface, bvh, foot, o, bar.callback(), &interruptToken());
-        } else if (m == MedialMethod::VoronoiPoles) {
+        } else if (m == MedialMethod::VoronoiPoles || m == MedialMethod::PowerShape) {
             spheres = voronoiPoles(foot, D, bar.callback(), &interruptToken());
         } else {
             spheres = shrinkingBallOnPoints(foot, D, tauMesh(D, a.tolExp), bar.callback(), &interruptToken());
         }
-        const MedialAxis axis = buildMedialAxis(foot, spheres);
+        const MedialAxis axis = m == MedialMethod::PowerShape ? powerShape(spheres, nullptr, bar.callback(), &interruptToken())
+                                                              : buildMedialAxis(foot, spheres);
         std::vector<Vec2> xz;
         for (const Vec3& p : soupSection(axis.inner, plane))
             if (p.x() > 0) xz.emplace_back(p.x(), p.z());
@@ -242,7 +244,7 @@ void registerStudyTorus(CLI::App* study, const GlobalOptions& g, Commands& cmds)
     sub->add_option("-m,--tol-exp", a->tolExp, "Tolerance exponent m: tau_mesh = D 10^-m")
         ->check(rangeOf(kTolExp))
         ->capture_default_str();
-    sub->add_option("--methods", a->methods, "Comma-separated: smooth, poles, shrinking-points")->capture_default_str();
+    sub->add_option("--methods", a->methods, "Comma-separated: smooth, poles, shrinking-points, power-shape")->capture_default_str();
     sub->add_flag("--force", a->force, "Run even if the foot-point count is above the limit");
     sub->add_flag("--no-plots", a->noPlots, "Write the CSVs and summary only");
     cmds.add(sub, [a, &g] { runTorus(*a, g); });

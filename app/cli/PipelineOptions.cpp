@@ -35,12 +35,7 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
         ->check(CLI::IsMember({"shrinking", "bisection"}))
         ->capture_default_str();
     addEvaluatorOption(sub, a.evaluator);
-    sub->add_option("--method", a.method,
-                    "Medial spheres: smooth (this project: the limit surface's maximal empty tangent balls), or a "
-                    "baseline on the same foot points: poles (Voronoi poles, as power crust) or shrinking-points "
-                    "(shrinking ball on the points, Ma et al. 2012)")
-        ->check(CLI::IsMember({"smooth", "poles", "shrinking-points"}))
-        ->capture_default_str();
+    addMethodOption(sub, a.method);
     sub->add_flag("--no-cache", a.noCache, "Recompute the medial axis even if cached");
     sub->add_option("--cache-dir", p.cacheDir, "Medial-axis cache folder (default: ~/.cache/medialoop)");
     sub->add_option("-o,--out", a.outDir, "Output folder")->required();

@@ -42,4 +42,14 @@ void addCriterionOption(CLI::App* sub, std::string& criterion) {
         ->capture_default_str();
 }
 
+void addMethodOption(CLI::App* sub, std::string& method) {
+    sub->add_option("--method", method,
+                    "Medial spheres: smooth (this project: the limit surface's maximal empty tangent balls), or a "
+                    "baseline on the same foot points: poles (Voronoi poles, as power crust), shrinking-points "
+                    "(shrinking ball on the points, Ma et al. 2012) or power-shape (the poles, and as MA soups power "
+                    "crust's regular triangulation of them, inner/outer triangles only)")
+        ->check(CLI::IsMember({"smooth", "poles", "shrinking-points", "power-shape"}))
+        ->capture_default_str();
+}
+
 }  // namespace medialoop::cli

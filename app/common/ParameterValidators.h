@@ -18,4 +18,8 @@ void addEvaluatorOption(CLI::App* sub, std::string& evaluator);
 // EpsCriterion; docs/EPS_CRITERION.md).
 void addCriterionOption(CLI::App* sub, std::string& criterion);
 
+// --method smooth|poles|shrinking-points|power-shape: how the medial spheres and the MA soups
+// are found (pipeline/Pipeline.h's MedialMethod; medial/PointBaselines.h, medial/PowerShape.h).
+void addMethodOption(CLI::App* sub, std::string& method);
+
 }  // namespace medialoop::cli

@@ -42,6 +42,7 @@ add_library(medialoop_explorer_lib STATIC
   ShaderProgram.cpp
   GpuMesh.cpp
   LfsDifference.cpp
+  CurvatureMap.cpp
   # The layers: Layer.h is the interface, Registry.cpp the table, one file per layer.
   layers/Registry.cpp
   layers/Scene.cpp
@@ -68,6 +69,9 @@ add_library(medialoop_explorer_lib STATIC
   HeadlessContext.cpp
   WindowContext.cpp
   Explorer.cpp
+  OffscreenTarget.cpp
+  BatchJobs.cpp
+  HeadlessRender.cpp
 )
 target_include_directories(medialoop_explorer_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

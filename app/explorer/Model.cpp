@@ -41,6 +41,8 @@ void Model::runSync(const PipelineParams& params) {
     ++impl_->syncGeneration;
 }
 
+void Model::adopt(std::shared_ptr<const PipelineResult> previous) { impl_->syncResult = std::move(previous); }
+
 void Model::cancel() { impl_->worker.cancel(); }
 bool Model::busy() const { return !impl_->useSync && impl_->worker.busy(); }
 std::shared_ptr<const PipelineResult> Model::result() const {

@@ -18,6 +18,9 @@ public:
 
     void run(const medialoop::PipelineParams& params);      // returns at once
     void runSync(const medialoop::PipelineParams& params);  // blocks until finished
+    // The next runSync() reuses the stages of PREVIOUS whose inputs match (a batch job after
+    // one of the same mesh and parameters recomputes nothing).
+    void adopt(std::shared_ptr<const medialoop::PipelineResult> previous);
     void cancel();
     bool busy() const;
     std::shared_ptr<const medialoop::PipelineResult> result() const;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <thread>
 
 namespace explorer {
@@ -89,6 +90,17 @@ void Explorer::drawPanel(int w, int h) {
         if (ImGui::Combo("evaluator", &evaluator, evaluators, 2))
             p.evaluator = evaluator == 1 ? LimitSurface::Evaluator::Exact : LimitSurface::Evaluator::Bfr;
         intParameter("approx level", p.approxLevelSmooth, kApproxLevel);
+        int method = 0;
+        const char* methods[std::size(kMedialMethods)];
+        for (std::size_t i = 0; i < std::size(kMedialMethods); ++i) {
+            methods[i] = toString(kMedialMethods[i]);
+            if (kMedialMethods[i] == p.method) method = int(i);
+        }
+        if (ImGui::Combo("method", &method, methods, int(std::size(kMedialMethods))))
+            p.method = kMedialMethods[std::size_t(method)];
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("medial spheres and MA soups: smooth (this project), or a baseline on the same foot "
+                              "points: Voronoi poles, shrinking ball on the points, power crust's power shape");
         ImGui::Checkbox("comparison run (other evaluator)", &opt.compareEvaluators);
         const IntRange threadRange{"threads", 0, int(std::max(1u, std::thread::hardware_concurrency()))};
         intParameter("threads (0=auto)", opt.threads, threadRange);

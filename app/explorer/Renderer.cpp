@@ -28,6 +28,7 @@ public:
             mesh_.set("uScalarMax", s.scalarMax);
             mesh_.set("uScalarLog", s.scalarLog ? 1 : 0);
         }
+        if (s.colorMode == 3 || s.colorMode == 4) mesh_.set("uStripes", s.stripes);
         const bool transparent = opacity < 0.999f;
         glDepthMask(transparent ? GL_FALSE : GL_TRUE);
         m.draw();
@@ -98,7 +99,10 @@ glm::vec4 Renderer::clipPlane(const Scene& scene, const ClipPlaneSettings& c) {
 
 void Renderer::render(const Scene& scene, const Camera& cam, int x0, int fullW, int h, const RenderSettings& s) {
     glViewport(0, 0, fullW, h);
-    glClearColor(s.background.r, s.background.g, s.background.b, 1.0f);
+    // A transparent background is black at alpha 0: the colour buffer then holds premultiplied
+    // colour, which the MSAA resolve averages correctly.
+    const float a = s.backgroundAlpha;
+    glClearColor(s.background.r * a, s.background.g * a, s.background.b * a, a);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -110,7 +114,9 @@ void Renderer::render(const Scene& scene, const Camera& cam, int x0, int fullW, 
     glDepthFunc(GL_LEQUAL);
     glDisable(GL_CULL_FACE);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Alpha accumulates as coverage (a + (1 - a) dst), so a translucent surface over a
+    // transparent background keeps its own opacity in the PNG.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_PROGRAM_POINT_SIZE);
     if (s.clip.enabled)
         glEnable(GL_CLIP_DISTANCE0);

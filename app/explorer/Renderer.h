@@ -19,6 +19,9 @@ struct ClipPlaneSettings {
 
 struct RenderSettings {
     glm::vec3 background{1.0f, 1.0f, 1.0f};
+    // 0: transparent background (--transparent): cleared to (0, 0, 0, 0), OffscreenTarget::read
+    // un-premultiplies.
+    float backgroundAlpha = 1.0f;
     ClipPlaneSettings clip;
     float outerBoxScale = 1.5f;  // outer MA is clipped to this multiple of the bounding box
     float pointSize = 9.0f;

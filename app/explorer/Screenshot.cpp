@@ -4,12 +4,13 @@
 
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
 namespace explorer {
 
-std::vector<unsigned char> readFramebuffer(int w, int h) {
+std::vector<unsigned char> readFramebuffer(int w, int h, bool keepAlpha) {
     std::vector<unsigned char> px(std::size_t(w) * std::size_t(h) * 4);
     glFinish();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -24,7 +25,12 @@ std::vector<unsigned char> readFramebuffer(int w, int h) {
         std::memcpy(a, b, row);
         std::memcpy(b, tmp.data(), row);
     }
-    for (std::size_t i = 3; i < px.size(); i += 4) px[i] = 255;  // opaque PNG
+    for (std::size_t i = 0; i < px.size(); i += 4) {
+        const int a = px[i + 3];
+        if (!keepAlpha) px[i + 3] = 255;  // opaque PNG
+        if (!keepAlpha || a == 0 || a == 255) continue;
+        for (int c = 0; c < 3; ++c) px[i + std::size_t(c)] = (unsigned char)std::min(255, (px[i + std::size_t(c)] * 255 + a / 2) / a);
+    }
     return px;
 }
 

@@ -4,8 +4,9 @@
 
 namespace explorer {
 
-// Reads the current framebuffer (W x H, RGBA8), rows top to bottom.
-std::vector<unsigned char> readFramebuffer(int w, int h);
+// Reads the bound framebuffer (W x H, RGBA8), rows top to bottom; opaque, or with KEEPALPHA
+// its alpha kept and the colour un-premultiplied (the renderer blends premultiplied).
+std::vector<unsigned char> readFramebuffer(int w, int h, bool keepAlpha = false);
 // PNG through stb_image_write; throws std::runtime_error on failure.
 void writePng(const std::string& path, int w, int h, const std::vector<unsigned char>& rgba);
 

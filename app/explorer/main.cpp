@@ -4,7 +4,9 @@
 #include "Contexts.h"
 #include "Explorer.h"
 #include "Gl.h"
+#include "HeadlessRender.h"
 #include "ImGuiGlue.h"
+#include "OffscreenTarget.h"
 #include "Screenshot.h"
 
 #include "medialoop/base/Errors.h"
@@ -19,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 using namespace explorer;
@@ -38,13 +41,6 @@ void parseSize(const std::string& s, int& w, int& h) {
         throw InputError("--size must be WIDTHxHEIGHT between 16 and 8192, got '" + s + "'");
 }
 
-void parseClip(const std::string& s, ClipPlaneSettings& c) {
-    char a = 0, b = 0;
-    std::istringstream in(s);
-    if (!(in >> c.azimuthDeg >> a >> c.elevationDeg >> b >> c.offset) || a != ',' || b != ',')
-        throw InputError("--clip must be AZIMUTH,ELEVATION,OFFSET (degrees, degrees, -1..1), got '" + s + "'");
-    c.enabled = true;
-}
 
 Explorer* g_app = nullptr;
 // Set by every input callback: the window draws a few frames after input, none when idle.
@@ -92,8 +88,10 @@ void cbKey(GLFWwindow*, int key, int, int action, int mods) {
     g_app->onKey(key, (mods & GLFW_MOD_CONTROL) != 0);
 }
 
+// One picture: the scene (and with UI the panel) into an offscreen target, multisampled with
+// MSAA > 1 and resolved before readback; TRANSPARENT keeps the background's alpha 0.
 int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex, int focusVertex,
-                const std::string& sliceSvg) {
+                const std::string& sliceSvg, int msaa, bool transparent) {
     HeadlessContext ctx(w, h);
     app.initGl();
     const auto t0 = std::chrono::steady_clock::now();
@@ -110,29 +108,29 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
     }
     if (focusVertex >= 0 && !app.focusVertex(focusVertex))
         fail("--focus-vertex " + std::to_string(focusVertex) + " is not a control vertex");
-    app.showUi = ui;
     const bool imgui = ui || app.slice.open;  // the slice view is an ImGui window too
     if (imgui) imguiInit(nullptr);
-    // Two frames with the panel: ImGui sizes auto-fit windows on the first.
-    const int frames = imgui ? 3 : 1;
-    for (int f = 0; f < frames; ++f) {
-        const auto fs = std::chrono::steady_clock::now();
-        app.renderScene(w, h);
-        if (imgui) {
-            imguiNewFrame(nullptr, w, h, 1.0f / 60.0f);
-            if (ui) app.drawPanel(w, h);
-            app.drawSliceView(w, h);
-            imguiRender();
-        }
-        glFinish();
-        app.recordFrame(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - fs).count());
+    std::unique_ptr<OffscreenTarget> target;
+    try {
+        target = std::make_unique<OffscreenTarget>(w, h, msaa);
+    } catch (const std::exception& e) {
+        fail(e.what());
     }
+    if (msaa > 1 && target->samples() != msaa)
+        std::fprintf(stderr, "medialoop-explorer: --msaa %d: the context grants %d samples\n", msaa, target->samples());
+    app.settings.backgroundAlpha = transparent ? 0.0f : 1.0f;
+    const auto fs = std::chrono::steady_clock::now();
+    drawHeadlessFrames(app, w, h, ui);
+    const std::vector<unsigned char> pixels = target->read(transparent);
+    const double renderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - fs).count();
     if (app.opt.printFrameTimes)
-        std::printf("medialoop-explorer: %s; pipeline %.2f s, layers %.1f ms, frame %.1f ms\n", ctx.glInfo().c_str(),
-                    pipelineSec, app.scene.rebuildSeconds * 1000.0, app.avgFrameMs());
+        std::printf("medialoop-explorer: %s; pipeline %.2f s, layers %.1f ms, frame %.1f ms, render+readback %.1f ms "
+                    "(msaa %d)\n",
+                    ctx.glInfo().c_str(), pipelineSec, app.scene.rebuildSeconds * 1000.0, app.avgFrameMs(), renderMs,
+                    target->samples());
     if (!screenshot.empty()) {
         try {
-            writePng(screenshot, w, h, readFramebuffer(w, h));
+            writePng(screenshot, w, h, pixels);
         } catch (const std::exception& e) {
             fail(e.what());
         }
@@ -144,6 +142,7 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
             fail(e.what());
         }
     }
+    target.reset();
     if (imgui) imguiShutdown(nullptr);
     return 0;
 }
@@ -238,6 +237,12 @@ int main(int argc, char** argv) {
     cli.add_option("mesh", meshPos, "Control mesh (OBJ, OFF, PLY, STL)");
     cli.add_option("--mesh", meshOpt, "Control mesh (same as the positional argument)");
     cli.add_flag("--headless", headless, "Render offscreen through OSMesa, write --screenshot, exit");
+    std::string batch;
+    cli.add_option("--batch", batch,
+                   "Headless: render every job of this JSON file (meshes x layer sets x cameras, turntables) "
+                   "in one process; PNGs into --output-dir or the file's output_dir");
+    bool transparent = false;
+    cli.add_flag("--transparent", transparent, "Headless: transparent background (alpha 0 in the PNG)");
     cli.add_option("--layers", layerList, "Comma-separated visible layers: " + Scene::knownLayerNames());
     auto* camOpt = cli.add_option("--camera", opt.cameraPath, "Camera JSON (loaded at start if given; Save/Load in the panel)");
     cli.add_option("--size", size, "Framebuffer size WIDTHxHEIGHT")->capture_default_str();
@@ -259,9 +264,10 @@ int main(int argc, char** argv) {
     cli.add_option("--approx-level", opt.params.approxLevelSmooth, "Bfr approximation level")
         ->check(rangeOf(medialoop::kApproxLevel))
         ->capture_default_str();
-    std::string evaluator = "bfr", criterion = "tight";
+    std::string evaluator = "bfr", criterion = "tight", method = "smooth";
     medialoop::cli::addEvaluatorOption(&cli, evaluator);
     medialoop::cli::addCriterionOption(&cli, criterion);
+    medialoop::cli::addMethodOption(&cli, method);
     cli.add_option("--display-level", opt.displayLevel, "Tessellation level of the displayed surface")
         ->capture_default_str();
     cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")
@@ -296,12 +302,17 @@ int main(int argc, char** argv) {
     std::vector<std::string> opacities;
     cli.add_option("--opacity", opacities, "Layer opacity LAYER=F, e.g. --opacity surface=0.4 (repeatable)");
     cli.add_flag("!--no-vsync", vsync, "Window: do not wait for vertical sync");
-    cli.add_option("--msaa", msaa, "Window: multisample anti-aliasing samples (0: off)")->capture_default_str();
+    cli.add_option("--msaa", msaa, "Multisample anti-aliasing samples (0: off); headless: a multisampled framebuffer "
+                                  "resolved before readback")
+        ->check(CLI::Range(0, 64))
+        ->capture_default_str();
     bool alwaysRedraw = false;
     cli.add_flag("--always-redraw", alwaysRedraw,
                  "Window: draw every frame even when nothing changes (frame-time measurements)");
-    cli.add_option("--output-dir", opt.outputDir, "Window: folder of P screenshots, OBJ exports, saved cameras")
-        ->capture_default_str();
+    auto* outputDirOpt =
+        cli.add_option("--output-dir", opt.outputDir,
+                       "Window: folder of P screenshots, OBJ exports, saved cameras; --batch: folder of the PNGs")
+            ->capture_default_str();
     cli.add_option("--frames", frames, "Window: exit after this many frames (0: run until closed)");
     cli.add_option("--shader-dir", opt.shaderDir, "GLSL folder")->capture_default_str();
     cli.add_option("--assets-dir", opt.assetsDir, "Folder listed in the panel's asset list")->capture_default_str();
@@ -320,12 +331,13 @@ int main(int argc, char** argv) {
         opt.meshPath = meshOpt.empty() ? meshPos : meshOpt;
         opt.params.evaluator = medialoop::LimitSurface::parseEvaluator(evaluator);
         opt.params.criterion = medialoop::parseEpsCriterion(criterion);
+        opt.params.method = medialoop::parseMedialMethod(method);
         if (noCache) opt.params.useCache = false;
         int w = 0, h = 0;
         parseSize(size, w, h);
         if (opt.displayLevel < 1 || opt.displayLevel > 64) throw InputError("--display-level must be in [1, 64]");
         Explorer app(opt);
-        if (!clip.empty()) parseClip(clip, app.settings.clip);
+        if (!clip.empty()) parseClipPlane(clip, app.settings.clip);
         app.slice.open = slice;
         app.slice.discCount = sliceDiscs;
         if (!(outerBox >= 1.0f)) throw InputError("--outer-box must be >= 1");
@@ -358,11 +370,26 @@ int main(int argc, char** argv) {
             if (headless || std::ifstream(opt.cameraPath)) app.camera.load(opt.cameraPath);
             else app.opt.cameraFromFile = false;  // window: a new file, written by Save camera
         }
+        if (!batch.empty()) {
+            if (!headless) throw InputError("--batch needs --headless");
+            if (!opt.meshPath.empty() || !screenshot.empty() || !layerList.empty())
+                throw InputError("--batch takes the meshes, layers and file names from the jobs file");
+            BatchOptions b;
+            b.jobsPath = batch;
+            b.base = app.opt;
+            if (outputDirOpt->count() > 0) b.outputDir = opt.outputDir;
+            b.width = w;
+            b.height = h;
+            b.msaa = msaa;
+            b.transparent = transparent;
+            HeadlessContext ctx(16, 16);  // every job renders into its own OffscreenTarget
+            return runBatch(b);
+        }
         if (headless) {
             if (opt.meshPath.empty()) throw InputError("--headless needs a mesh (--mesh M)");
             if (screenshot.empty()) throw InputError("--headless needs --screenshot out.png");
             if (!sliceSvg.empty() && !slice) throw InputError("--slice-svg needs --slice");
-            return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, sliceSvg);
+            return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, sliceSvg, msaa, transparent);
         }
         return runWindow(app, w, h, vsync, msaa, frames, screenshot, alwaysRedraw);
     } catch (const InputError& e) {

@@ -12,6 +12,7 @@
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -55,6 +56,26 @@ inline const AxisRun& sharedAxis(const std::string& name, int level) {
     auto it = runs.find({name, level});
     if (it == runs.end()) it = runs.emplace(std::make_pair(name, level), runAxis(namedShape(name), level)).first;
     return it->second;
+}
+
+// The icosphere's vertices on a sphere of radius R about C (radially jittered by ~1e-11 R so
+// that no five samples are exactly cospherical), with exact outward normals.
+inline Tessellation sphereSamples(const Vec3& c, double R) {
+    const TriMesh ico = makeIcosphere(3);
+    Tessellation t;
+    t.triangles = ico.faces;
+    for (std::size_t i = 0; i < ico.points.size(); ++i) {
+        const Vec3 n = ico.points[i].normalized();
+        SurfaceSample s;
+        s.geom.p = c + R * (1 + 1e-11 * std::sin(37.0 * double(i))) * n;
+        // Tangents whose cross product points along n.
+        const Vec3 a = std::abs(n.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+        s.geom.du = n.cross(a).normalized();
+        s.geom.dv = n.cross(s.geom.du);
+        s.geom.duu = s.geom.duv = s.geom.dvv = Vec3::Zero();
+        t.vertices.push_back(s);
+    }
+    return t;
 }
 
 // Nearest-neighbour queries over a point set (CGAL kd-tree).

@@ -22,26 +22,6 @@ using mltest::TempDir;
 
 namespace {
 
-// The icosphere's vertices on a sphere of radius R about C (radially jittered by ~1e-11 R so
-// that no five samples are exactly cospherical), with exact outward normals.
-Tessellation sphereSamples(const Vec3& c, double R) {
-    const TriMesh ico = makeIcosphere(3);
-    Tessellation t;
-    t.triangles = ico.faces;
-    for (std::size_t i = 0; i < ico.points.size(); ++i) {
-        const Vec3 n = ico.points[i].normalized();
-        SurfaceSample s;
-        s.geom.p = c + R * (1 + 1e-11 * std::sin(37.0 * double(i))) * n;
-        // Tangents whose cross product points along n.
-        const Vec3 a = std::abs(n.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-        s.geom.du = n.cross(a).normalized();
-        s.geom.dv = n.cross(s.geom.du);
-        s.geom.duu = s.geom.duv = s.geom.dvv = Vec3::Zero();
-        t.vertices.push_back(s);
-    }
-    return t;
-}
-
 // Smallest distance from C to any sample other than EXCEPT.
 double nearestSample(const Tessellation& t, const Vec3& c, std::size_t except) {
     double d = std::numeric_limits<double>::infinity();

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace medialoop;
 using namespace axistest;
 using namespace mltest;
@@ -41,17 +43,18 @@ TEST(StudyCompareCli, OneRowPerMethodAndLevelAndTheSmoothMethodConverges) {
                                shellQuote(tmp.str("out")));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto rows = lines(slurp(tmp.path / "out" / "compare.csv"));
-    ASSERT_EQ(rows.size(), 1u + 3 * 3);
+    ASSERT_EQ(rows.size(), 1u + 4 * 3);  // smooth, poles, shrinking-points, power-shape
     EXPECT_EQ(rows[0], "method,level,foot_points,chamfer_rms_to_reference,chamfer_rms_from_reference,seconds,peak_memory_mib");
     std::vector<double> smooth;
     for (std::size_t i = 1; i < rows.size(); ++i)
         if (rows[i].rfind("smooth,", 0) == 0) smooth.push_back(numbers(rows[i].substr(7), ',')[2]);
     ASSERT_EQ(smooth.size(), 3u);
+    EXPECT_EQ(std::count_if(rows.begin(), rows.end(), [](const std::string& l) { return l.rfind("power-shape,", 0) == 0; }), 3);
     EXPECT_GT(smooth[0], smooth[1]);
     EXPECT_GT(smooth[1], smooth[2]);
     const auto j = nlohmann::json::parse(slurp(tmp.path / "out" / "summary.json"));
     EXPECT_EQ(j["reference_level"], 6);
-    EXPECT_EQ(j["rows"].size(), 9u);
+    EXPECT_EQ(j["rows"].size(), 12u);
 
     const CliResult bad = runCli("study compare " + shellQuote(asset("hand480.off")) + " --levels 2,x -o " +
                                  shellQuote(tmp.str("bad")));

@@ -27,6 +27,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -126,6 +127,7 @@ protected:
         writeObj((out() / "cuboid.obj").string(), makeCuboid(2, 1, 1));
         writeObj((out() / "cross.obj").string(), crossPrism());
         writeObj((out() / "bipyramid8.obj").string(), bipyramid8());
+        writeObj((out() / "torus.obj").string(), makeTorus(3, 1, 24, 12));
         // A mesh file for the overlay: the cuboid's limit surface as a coarse uniform
         // tessellation (what `medialoop tessellate --level 3` writes), 108 triangles.
         writeObj((out() / "cuboid-level3.obj").string(), tessellate(LimitSurface(makeCuboid(2, 1, 1)), 3).mesh());
@@ -136,6 +138,7 @@ protected:
         writeCamera("cam-cross-close.json", "[0, 0, 0]", 5.5, 0.45, 0.95);
         writeCamera("cam-bipyramid.json", "[0, 0, 0]", 2.6, 0.7, 0.35);
         writeCamera("cam-bipyramid-far.json", "[0, 0, 0]", 3.4, 0.7, 0.35);
+        writeCamera("cam-torus.json", "[0, 0, 0]", 13.0, 0.7, 0.75);
     }
 
     static void writeCamera(const std::string& name, const std::string& target, double dist, double yaw,
@@ -296,6 +299,42 @@ TEST_F(ExplorerScreenshots, InnerMedialAxis) {
         EXPECT_GT(1.0 - backgroundFraction(im), 0.03);
         EXPECT_GT(hueFraction(im, 350, 15), 0.02) << "the inner-MA red";
     });
+}
+
+// --method: the MA layers show a baseline's soups. Power crust's complex of the Voronoi poles
+// (medial/PowerShape.h) on the cuboid is red like the smooth inner MA but another soup, so the
+// picture differs from the smooth method's reference in the same view; a bad name is one line.
+TEST_F(ExplorerScreenshots, BaselineInnerMedialAxisFromTheMethodOption) {
+    const Image img = render("ma-inner-power-shape",
+                             "--mesh cuboid.obj --camera cam-cuboid.json --layers ma-inner,control --method power-shape");
+    ASSERT_GT(img.pixels(), 0);
+    // The complex of the poles is a compact body around the cuboid's centre (2.2 % of the
+    // picture, 1.3 % red when this test was written), smaller than the smooth MA's sheets.
+    EXPECT_GT(1.0 - backgroundFraction(img), 0.015);
+    EXPECT_GT(hueFraction(img, 350, 15), 0.008) << "the inner-MA red";
+    Image smooth;
+    ASSERT_TRUE(loadPng(std::string(SCREENSHOT_DIR) + "/ma-inner.png", smooth));
+    ASSERT_EQ(smooth.pixels(), img.pixels());
+    long differing = 0;
+    for (int i = 0; i < img.pixels(); ++i)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(img.at(i)[c]) - int(smooth.at(i)[c])) > kChannelTolerance) {
+                ++differing;
+                break;
+            }
+    EXPECT_GT(double(differing) / img.pixels(), 0.01) << "the power shape looks like the smooth method's soup";
+
+    const fs::path log = out() / "bad-method.log";
+    const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
+                            "' --headless --mesh cuboid.obj --method nope --screenshot '" +
+                            (out() / "bad-method.png").string() + "' > '" + log.string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc));
+    EXPECT_EQ(WEXITSTATUS(rc), 2);
+    std::ifstream f(log);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.rfind("medialoop-explorer: error: ", 0), 0u) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
 }
 
 TEST_F(ExplorerScreenshots, OuterMedialAxis) {
@@ -632,11 +671,234 @@ TEST_F(ExplorerScreenshots, UnknownLayerListsTheRegistry) {
     std::ifstream f(log);
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("medialoop-explorer: error: unknown layer 'nope' (known: control, extraordinary, ev-panel, "
-                        "surface, patches, ev-patches, lfs, lfs-diff, rates, tess-wire, gregory, ma-inner, "
+                        "surface, patches, ev-patches, lfs, lfs-diff, rates, curvature-gaussian, curvature-mean, "
+                        "curvature-min, curvature-max, zebra, isophotes, tess-wire, gregory, ma-inner, "
                         "ma-inner-status, ma-outer, ma-outer-status, eps, overlay, overlay-shaded, spheres)"),
               std::string::npos)
         << text;
     EXPECT_FALSE(fs::exists(out() / "unknown-layer.png"));
+}
+
+// --- issue 14: batch renders, headless MSAA and transparency, curvature and zebra ---------
+
+std::string readText(const fs::path& p) {
+    std::ifstream f(p);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+bool loadRgba(const std::string& path, int& w, int& h, std::vector<unsigned char>& rgba) {
+    int n = 0;
+    unsigned char* d = stbi_load(path.c_str(), &w, &h, &n, 4);
+    if (!d) return false;
+    rgba.assign(d, d + std::size_t(w) * std::size_t(h) * 4);
+    stbi_image_free(d);
+    return true;
+}
+
+// Fraction of pixels of A and B (same size) differing by more than the screenshot tolerance.
+double differingFraction(const Image& a, const Image& b) {
+    if (a.w != b.w || a.h != b.h) return 1.0;
+    long n = 0;
+    for (int i = 0; i < a.pixels(); ++i)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(a.at(i)[c]) - int(b.at(i)[c])) > kChannelTolerance) {
+                ++n;
+                break;
+            }
+    return double(n) / a.pixels();
+}
+
+// One jobs file, one process: a layer-set list (two jobs on one pipeline run, the second
+// reusing it), a turntable, and three bad entries (a missing mesh, an unknown layer, an unknown
+// field), each reported in one line and skipped while the rest render; the exit code says
+// that some failed.
+TEST_F(ExplorerScreenshots, BatchRendersTheGoodJobsAndSkipsTheBadOnes) {
+    for (const char* f : {"batch-patches+control+extraordinary.png", "batch-ma-inner+control.png", "batch-missing.png", "batch-turn-000.png",
+                          "batch-turn-001.png", "batch-turn-002.png", "batch-turn-003.png"})
+        fs::remove(out() / f);
+    {
+        std::ofstream f(out() / "jobs.json");
+        f << R"({"output_dir": ".",
+  "defaults": {"size": "640x480", "camera": "cam-cuboid.json"},
+  "jobs": [
+    {"name": "batch", "mesh": "cuboid.obj", "layers": ["patches,control,extraordinary", "ma-inner,control"]},
+    {"name": "batch-missing", "mesh": "no-such-mesh.obj", "layers": "surface"},
+    {"name": "batch-bad-layer", "mesh": "cuboid.obj", "layers": "surface,nope"},
+    {"name": "batch-bad-field", "mesh": "cuboid.obj", "colour": "red"},
+    {"name": "batch-turn", "mesh": "cuboid.obj", "layers": "patches", "size": "320x240", "turntable": 4}
+  ]})";
+    }
+    const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
+                            "' --headless --no-cache --batch jobs.json > batch.out 2> batch.log";
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc));
+    EXPECT_EQ(WEXITSTATUS(rc), 1) << "some jobs failed: exit code 1";
+    const std::string log = readText(out() / "batch.log");
+    std::vector<std::string> lines;
+    {
+        std::istringstream in(log);
+        for (std::string l; std::getline(in, l);) lines.push_back(l);
+    }
+    auto linesWith = [&](const std::string& a, const std::string& b) {
+        return std::count_if(lines.begin(), lines.end(), [&](const std::string& l) {
+            return l.find(a) != std::string::npos && l.find(b) != std::string::npos;
+        });
+    };
+    EXPECT_EQ(linesWith("'batch-missing'", "failed: "), 1) << log;
+    EXPECT_EQ(linesWith("'batch-bad-layer'", "failed: unknown layer 'nope'"), 1) << log;
+    EXPECT_EQ(linesWith("'batch-bad-field'", "skipped: unknown field 'colour'"), 1) << log;
+    EXPECT_EQ(linesWith("'batch-ma-inner+control'", "reused"), 1) << "the second job reuses the first's pipeline\n" << log;
+    EXPECT_EQ(linesWith("batch: 3 of 6 jobs rendered", "3 failed"), 1) << log;
+    EXPECT_EQ(lines.size(), 7u) << "one line per job and a summary\n" << log;
+    EXPECT_FALSE(fs::exists(out() / "batch-missing.png"));
+
+    Image patches, ma, refPatches, refMa;
+    ASSERT_TRUE(loadPng((out() / "batch-patches+control+extraordinary.png").string(), patches));
+    ASSERT_TRUE(loadPng((out() / "batch-ma-inner+control.png").string(), ma));
+    EXPECT_GE(hueBins(patches, 0.004), 5) << "patch colours";
+    EXPECT_GT(hueFraction(ma, 350, 15), 0.02) << "the inner-MA red";
+    EXPECT_LT(hueBins(ma, 0.004), 3) << "no patch colours left over from the job before";
+    // A batch job draws what the single --headless run of the same scene draws (the
+    // references of the tests surface-patches and ma-inner).
+    ASSERT_TRUE(loadPng((fs::path(SCREENSHOT_DIR) / "surface-patches.png").string(), refPatches));
+    ASSERT_TRUE(loadPng((fs::path(SCREENSHOT_DIR) / "ma-inner.png").string(), refMa));
+    EXPECT_LT(differingFraction(patches, refPatches), kMaxDifferingFraction);
+    EXPECT_LT(differingFraction(ma, refMa), kMaxDifferingFraction);
+    std::vector<Image> turn(4);
+    for (int f = 0; f < 4; ++f) {
+        char name[32];
+        std::snprintf(name, sizeof name, "batch-turn-%03d.png", f);
+        ASSERT_TRUE(loadPng((out() / name).string(), turn[std::size_t(f)])) << name;
+        EXPECT_EQ(turn[std::size_t(f)].w, 320);
+        EXPECT_GT(1.0 - backgroundFraction(turn[std::size_t(f)]), 0.05) << name;
+    }
+    // A quarter turn of the 2 x 1 x 1 cuboid about z changes the picture; a half turn shows
+    // it again from the opposite side, the same outline.
+    EXPECT_GT(differingFraction(turn[0], turn[1]), 0.05);
+    EXPECT_NEAR(1.0 - backgroundFraction(turn[0]), 1.0 - backgroundFraction(turn[2]), 0.01);
+}
+
+// A jobs file that is not JSON: one error line, exit 2.
+TEST_F(ExplorerScreenshots, BatchFileThatIsNotJsonFailsWithOneLine) {
+    {
+        std::ofstream f(out() / "jobs-bad.json");
+        f << "{\"jobs\": [";
+    }
+    const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
+                            "' --headless --batch jobs-bad.json > batch-bad.log 2>&1";
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc));
+    EXPECT_EQ(WEXITSTATUS(rc), 2);
+    const std::string text = readText(out() / "batch-bad.log");
+    EXPECT_EQ(text.rfind("medialoop-explorer: error: jobs file is not JSON: ", 0), 0u) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+}
+
+// Headless --msaa 4: closer to a 4x4 supersampled render (drawn 4x larger, box-filtered
+// down) than the single-sampled render is, at the silhouette (lines would not do: they stay
+// one pixel wide at any size).
+TEST_F(ExplorerScreenshots, HeadlessMsaaIsCloserToSupersampling) {
+    const std::string scene = "--mesh cuboid.obj --camera cam-cuboid-close.json --layers patches";
+    const Image msaa = render("msaa", scene + " --msaa 4", 320, 240);
+    const Image plain = render("msaa-off", scene, 320, 240);
+    const Image big = render("msaa-4x", scene, 1280, 960);
+    ASSERT_EQ(big.w, 1280);
+    EXPECT_EQ(readText(out() / "msaa.log").find("grants"), std::string::npos) << "fewer samples than asked for";
+    auto error = [&](const Image& im) {
+        double e = 0;
+        for (int y = 0; y < im.h; ++y)
+            for (int x = 0; x < im.w; ++x)
+                for (int c = 0; c < 3; ++c) {
+                    int sum = 0;
+                    for (int dy = 0; dy < 4; ++dy)
+                        for (int dx = 0; dx < 4; ++dx) sum += big.at((4 * y + dy) * big.w + 4 * x + dx)[c];
+                    e += std::abs(im.at(y * im.w + x)[c] - sum / 16.0);
+                }
+        return e;
+    };
+    const double eMsaa = error(msaa), ePlain = error(plain);
+    EXPECT_LT(eMsaa, 0.75 * ePlain) << "msaa " << eMsaa << ", single-sampled " << ePlain;
+    compare("msaa", msaa, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.08);
+        EXPECT_GE(hueBins(im, 0.004), 5) << "patch colours";
+    });
+}
+
+// --transparent: the background has alpha 0, the translucent surface of the first look a
+// partial alpha, and the PNG composited over white is the ordinary render.
+TEST_F(ExplorerScreenshots, TransparentBackground) {
+    const std::string scene = "--mesh cuboid.obj --camera cam-cuboid-close.json";
+    const Image opaque = render("transparent-ref", scene);
+    render("transparent", scene + " --transparent");
+    int w = 0, h = 0;
+    std::vector<unsigned char> rgba;
+    ASSERT_TRUE(loadRgba((out() / "transparent.png").string(), w, h, rgba));
+    ASSERT_EQ(w, opaque.w);
+    long clear = 0, partial = 0, full = 0;
+    Image over;
+    over.w = w, over.h = h;
+    over.rgb.resize(std::size_t(w) * std::size_t(h) * 3);
+    for (int i = 0; i < w * h; ++i) {
+        const unsigned char* p = rgba.data() + 4 * std::size_t(i);
+        const int a = p[3];
+        (a == 0 ? clear : a == 255 ? full : partial)++;
+        for (int c = 0; c < 3; ++c)
+            over.rgb[3 * std::size_t(i) + std::size_t(c)] = (unsigned char)std::lround((p[c] * a + 255.0 * (255 - a)) / 255.0);
+    }
+    const double n = double(w) * h;
+    EXPECT_GT(clear / n, 0.3) << "the background";
+    EXPECT_GT(partial / n, 0.05) << "the translucent surface";
+    EXPECT_GT(full / n, 0.01) << "the opaque inner MA";
+    EXPECT_LT(differingFraction(over, opaque), 0.01) << "over white it is the ordinary render";
+}
+
+// Gaussian curvature of the torus's limit surface: positive (red) on the outer half, negative
+// (blue) on the inner half; the mean curvature is positive everywhere (R = 3 > 2r = 2).
+TEST_F(ExplorerScreenshots, CurvatureColouringsOfATorus) {
+    const Image k = render("curvature-gaussian", "--mesh torus.obj --camera cam-torus.json --layers curvature-gaussian --level 2");
+    compare("curvature-gaussian", k, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
+        EXPECT_GT(hueFraction(im, 335, 360, 0.3f), 0.04) << "red: K > 0 on the outer half";
+        EXPECT_GT(hueFraction(im, 215, 245, 0.3f), 0.04) << "blue: K < 0 on the inner half";
+    });
+    const Image hmean = render("curvature-mean", "--mesh torus.obj --camera cam-torus.json --layers curvature-mean --level 2");
+    compare("curvature-mean", hmean, [](const Image& im) {
+        EXPECT_GT(hueFraction(im, 335, 360, 0.3f), 0.08) << "red: H > 0";
+        EXPECT_LT(hueFraction(im, 200, 260, 0.15f), 0.001) << "no blue: H > 0 everywhere";
+    });
+}
+
+// Zebra stripes (reflection lines) on the cuboid's limit surface: black and white bands in
+// about equal shares, many of them (transitions along the rows), no other colour.
+TEST_F(ExplorerScreenshots, ZebraStripes) {
+    const Image img = render("zebra", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers zebra");
+    compare("zebra", img, [](const Image& im) {
+        long dark = 0, light = 0, shape = 0, transitions = 0, coloured = 0;
+        for (int y = 0; y < im.h; ++y) {
+            int last = -1;
+            for (int x = 0; x < im.w; ++x) {
+                const unsigned char* p = im.at(y * im.w + x);
+                if (p[0] >= 250 && p[1] >= 250 && p[2] >= 250) {
+                    last = -1;
+                    continue;
+                }
+                ++shape;
+                float h, s, v;
+                hsv(p, h, s, v);
+                coloured += s > 0.2f;
+                const int band = v < 0.3f ? 0 : v > 0.75f ? 1 : -1;
+                dark += band == 0;
+                light += band == 1;
+                if (band >= 0 && last >= 0 && band != last) ++transitions;
+                if (band >= 0) last = band;
+            }
+        }
+        ASSERT_GT(shape, im.pixels() / 8);
+        EXPECT_LT(double(coloured) / shape, 0.01) << "zebra is black and white";
+        EXPECT_GT(double(dark) / shape, 0.2) << "black stripes";
+        EXPECT_GT(double(light) / shape, 0.2) << "white stripes";
+        EXPECT_GT(transitions, 2 * im.h) << "many stripes, not two halves";
+    });
 }
 
 }  // namespace

@@ -38,7 +38,9 @@ enum class DrawPass {
 };
 
 struct MeshStyle {
-    int colorMode = 0;       // 0: the colour given, 1: vertex colour, 2: viridis of the vertex scalar
+    int colorMode = 0;       // 0: the colour given, 1: vertex colour, 2: viridis of the vertex scalar,
+                             // 3: zebra stripes (reflection lines), 4: isophotes (shaders/mesh.frag)
+    float stripes = 8.0f;    // colour modes 3, 4: stripe pairs
     bool flat = false;       // face normals from derivatives, facing the viewer (MA soups)
     bool boxClip = false;    // discard outside the outer-MA box
     float scalarMin = 0.0f, scalarMax = 1.0f;  // colour mode 2

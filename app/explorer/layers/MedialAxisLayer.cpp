@@ -45,6 +45,9 @@ public:
         if (r.axis != axis_) {
             axis_ = r.axis;
             triangles_ = dropped_ = 0;
+            // Power crust's complex has the distinct poles as vertices, not one per foot point:
+            // its soup vertices have no sphere of the same index to take a status from.
+            vertexIsFootPoint_ = r.params.method != MedialMethod::PowerShape;
         }
         if (!changed) return;
         soup_.clear();
@@ -112,7 +115,7 @@ private:
 
     // Soup vertex I's colour by status (the layer colour for converged spheres).
     glm::vec4 statusColor(std::size_t i) const {
-        if (!spheres_ || i >= sideSpheres().size()) return glm::vec4(color, 1.0f);
+        if (!spheres_ || !vertexIsFootPoint_ || i >= sideSpheres().size()) return glm::vec4(color, 1.0f);
         const int st = int(sideSpheres()[i].status);
         return glm::vec4(st == 0 ? 0.55f * color + 0.3f : sphereStatusColor(st), 1.0f);
     }
@@ -121,7 +124,7 @@ private:
         std::vector<Vertex> v;
         v.reserve(s.triangles.size() * 3);
         std::vector<Vertex> marks;
-        if (spheres_) {
+        if (spheres_ && vertexIsFootPoint_) {
             const auto& spheres = sideSpheres();
             for (std::size_t i = 0; i < spheres.size() && i < s.points.size(); ++i)
                 if (spheres[i].status == SphereStatus::Focal || spheres[i].status == SphereStatus::Singular) {
@@ -157,6 +160,7 @@ private:
     std::shared_ptr<const MedialSpheres> spheres_;
     GpuMesh soup_, markers_;  // markers: medial points of focal and singular spheres
     bool byStatus_ = false;
+    bool vertexIsFootPoint_ = true;  // soup vertex i is foot point i's medial point
     int triangles_ = 0, dropped_ = 0;
     std::array<int, kSphereStatusCount> status_{};  // spheres of this side, by SphereStatus
 };

@@ -4,13 +4,18 @@
 // lfs(exact) - lfs(Bfr) against the comparison run (LfsDifference.h, diverging map symmetric
 // about 0), or by the per-patch tessellation rate of `medialoop rates --from min`
 // (PipelineResult::rates, computed by the worker while this colouring is shown; viridis over
-// log2 of the rate, with legend). Aliases "patches", "ev-patches", "lfs", "lfs-diff" and "rates"
-// switch it on in that colouring.
+// log2 of the rate, with legend), or by a curvature of the limit surface
+// (PipelineResult::displayCurvature, core's SurfaceCurvature.h from the evaluator's derivatives;
+// CurvatureMap.h: diverging map, symmetric range, optional signed log), or as zebra stripes or
+// isophotes (shaders/mesh.frag, from the per-fragment normal). Aliases "patches", "ev-patches",
+// "lfs", "lfs-diff", "rates", "curvature-gaussian", "curvature-mean", "curvature-min",
+// "curvature-max", "zebra" and "isophotes" switch it on in that colouring.
 #include "layers/Layer.h"
 #include "PanelText.h"
 
 #include "ColourBar.h"
 #include "Colormap.h"
+#include "CurvatureMap.h"
 #include "LfsDifference.h"
 #include "layers/Scene.h"
 
@@ -31,19 +36,28 @@ using namespace medialoop;
 
 namespace {
 
-enum class Coloring { Uniform, Patches, Extraordinary, Lfs, LfsDiff, Rates };
+// In the panel combo's order.
+enum class Coloring {
+    Uniform, Patches, Extraordinary, Lfs, LfsDiff, Rates,
+    CurvatureGaussian, CurvatureMean, CurvatureMin, CurvatureMax, Zebra, Isophotes
+};
+// The --layers aliases, by Coloring (Uniform is the layer's own key).
+const char* const kAliases[] = {"surface", "patches", "ev-patches", "lfs", "lfs-diff", "rates",
+                                "curvature-gaussian", "curvature-mean", "curvature-min", "curvature-max",
+                                "zebra", "isophotes"};
+constexpr int kColorings = int(sizeof kAliases / sizeof kAliases[0]);
+
+bool isCurvature(Coloring c) { return c >= Coloring::CurvatureGaussian && c <= Coloring::CurvatureMax; }
+CurvatureKind curvatureKind(Coloring c) { return CurvatureKind(int(c) - int(Coloring::CurvatureGaussian)); }
 
 class SurfaceLayer final : public Layer {
 public:
     using Layer::Layer;
 
-    std::vector<std::string> aliases() const override { return {"patches", "ev-patches", "lfs", "lfs-diff", "rates"}; }
+    std::vector<std::string> aliases() const override { return {std::begin(kAliases) + 1, std::end(kAliases)}; }
     void applyAlias(const std::string& name) override {
-        coloring_ = name == "patches"      ? Coloring::Patches
-                    : name == "ev-patches" ? Coloring::Extraordinary
-                    : name == "lfs"        ? Coloring::Lfs
-                    : name == "rates"      ? Coloring::Rates
-                                           : Coloring::LfsDiff;
+        for (int c = 0; c < kColorings; ++c)
+            if (name == kAliases[c]) setColoring(Coloring(c));
     }
     bool wantsComparison() const override { return coloring_ == Coloring::LfsDiff; }
     bool wantsRates() const override { return coloring_ == Coloring::Rates; }
@@ -74,7 +88,11 @@ public:
         const bool ratesChanged = geomChanged || r.rates != rates_;
         rates_ = r.rates;
         if (ratesChanged) buildRates();
-        if (lfsChanged || diffChanged || ratesChanged) uploadColors();
+        const bool curvatureChanged = geomChanged || r.displayCurvature != curvature_;
+        curvature_ = r.displayCurvature;
+        diameter_ = r.mesh ? r.mesh->stats.diameter : 1.0;
+        if (curvatureChanged) buildCurvature();
+        if (lfsChanged || diffChanged || ratesChanged || curvatureChanged) uploadColors();
     }
 
     bool bounds(glm::vec3& lo, glm::vec3& hi) const override {
@@ -87,7 +105,12 @@ public:
     void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
         if (pass != DrawPass::Surfaces) return;
         MeshStyle s;
-        s.colorMode = coloring_ == Coloring::Lfs && hasLfs_ ? 2 : coloring_ == Coloring::Uniform ? 0 : 1;
+        s.colorMode = coloring_ == Coloring::Lfs && hasLfs_ ? 2
+                      : coloring_ == Coloring::Zebra     ? 3
+                      : coloring_ == Coloring::Isophotes ? 4
+                      : coloring_ == Coloring::Uniform   ? 0
+                                                         : 1;
+        s.stripes = float(stripes_);
         s.scalarMin = lfsMin_;
         s.scalarMax = lfsMax_;
         s.scalarLog = lfsLog_;
@@ -128,17 +151,18 @@ public:
     void panelSettings(PanelContext& ctx) override {
         int c = int(coloring_);
         const char* modes[] = {"uniform", "patch colours", "extraordinary patches", "lfs (viridis)",
-                               "lfs exact - bfr", "tessellation rate"};
-        if (ImGui::Combo("surface colour", &c, modes, 6)) {
-            coloring_ = Coloring(c);
-            uploadColors();
-        }
+                               "lfs exact - bfr", "tessellation rate", "Gaussian curvature", "mean curvature",
+                               "min principal curvature", "max principal curvature", "zebra (reflection lines)",
+                               "isophotes"};
+        static_assert(sizeof modes / sizeof modes[0] == kColorings);
+        if (ImGui::Combo("surface colour", &c, modes, kColorings)) setColoring(Coloring(c));
         int dl = ctx.displayLevel;
         ImGui::InputInt("display level", &dl, 1, 1);  // +/- one level (a slider jumped several)
         dl = std::clamp(dl, 2, 16);
         if (dl != ctx.displayLevel && ctx.setDisplayLevel) ctx.setDisplayLevel(dl);
         // The difference map and the rates have their own legends.
-        if (hasLfs_ && coloring_ != Coloring::LfsDiff && coloring_ != Coloring::Rates) {
+        if (hasLfs_ && (coloring_ == Coloring::Lfs || coloring_ == Coloring::Uniform || coloring_ == Coloring::Patches ||
+                        coloring_ == Coloring::Extraordinary)) {
             ImGui::Checkbox("log lfs", &lfsLog_);
             ImGui::DragFloatRange2("lfs range", &lfsMin_, &lfsMax_, (lfsDataMax_ - lfsDataMin_) / 200.0f,
                                    lfsDataMin_ * 0.0f, lfsDataMax_ * 2.0f, "%.4g");
@@ -152,6 +176,9 @@ public:
         }
         if (coloring_ == Coloring::LfsDiff) diffPanel();
         if (coloring_ == Coloring::Rates) ratesPanel(ctx);
+        if (isCurvature(coloring_)) curvaturePanel();
+        if (coloring_ == Coloring::Zebra || coloring_ == Coloring::Isophotes)
+            ImGui::SliderInt("stripes", &stripes_, 2, 40);
     }
 
     void panelStatistics(PanelContext&) override {
@@ -160,6 +187,42 @@ public:
     }
 
 private:
+    void setColoring(Coloring c) {
+        coloring_ = c;
+        if (isCurvature(c)) buildCurvature();
+        uploadColors();
+    }
+
+    // The shown curvature per display vertex, its default range (a new kind or new data resets
+    // the user's range).
+    void buildCurvature() {
+        curv_ = CurvatureField{};
+        if (!isCurvature(coloring_) || !curvature_ || !display_ || curvature_->size() != display_->vertices.size())
+            return;
+        curv_ = curvatureField(*curvature_, curvatureKind(coloring_), diameter_);
+        curvRange_ = curv_.range;
+    }
+
+    void curvaturePanel() {
+        if (curv_.perVertex.empty()) {
+            ImGui::TextDisabled("curvature: none (no display tessellation yet)");
+            return;
+        }
+        bool changed = ImGui::Checkbox("signed log", &curvLog_);
+        changed |= ImGui::DragFloat("curvature range", &curvRange_, curvRange_ / 50.0f, 1e-9f, curv_.maxAbs * 2.0f, "%.3g");
+        curvRange_ = std::max(curvRange_, 1e-9f);
+        if (ImGui::SmallButton("reset curvature range")) curvRange_ = curv_.range, changed = true;
+        if (changed) uploadColors();
+        colourBar([](float t) { return diverging(2.0f * t - 1.0f); },
+                  number("%.3g", curvatureAtFraction(-1.0f, curvRange_, curvLog_)),
+                  number("%.3g", curvatureAtFraction(0.0f, curvRange_, curvLog_)),
+                  number("%.3g", curvatureAtFraction(1.0f, curvRange_, curvLog_)));
+        textWrapped(format("%s (D = %.3g): red positive (%d vertices), blue negative (%d), grey undefined (%d); "
+                           "max |value| %.3g",
+                           curvatureLabel(curvatureKind(coloring_)), diameter_, curv_.positive, curv_.negative,
+                           curv_.undefined, double(curv_.maxAbs)));
+    }
+
     void buildGeometry() {
         mesh3_.clear();
         cpu_.clear();
@@ -263,6 +326,18 @@ private:
                                   ? glm::vec4(base * 0.6f, 1.0f)
                                   : glm::vec4(viridis(rateFraction(patchRate_[std::size_t(k)])), 1.0f);
                     break;
+                case Coloring::CurvatureGaussian:
+                case Coloring::CurvatureMean:
+                case Coloring::CurvatureMin:
+                case Coloring::CurvatureMax: {
+                    const std::size_t g = std::size_t(globalVertex_[i]);
+                    v.color = g >= curv_.perVertex.size() || !curv_.valid[g]
+                                  ? glm::vec4(base * 0.6f, 1.0f)
+                                  : glm::vec4(diverging(curvatureFraction(curv_.perVertex[g], curvRange_, curvLog_)), 1.0f);
+                    break;
+                }
+                case Coloring::Zebra:
+                case Coloring::Isophotes: v.color = glm::vec4(base, 1.0f); break;
                 case Coloring::LfsDiff: {
                     const int g = globalVertex_[i];
                     v.color = diff_.perVertex.empty() ? glm::vec4(base * 0.6f, 1.0f)
@@ -359,6 +434,12 @@ private:
     }
 
     Coloring coloring_ = Coloring::Uniform;
+    std::shared_ptr<const std::vector<SurfaceCurvature>> curvature_;
+    double diameter_ = 1.0;
+    CurvatureField curv_;
+    float curvRange_ = 1.0f;
+    bool curvLog_ = false;
+    int stripes_ = 8;  // zebra / isophote stripe pairs
     LfsDifference diff_;
     float diffRange_ = 1e-6f;
     std::shared_ptr<const std::vector<double>> otherLfs_;

@@ -7,6 +7,7 @@
 #include "medialoop/surface/PatchBvh.h"
 #include "medialoop/surface/SingularGrading.h"
 #include "medialoop/medial/PointBaselines.h"
+#include "medialoop/medial/PowerShape.h"
 
 #include <algorithm>
 #include <chrono>
@@ -32,14 +33,15 @@ const char* toString(MedialMethod m) {
     switch (m) {
         case MedialMethod::VoronoiPoles: return "poles";
         case MedialMethod::ShrinkingPoints: return "shrinking-points";
+        case MedialMethod::PowerShape: return "power-shape";
         default: return "smooth";
     }
 }
 
 MedialMethod parseMedialMethod(const std::string& name) {
-    for (MedialMethod m : {MedialMethod::Smooth, MedialMethod::VoronoiPoles, MedialMethod::ShrinkingPoints})
+    for (MedialMethod m : kMedialMethods)
         if (name == toString(m)) return m;
-    throw InputError("unknown medial-axis method '" + name + "' (smooth, poles or shrinking-points)");
+    throw InputError("unknown medial-axis method '" + name + "' (smooth, poles, shrinking-points or power-shape)");
 }
 
 std::shared_ptr<const PipelineResult> runPipeline(
@@ -90,6 +92,8 @@ std::shared_ptr<const PipelineResult> runPipeline(
         if (params.displayLevel > 0) {
             if (sameSurface && prev->display && pp->displayLevel == params.displayLevel) res->display = prev->display;
             else res->display = std::make_shared<Tessellation>(tessellate(*res->surface, params.displayLevel, {}, cancel));
+            if (prev && prev->display == res->display && prev->displayCurvature) res->displayCurvature = prev->displayCurvature;
+            else res->displayCurvature = std::make_shared<const std::vector<SurfaceCurvature>>(tessellationCurvature(*res->display));
         }
         const bool sameFoot = sameSurface && prev->foot && pp->level == params.level &&
                               pp->singularRings == params.singularRings;
@@ -122,7 +126,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
             if (params.method != MedialMethod::Smooth) {
                 timed("medial spheres", [&] {
                     const double D = res->surface->diameter();
-                    MedialSpheres s = params.method == MedialMethod::VoronoiPoles
+                    MedialSpheres s = params.method != MedialMethod::ShrinkingPoints
                                           ? voronoiPoles(*res->foot, D, progress, cancel)
                                           : shrinkingBallOnPoints(*res->foot, D, tauMesh(D, params.tolExp), progress, cancel);
                     s.tauMesh = tauMesh(D, params.tolExp);
@@ -148,7 +152,12 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 });
                 if (cacheable) storeCachedSpheres(dir, key, *res->spheres);
             }
-            timed("ma soups", [&] { res->axis = std::make_shared<MedialAxis>(buildMedialAxis(*res->foot, *res->spheres)); });
+            if (params.method == MedialMethod::PowerShape)
+                timed("ma soups", [&] {
+                    res->axis = std::make_shared<MedialAxis>(powerShape(*res->spheres, nullptr, progress, cancel));
+                });
+            else
+                timed("ma soups", [&] { res->axis = std::make_shared<MedialAxis>(buildMedialAxis(*res->foot, *res->spheres)); });
             timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis); });
         }
         if (res->display) {

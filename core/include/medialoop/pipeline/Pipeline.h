@@ -7,6 +7,7 @@
 #include "medialoop/sampling/EpsSampling.h"
 #include "medialoop/sampling/TessellationRates.h"
 #include "medialoop/surface/SelfIntersection.h"
+#include "medialoop/surface/SurfaceCurvature.h"
 
 #include <functional>
 #include <memory>
@@ -19,8 +20,12 @@ struct EpsSampling;
 
 // How the medial spheres are found: the project's smooth method (maximal empty tangent balls
 // of the limit surface) or a baseline on the same foot points (medial/PointBaselines.h).
-enum class MedialMethod { Smooth, VoronoiPoles, ShrinkingPoints };
-const char* toString(MedialMethod m);  // "smooth", "poles", "shrinking-points"
+// PowerShape has the Voronoi poles' spheres, and its MA soups are power crust's medial complex
+// of those poles (medial/PowerShape.h) instead of the tessellation's triangles.
+enum class MedialMethod { Smooth, VoronoiPoles, ShrinkingPoints, PowerShape };
+constexpr MedialMethod kMedialMethods[] = {MedialMethod::Smooth, MedialMethod::VoronoiPoles,
+                                           MedialMethod::ShrinkingPoints, MedialMethod::PowerShape};
+const char* toString(MedialMethod m);  // "smooth", "poles", "shrinking-points", "power-shape"
 MedialMethod parseMedialMethod(const std::string& name);  // throws InputError
 
 struct PipelineParams {
@@ -64,6 +69,8 @@ struct PipelineResult {
     // For viewers (PipelineParams::displayLevel): computed here so that no UI thread waits.
     std::shared_ptr<const Tessellation> display;
     std::shared_ptr<const std::vector<double>> displayLfs;  // per display vertex, with lfs
+    // Per display vertex, from its stored derivatives (curvature colourings of the surface).
+    std::shared_ptr<const std::vector<SurfaceCurvature>> displayCurvature;
     bool axisFromCache = false;
     std::vector<std::pair<std::string, double>> timings;  // stage -> seconds, in order
     std::string error;        // set when a stage failed (e.g. the mesh's validation message)

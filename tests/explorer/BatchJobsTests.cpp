@@ -1,0 +1,67 @@
+// The --batch job list (BatchJobs.h): lists expand into every combination with names from
+// the varying part, defaults apply under the entries' own fields, paths are relative to the
+// file's folder, and a bad entry is one error while the others stay.
+#include "BatchJobs.h"
+
+#include "medialoop/base/Errors.h"
+
+#include <gtest/gtest.h>
+
+using namespace explorer;
+
+namespace {
+
+TEST(BatchJobs, ListsExpandIntoEveryCombination) {
+    const BatchFile f = parseBatchJobs(R"({"output_dir": "pics", "defaults": {"size": "320x200", "msaa": 4},
+        "jobs": [{"name": "fig", "mesh": ["a.off", "/abs/b.obj"], "layers": ["surface,ma-inner", "lfs"],
+                  "camera": ["c1.json", {"target": [0, 0, 0], "distance": 3, "yaw": 0, "pitch": 0}],
+                  "msaa": 0, "turntable": 3}]})",
+                                       "/base");
+    EXPECT_EQ(f.outputDir, "/base/pics");
+    ASSERT_EQ(f.jobs.size(), 8u);
+    EXPECT_EQ(f.jobs[0].name, "fig-a-surface+ma-inner-cam1");
+    EXPECT_EQ(f.jobs[0].mesh, "/base/a.off");
+    EXPECT_EQ(f.jobs[0].cameraFile, "/base/c1.json");
+    EXPECT_FALSE(f.jobs[1].cameraJson.empty());
+    EXPECT_EQ(f.jobs[7].name, "fig-b-lfs-cam2");
+    EXPECT_EQ(f.jobs[7].mesh, "/abs/b.obj");
+    for (const BatchJob& j : f.jobs) {
+        EXPECT_TRUE(j.error.empty()) << j.error;
+        EXPECT_EQ(j.width, 320);
+        EXPECT_EQ(j.msaa.value_or(-1), 0) << "the entry's own field over the default";
+        EXPECT_EQ(j.turntable, 3);
+        EXPECT_EQ(j.entry, 1);
+    }
+    EXPECT_EQ(batchPngName(f.jobs[0], 2), "fig-a-surface+ma-inner-cam1-002.png");
+    EXPECT_EQ(batchPngName(f.jobs[0], -1), "fig-a-surface+ma-inner-cam1.png");
+}
+
+TEST(BatchJobs, ABadEntryIsOneErrorAndTheOthersStay) {
+    const BatchFile f = parseBatchJobs(R"({"jobs": [
+        {"mesh": "good.off"},
+        {"mesh": "x.off", "colour": "red"},
+        {"mesh": "x.off", "size": "big"},
+        {"mesh": "x.off", "turntable": -1},
+        {"layers": "surface"},
+        {"mesh": "x.off", "opacity": {"surface": 2}},
+        7]})",
+                                       "/d");
+    ASSERT_EQ(f.jobs.size(), 7u);
+    EXPECT_TRUE(f.jobs[0].error.empty());
+    EXPECT_EQ(f.jobs[0].name, "good");
+    EXPECT_EQ(f.jobs[1].error, "unknown field 'colour'");
+    EXPECT_NE(f.jobs[2].error.find("field 'size'"), std::string::npos);
+    EXPECT_NE(f.jobs[3].error.find("field 'turntable'"), std::string::npos);
+    EXPECT_EQ(f.jobs[4].error, "no \"mesh\"");
+    EXPECT_NE(f.jobs[5].error.find("opacity of 'surface'"), std::string::npos);
+    EXPECT_NE(f.jobs[6].error.find("must be an object"), std::string::npos);
+    EXPECT_EQ(f.jobs[6].entry, 7);
+}
+
+TEST(BatchJobs, AFileThatIsNoJobListThrows) {
+    EXPECT_THROW(parseBatchJobs("{", "/"), medialoop::InputError);
+    EXPECT_THROW(parseBatchJobs("{\"jobs\": 3}", "/"), medialoop::InputError);
+    EXPECT_THROW(parseBatchJobs("{\"jobs\": [], \"extra\": 1}", "/"), medialoop::InputError);
+}
+
+}  // namespace
