@@ -41,7 +41,7 @@ void Camera::orbit(float dYaw, float dPitch) {
 
 void Camera::pan(float dx, float dy, float viewportH) {
     const glm::vec3 f = glm::normalize(target - eye());
-    const glm::vec3 r = glm::normalize(glm::cross(f, glm::vec3(0, 0, 1)));
+    const glm::vec3 r = glm::normalize(glm::cross(f, upVector()));
     const glm::vec3 u = glm::cross(r, f);
     const float worldPerPixel = 2.0f * distance * std::tan(glm::radians(fovDeg) * 0.5f) / std::max(viewportH, 1.0f);
     target += (-dx * r + dy * u) * worldPerPixel;
@@ -49,12 +49,29 @@ void Camera::pan(float dx, float dy, float viewportH) {
 
 void Camera::zoom(float steps) { distance = std::max(distance * std::pow(0.9f, steps), 1e-4f * sceneRadius); }
 
+glm::vec3 Camera::upVector() const {
+    glm::vec3 u(0.0f);
+    u[up] = 1.0f;
+    return u;
+}
+
 glm::vec3 Camera::eye() const {
-    const glm::vec3 dir(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+    // (a, b, up) a right-handed frame: yaw turns from a towards b, as from x towards y for z-up.
+    glm::vec3 a(0.0f), b(0.0f);
+    a[(up + 1) % 3] = 1.0f;
+    b[(up + 2) % 3] = 1.0f;
+    const glm::vec3 dir = std::cos(pitch) * (std::cos(yaw) * a + std::sin(yaw) * b) + std::sin(pitch) * upVector();
     return target + distance * dir;
 }
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye(), target, glm::vec3(0, 0, 1)); }
+glm::mat4 Camera::view() const { return glm::lookAt(eye(), target, upVector()); }
+
+int Camera::parseUp(const std::string& name) {
+    if (name == "x") return 0;
+    if (name == "y") return 1;
+    if (name == "z") return 2;
+    throw medialoop::InputError("up axis must be x, y or z, not '" + name + "'");
+}
 
 glm::mat4 Camera::projection(float aspect) const {
     const float nearP = std::max(distance - 3.0f * sceneRadius, distance * 1e-2f);
@@ -81,6 +98,7 @@ std::string Camera::toJson() const {
     j["yaw"] = yaw;
     j["pitch"] = pitch;
     j["fov_deg"] = fovDeg;
+    j["up"] = std::string(1, "xyz"[up]);
     j["scene_radius"] = sceneRadius;
     return j.dump(2) + "\n";
 }
@@ -94,6 +112,7 @@ void Camera::fromJson(const std::string& text) {
     pitch = j.at("pitch").get<float>();
     fovDeg = j.value("fov_deg", fovDeg);
     sceneRadius = j.value("scene_radius", sceneRadius);
+    if (j.contains("up")) up = parseUp(j.at("up").get<std::string>());
     if (!(distance > 0) || !(fovDeg > 1 && fovDeg < 179) || !(sceneRadius > 0))
         throw std::runtime_error("distance, fov_deg and scene_radius must be positive");
     homeTarget = target;

@@ -1,5 +1,6 @@
 #pragma once
-// Orbit camera around a target: yaw/pitch/distance, pan moves the target. Saved as JSON.
+// Orbit camera around a target: yaw/pitch/distance about the up axis (z by default; meshes
+// from other tools are often y-up), pan moves the target. Saved as JSON.
 #include <glm/glm.hpp>
 #include <string>
 
@@ -8,8 +9,9 @@ namespace explorer {
 struct Camera {
     glm::vec3 target{0.0f};
     float distance = 5.0f;
-    float yaw = 0.7f;     // radians, around +z
-    float pitch = 0.45f;  // radians, above the xy plane
+    int up = 2;           // the up axis: 0 x, 1 y, 2 z
+    float yaw = 0.7f;     // radians, around the up axis
+    float pitch = 0.45f;  // radians, above the plane normal to it
     float fovDeg = 35.0f;
     float sceneRadius = 1.0f;  // sets the near/far planes
 
@@ -26,11 +28,15 @@ struct Camera {
     void pan(float dx, float dy, float viewportH);
     void zoom(float steps);  // wheel steps, positive: closer
 
+    glm::vec3 upVector() const;
     glm::vec3 eye() const;
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;
     // World-space ray through pixel (PX, PY) (origin top-left) of a W x H viewport.
     void ray(float px, float py, int w, int h, glm::vec3& origin, glm::vec3& dir) const;
+
+    // "x", "y" or "z" (throws medialoop::InputError otherwise).
+    static int parseUp(const std::string& name);
 
     std::string toJson() const;
     // Throws std::runtime_error on malformed JSON.

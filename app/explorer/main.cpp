@@ -245,6 +245,8 @@ int main(int argc, char** argv) {
     cli.add_flag("--transparent", transparent, "Headless: transparent background (alpha 0 in the PNG)");
     cli.add_option("--layers", layerList, "Comma-separated visible layers: " + Scene::knownLayerNames());
     auto* camOpt = cli.add_option("--camera", opt.cameraPath, "Camera JSON (loaded at start if given; Save/Load in the panel)");
+    std::string upAxis;
+    auto* upOpt = cli.add_option("--up", upAxis, "Up axis of the orbit camera: x, y or z (default z; a camera file's own)");
     cli.add_option("--size", size, "Framebuffer size WIDTHxHEIGHT")->capture_default_str();
     cli.add_option("--screenshot", screenshot, "PNG to write (headless: after the pipeline; window: after --frames)");
     cli.add_flag("--ui", ui, "Headless: draw the ImGui panel into the image too");
@@ -370,6 +372,7 @@ int main(int argc, char** argv) {
             if (headless || std::ifstream(opt.cameraPath)) app.camera.load(opt.cameraPath);
             else app.opt.cameraFromFile = false;  // window: a new file, written by Save camera
         }
+        if (upOpt->count() > 0) app.camera.up = Camera::parseUp(upAxis);
         if (!batch.empty()) {
             if (!headless) throw InputError("--batch needs --headless");
             if (!opt.meshPath.empty() || !screenshot.empty() || !layerList.empty())

@@ -1,0 +1,54 @@
+// The orbit camera about any up axis: the eye orbits in the plane normal to it, the up axis
+// projects to the screen's up direction, pan keeps the target in that frame, and the axis
+// survives a save/load round trip; a bad axis is refused.
+#include "Camera.h"
+
+#include "medialoop/base/Errors.h"
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+using explorer::Camera;
+
+TEST(CameraUpAxis, OrbitsAboutTheChosenAxis) {
+    for (int up = 0; up < 3; ++up) {
+        Camera c;
+        c.up = up;
+        c.frame(glm::vec3(-1), glm::vec3(1));
+        const glm::vec3 u = c.upVector();
+        EXPECT_FLOAT_EQ(u[up], 1.0f);
+        // pitch is the elevation above the plane normal to the up axis, for any yaw
+        for (float yaw : {0.0f, 1.0f, 2.5f}) {
+            c.yaw = yaw;
+            const glm::vec3 d = glm::normalize(c.eye() - c.target);
+            EXPECT_NEAR(glm::dot(d, u), std::sin(c.pitch), 1e-5f) << up;
+        }
+        // The up axis points up on the screen: in eye space it has a positive y and no x.
+        const glm::vec4 e = c.view() * glm::vec4(u, 0.0f);
+        EXPECT_GT(e.y, 0.5f) << up;
+        EXPECT_NEAR(e.x, 0.0f, 1e-5f) << up;
+        // A vertical drag moves the target along the screen's up, a horizontal one not.
+        const glm::vec3 t0 = c.target;
+        c.pan(10, 0, 100);
+        EXPECT_NEAR(glm::dot(c.target - t0, u), 0.0f, 1e-5f) << up;
+        c.pan(0, -10, 100);
+        EXPECT_LT(glm::dot(c.target - t0, u), 0.0f) << up;
+    }
+}
+
+TEST(CameraUpAxis, SurvivesTheJsonRoundTripAndRejectsBadAxes) {
+    Camera a;
+    a.up = 1;
+    a.yaw = 0.3f;
+    Camera b;
+    b.fromJson(a.toJson());
+    EXPECT_EQ(b.up, 1);
+    EXPECT_NEAR(glm::length(a.eye() - b.eye()), 0.0f, 1e-5f);
+    // A camera file from before the option (no "up") stays z-up.
+    Camera c;
+    c.fromJson(R"({"target": [0, 0, 0], "distance": 3, "yaw": 0.5, "pitch": 0.2})");
+    EXPECT_EQ(c.up, 2);
+    EXPECT_EQ(Camera::parseUp("x"), 0);
+    EXPECT_THROW(Camera::parseUp("w"), medialoop::InputError);
+    EXPECT_ANY_THROW(c.fromJson(R"({"target": [0, 0, 0], "distance": 3, "yaw": 0.5, "pitch": 0.2, "up": "q"})"));
+}
