@@ -489,6 +489,18 @@ TEST_F(ExplorerScreenshots, SphereStatusColouring) {
     });
 }
 
+// The medial axis transform's radius function on the inner MA (viridis, log scale): on the
+// cross the radius is largest at the MA's centre (the thick middle) and falls towards the
+// sheet's rim, where the MA meets the surface: the soup shows both ends of the map.
+TEST_F(ExplorerScreenshots, MedialRadiusColouring) {
+    const Image img = render("ma-radius", "--mesh cross.obj --camera cam-cross-close.json --layers ma-inner-radius");
+    compare("ma-radius", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.05);
+        EXPECT_GT(hueFraction(im, 45, 65, 0.6f, 0.6f), 0.02) << "large radii, viridis yellow";
+        EXPECT_GT(hueFraction(im, 230, 300, 0.3f, 0.1f), 0.0005) << "small radii, viridis purple";
+    });
+}
+
 // The slice view (issue 14, teaching) on the default mesh: the clipping plane's section in a
 // 2D window at the right, with the surface curve (near black), the inner (red) and outer
 // (blue) MA curves, thin medial discs at foot points near the plane and the picked foot
@@ -673,7 +685,8 @@ TEST_F(ExplorerScreenshots, UnknownLayerListsTheRegistry) {
     EXPECT_NE(text.find("medialoop-explorer: error: unknown layer 'nope' (known: control, extraordinary, ev-panel, "
                         "surface, patches, ev-patches, lfs, lfs-diff, rates, curvature-gaussian, curvature-mean, "
                         "curvature-min, curvature-max, zebra, isophotes, tess-wire, gregory, ma-inner, "
-                        "ma-inner-status, ma-outer, ma-outer-status, eps, overlay, overlay-shaded, spheres)"),
+                        "ma-inner-status, ma-inner-radius, ma-outer, ma-outer-status, ma-outer-radius, eps, overlay, "
+                        "overlay-shaded, spheres)"),
               std::string::npos)
         << text;
     EXPECT_FALSE(fs::exists(out() / "unknown-layer.png"));

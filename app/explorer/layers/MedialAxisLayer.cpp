@@ -2,10 +2,13 @@
 // shaded; the outer one is clipped to the outer-MA box. One class, parameterised by side.
 // Colouring "sphere status" (aliases "ma-inner-status" / "ma-outer-status") colours every
 // soup vertex by its sphere's SphereStatus and marks the medial points of focal and singular
-// spheres, the ones to distrust near extraordinary vertices.
+// spheres, the ones to distrust near extraordinary vertices. Colouring "radius" (aliases
+// "ma-inner-radius" / "ma-outer-radius") shows the medial axis transform's second half, the
+// radius function, in viridis on a log scale (radii span decades towards the surface).
 #include "layers/Layer.h"
 #include "PanelText.h"
 
+#include "ColourBar.h"
 #include "Colormap.h"
 
 #include "medialoop/medial/MedialAxis.h"
@@ -15,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace explorer {
 
@@ -23,15 +27,19 @@ using namespace medialoop;
 namespace {
 
 enum class Side { Inner, Outer };
+enum class Colouring { Layer, Status, Radius };
 
 class MedialAxisLayer final : public Layer {
 public:
     MedialAxisLayer(const LayerSpec& spec, Side side) : Layer(spec), side_(side) {}
 
     std::vector<std::string> aliases() const override {
-        return {side_ == Side::Inner ? "ma-inner-status" : "ma-outer-status"};
+        const std::string k = side_ == Side::Inner ? "ma-inner" : "ma-outer";
+        return {k + "-status", k + "-radius"};
     }
-    void applyAlias(const std::string&) override { byStatus_ = true; }
+    void applyAlias(const std::string& name) override {
+        colouring_ = name.size() > 7 && name.compare(name.size() - 7, 7, "-radius") == 0 ? Colouring::Radius : Colouring::Status;
+    }
 
     void build(const PipelineResult& r, const Scene&) override {
         const bool changed = r.axis != axis_ || r.spheres != spheres_;
@@ -49,11 +57,9 @@ public:
             // its soup vertices have no sphere of the same index to take a status from.
             vertexIsFootPoint_ = r.params.method != MedialMethod::PowerShape;
         }
-        if (!changed) return;
-        soup_.clear();
-        markers_.clear();
-        available = false;
-        if (axis_) buildSoup(side_ == Side::Inner ? axis_->inner : axis_->outer);
+        diameter_ = r.surface ? r.surface->diameter() : 1.0;
+        if (!changed && builtColouring_ == colouring_) return;
+        rebuild();
     }
 
     void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
@@ -61,9 +67,9 @@ public:
             MeshStyle s;
             s.flat = true;
             s.boxClip = side_ == Side::Outer;
-            s.colorMode = byStatus_ ? 1 : 0;
+            s.colorMode = colouring_ == Colouring::Layer ? 0 : 1;
             ctx.mesh(soup_, color, opacity, s);
-        } else if (pass == DrawPass::Features && byStatus_) {
+        } else if (pass == DrawPass::Features && colouring_ == Colouring::Status) {
             LineStyle s;
             s.colorMode = 1;
             s.pointSize = 0.8f * ctx.pointSize;
@@ -88,8 +94,21 @@ public:
     void panelRow(PanelContext&) override {
         if (!visible) return;
         ImGui::Indent();
-        ImGui::Checkbox("colour by sphere status", &byStatus_);
-        if (byStatus_) {
+        int c = int(colouring_);
+        ImGui::RadioButton("plain", &c, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("sphere status", &c, 1);
+        ImGui::SameLine();
+        ImGui::RadioButton("radius", &c, 2);
+        if (Colouring(c) != colouring_) {
+            colouring_ = Colouring(c);
+            rebuild();  // the colours are the vertices'
+        }
+        if (colouring_ == Colouring::Radius && logHi_ > logLo_) {
+            auto label = [](double lg) { return format("%.2g", std::pow(10.0, lg)); };
+            colourBar(viridis, label(logLo_), label(0.5 * (logLo_ + logHi_)) + " D (log)", label(logHi_));
+        }
+        if (colouring_ == Colouring::Status) {
             const char* names[] = {"conv", "unb", "focal", "cap", "sing"};
             for (int i = 0; i < kSphereStatusCount; ++i) {
                 if (i == 1) continue;  // unbounded spheres have no soup vertex
@@ -111,6 +130,34 @@ private:
     const char* name() const { return side_ == Side::Inner ? "inner" : "outer"; }
     const std::vector<MedialSphere>& sideSpheres() const {
         return side_ == Side::Inner ? spheres_->inner : spheres_->outer;
+    }
+
+    void rebuild() {
+        soup_.clear();
+        markers_.clear();
+        available = false;
+        builtColouring_ = colouring_;
+        if (axis_) buildSoup(side_ == Side::Inner ? axis_->inner : axis_->outer);
+    }
+
+    // The radius range shown: the 2nd to 98th percentile of log10(r / D) over the soup's
+    // vertices, so that a few radii near the surface do not take the whole map.
+    void radiusRange(const MedialSoup& s) {
+        std::vector<double> lg;
+        for (double r : s.radii)
+            if (r > 0 && std::isfinite(r)) lg.push_back(std::log10(r / diameter_));
+        logLo_ = logHi_ = 0;
+        if (lg.empty()) return;
+        std::sort(lg.begin(), lg.end());
+        logLo_ = lg[std::size_t(0.02 * double(lg.size() - 1))];
+        logHi_ = lg[std::size_t(0.98 * double(lg.size() - 1))];
+    }
+
+    glm::vec4 vertexColor(const MedialSoup& s, std::size_t i) const {
+        if (colouring_ != Colouring::Radius) return statusColor(i);
+        const double r = i < s.radii.size() ? s.radii[i] : 0;
+        if (!(r > 0) || !(logHi_ > logLo_)) return glm::vec4(viridis(0.0f), 1.0f);
+        return glm::vec4(viridis(float((std::log10(r / diameter_) - logLo_) / (logHi_ - logLo_))), 1.0f);
     }
 
     // Soup vertex I's colour by status (the layer colour for converged spheres).
@@ -135,6 +182,7 @@ private:
                 }
         }
         markers_.upload(marks, GL_POINTS);
+        radiusRange(s);
         for (const Tri& t : s.triangles) {
             const glm::vec3 a = toGlm(s.points[std::size_t(t[0])]), b = toGlm(s.points[std::size_t(t[1])]),
                             c = toGlm(s.points[std::size_t(t[2])]);
@@ -145,7 +193,7 @@ private:
                 Vertex x;
                 x.pos = k == 0 ? a : k == 1 ? b : c;
                 x.normal = n;
-                x.color = statusColor(std::size_t(t[k]));
+                x.color = vertexColor(s, std::size_t(t[k]));
                 v.push_back(x);
             }
         }
@@ -159,7 +207,8 @@ private:
     std::shared_ptr<const MedialAxis> axis_;
     std::shared_ptr<const MedialSpheres> spheres_;
     GpuMesh soup_, markers_;  // markers: medial points of focal and singular spheres
-    bool byStatus_ = false;
+    Colouring colouring_ = Colouring::Layer, builtColouring_ = Colouring::Layer;
+    double diameter_ = 1, logLo_ = 0, logHi_ = 0;  // log10 of the radius range shown, in D
     bool vertexIsFootPoint_ = true;  // soup vertex i is foot point i's medial point
     int triangles_ = 0, dropped_ = 0;
     std::array<int, kSphereStatusCount> status_{};  // spheres of this side, by SphereStatus
