@@ -13,7 +13,7 @@ function(medialoop_layer name)
 endfunction()
 
 medialoop_layer(base
-  SOURCES src/base/TriMesh.cpp src/base/Progress.cpp src/base/Colormap.cpp src/base/AtomicFile.cpp src/base/OutputFolder.cpp
+  SOURCES src/base/TriMesh.cpp src/base/VertexNormals.cpp src/base/Progress.cpp src/base/Colormap.cpp src/base/AtomicFile.cpp src/base/OutputFolder.cpp
           src/base/Parameters.cpp src/base/PlaneSection.cpp
   PUBLIC Eigen3::Eigen TBB::tbb Threads::Threads Boost::boost)
 # CGAL checks the FPU rounding mode at start-up, which valgrind does not emulate.
@@ -41,6 +41,7 @@ medialoop_layer(medial
           src/medial/PointBaselines.cpp src/medial/PowerShape.cpp src/medial/SoupDistance.cpp
           src/medial/SliceDiscs.cpp src/medial/RadiusSensitivity.cpp src/medial/ConvergenceStudy.cpp
           src/medial/TorusStudy.cpp src/medial/ShrinkingCircle2d.cpp src/medial/SphereEmptiness.cpp
+          src/medial/BallSelection.cpp
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
 
 medialoop_layer(sampling

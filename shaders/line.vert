@@ -12,10 +12,13 @@ uniform float uDepthBias;  // moves lines this fraction of their distance toward
 
 out vec4 vColor;
 
+out float gl_ClipDistance[7];  // 0: the clipping plane, 1..6: the outer-MA box
+
 void main() {
     vec4 w = uModel * vec4(aPosition, 1.0);
     vColor = aColor;
     gl_ClipDistance[0] = dot(uClipPlane, w);
+    for (int i = 1; i <= 6; ++i) gl_ClipDistance[i] = 1.0;  // the outer-MA box: meshes only
     vec4 v = uView * w;
     v.xyz *= 1.0 - uDepthBias;
     gl_Position = uProj * v;

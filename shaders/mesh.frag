@@ -30,6 +30,8 @@ float stripes(float s) {
 }
 
 void main() {
+    // The exact cut (the clip distances' vertices carry float round-off of the far sentinel
+    // vertices).
     if (uBoxClip == 1 && (any(lessThan(vWorld, uBoxMin)) || any(greaterThan(vWorld, uBoxMax))))
         discard;
 

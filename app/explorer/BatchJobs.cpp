@@ -20,7 +20,8 @@ namespace {
 const std::set<std::string> kFields = {
     "name", "mesh", "layers", "camera", "yaw_deg", "pitch_deg", "zoom", "size", "turntable", "msaa",
     "transparent", "ui", "opacity", "clip", "overlay", "pick_vertex", "focus_vertex", "level",
-    "display_level", "approx_level", "singular_rings", "eps", "evaluator", "criterion", "method"};
+    "display_level", "approx_level", "singular_rings", "eps", "evaluator", "criterion", "method",
+    "compare_with", "side_by_side", "frame_pick", "balls", "readout"};
 
 struct BadField : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -120,6 +121,11 @@ void readJob(const json& e, const std::string& baseDir, BatchJob& job) {
     if (e.contains("evaluator")) job.evaluator = stringField(e.at("evaluator"), "evaluator");
     if (e.contains("criterion")) job.criterion = stringField(e.at("criterion"), "criterion");
     if (e.contains("method")) job.method = stringField(e.at("method"), "method");
+    if (e.contains("compare_with")) job.compareWith = stringField(e.at("compare_with"), "compare_with");
+    if (e.contains("side_by_side")) job.sideBySide = boolField(e, "side_by_side");
+    if (e.contains("frame_pick")) job.framePick = boolField(e, "frame_pick");
+    if (e.contains("balls")) job.balls = intField(e, "balls", 1, 1 << 20);
+    if (e.contains("readout")) job.readout = boolField(e, "readout");
 }
 
 }  // namespace

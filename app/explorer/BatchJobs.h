@@ -34,6 +34,10 @@ struct BatchJob {
     std::optional<int> level, displayLevel, approxLevel, singularRings;
     std::optional<double> eps;
     std::optional<std::string> evaluator, criterion, method;
+    std::optional<std::string> compareWith;  // --compare-with (ComparisonSpec.h)
+    bool sideBySide = false, framePick = false;
+    int balls = 0;         // the balls layer's count (--balls), 0: its default
+    bool readout = false;  // --readout
     std::string error;  // non-empty: the entry is bad; reported and skipped
 };
 

@@ -41,6 +41,7 @@ add_library(medialoop_explorer_lib STATIC
   ColourBar.cpp
   ShaderProgram.cpp
   GpuMesh.cpp
+  ComparisonSpec.cpp
   LfsDifference.cpp
   CurvatureMap.cpp
   # The layers: Layer.h is the interface, Registry.cpp the table, one file per layer.
@@ -52,9 +53,13 @@ add_library(medialoop_explorer_lib STATIC
   layers/TessWireLayer.cpp
   layers/GregoryLayer.cpp
   layers/MedialAxisLayer.cpp
+  layers/BallsLayer.cpp
   layers/EpsLayer.cpp
   layers/OverlayLayer.cpp
+  layers/SliceLayer.cpp
   layers/SpheresLayer.cpp
+  layers/GrowthLayer.cpp
+  layers/EpsReplayLayer.cpp
   Renderer.cpp
   Panel.cpp
   PanelText.cpp

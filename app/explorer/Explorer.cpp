@@ -6,6 +6,7 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <thread>
@@ -20,6 +21,7 @@ using namespace medialoop;
 namespace fs = std::filesystem;
 
 Explorer::Explorer(ExplorerOptions options) : opt(std::move(options)) {
+    scene.setSlice(&slice);
     std::snprintf(meshPathBuf, sizeof meshPathBuf, "%s", opt.meshPath.c_str());
     scanAssets();
 }
@@ -44,6 +46,7 @@ PipelineParams Explorer::editedParams() const {
     p.meshPath = meshPathBuf;
     p.displayLevel = opt.displayLevel;
     p.computeRates = scene.wantsRates();
+    p.computeSampling = scene.wantsSampling();
     return p;
 }
 
@@ -51,9 +54,10 @@ bool Explorer::parametersStale() const {
     const PipelineParams edited = editedParams();
     if (edited.meshPath.empty()) return false;  // nothing to run
     if (!shown) return true;
-    // Rates the shown run has but no layer shows any more do not make it out of date.
+    // Rates or a sampling the shown run has but no layer shows any more do not make it out of date.
     PipelineParams shownParams = shown->params;
     if (!edited.computeRates) shownParams.computeRates = false;
+    if (!edited.computeSampling) shownParams.computeSampling = false;
     return !sameRun(edited, shownParams);
 }
 
@@ -62,16 +66,21 @@ void Explorer::tick() {
     const PipelineParams edited = editedParams();
     autoRun.observe(edited, now);
     if (!edited.meshPath.empty() && autoRun.due(edited, requested.get(), now)) runPipeline(false);
-    ensureRates();
+    ensureOnDemandStages();
+    scene.tick();  // a replay's play button
 }
 
-void Explorer::ensureRates() {
-    if (!scene.wantsRates() || !shown || !shown->finished || !shown->error.empty() || shown->params.computeRates) return;
-    if (requested && requested->computeRates) return;  // already asked for
+void Explorer::ensureOnDemandStages() {
+    if (!shown || !shown->finished || !shown->error.empty()) return;
+    const bool rates = scene.wantsRates() && !shown->params.computeRates;
+    const bool sampling = scene.wantsSampling() && !shown->params.computeSampling;
+    if (!rates && !sampling) return;
+    if (requested && (!rates || requested->computeRates) && (!sampling || requested->computeSampling)) return;  // asked for
     // The shown run's parameters, not the panel's edited ones: every stage is reused and only
-    // the rates are computed (in the worker).
+    // the rates or the sampling are computed (in the worker).
     PipelineParams p = shown->params;
-    p.computeRates = true;
+    p.computeRates = p.computeRates || rates;
+    p.computeSampling = p.computeSampling || sampling;
     requested = std::make_unique<PipelineParams>(p);
     model.run(p);
 }
@@ -79,7 +88,7 @@ void Explorer::ensureRates() {
 bool Explorer::animating() const {
     return model.busy() || comparison.busy() || model.generation() != shownGeneration ||
            comparison.generation() != shownComparisonGeneration ||
-           (autoRun.pending(editedParams(), requested.get()) && meshPathBuf[0] != 0);
+           (autoRun.pending(editedParams(), requested.get()) && meshPathBuf[0] != 0) || scene.playing();
 }
 
 void Explorer::runPipeline(bool synchronous) {
@@ -87,6 +96,7 @@ void Explorer::runPipeline(bool synchronous) {
     opt.params.meshPath = opt.meshPath;
     opt.params.displayLevel = opt.displayLevel;
     opt.params.computeRates = scene.wantsRates();
+    opt.params.computeSampling = scene.wantsSampling();
     requested = std::make_unique<PipelineParams>(opt.params);
     // In the window the pipeline leaves a core to the renderer (llvmpipe draws on the CPU), so
     // that frames keep coming while it computes; headless runs use every core.
@@ -120,21 +130,13 @@ void Explorer::ensureComparison() {
     startComparison(shown->params, false);  // under the thread limit model.setThreads() set
 }
 
-PipelineParams Explorer::comparisonParams(const PipelineParams& params) {
-    PipelineParams p = params;
-    p.evaluator = params.evaluator == LimitSurface::Evaluator::Exact ? LimitSurface::Evaluator::Bfr
-                                                                      : LimitSurface::Evaluator::Exact;
-    p.computeSampling = false;
-    p.computeRates = false;  // shown for the main run only
-    return p;
-}
-
 void Explorer::setDisplayLevel(int level) {
     opt.displayLevel = level;
     if (!shown) return;
     PipelineParams p = shown->params;  // not the panel's edited, not yet run parameters
     p.displayLevel = level;
     p.computeRates = p.computeRates || scene.wantsRates();
+    p.computeSampling = p.computeSampling || scene.wantsSampling();
     requested = std::make_unique<PipelineParams>(p);
     model.run(p);
     if (comparisonWanted()) startComparison(p, false);
@@ -152,6 +154,11 @@ bool Explorer::syncWithModel() {
     const bool newMesh = !shown || shown->mesh != r->mesh;
     shown = r;
     scene.rebuild(*r, shownComparison);
+    // B's half shows B's own layers; its lfs-diff is B against A.
+    if (opt.sideBySide && shownComparison && shownComparison->mesh) {
+        sceneB.rebuild(*shownComparison, r);
+        syncPickToB();
+    }
     if (scene.hasGeometry && (newMesh || !framedOnce)) {
         if (!opt.cameraFromFile || framedOnce) camera.frame(scene.lo, scene.hi);
         else camera.sceneRadius = 0.5f * scene.size();
@@ -162,25 +169,43 @@ bool Explorer::syncWithModel() {
 
 void Explorer::renderScene(int w, int h) {
     const auto t0 = std::chrono::steady_clock::now();
-    renderer.render(scene, camera, sceneX(w), sceneRight(w, h), h, settings);
+    // The slice-3d layer draws the slice view's section, also with the 2D window closed.
+    const Layer* slice3d = scene.find("slice-3d");
+    if (slice3d && slice3d->visible && shown && shown->mesh)
+        slice.update(*shown, slicePlane(), scene.pickedVertex(), sliceStyle());
+    if (splitView()) {
+        // One camera, the same layers, colourings and colour ranges: only the run differs.
+        sceneB.copySettingsFrom(scene);
+        const int mid = splitX(w, h);
+        renderer.render(scene, camera, sceneX(w), mid, h, settings);
+        renderer.render(sceneB, camera, mid, sceneRight(w, h), h, settings, false);
+    } else {
+        renderer.render(scene, camera, sceneX(w), sceneRight(w, h), h, settings);
+    }
     lastRenderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Explorer::pickAt(float px, float py, int w, int h) {
     if (!shown) return;
     glm::vec3 o, d;
-    const int x0 = sceneX(w), x1 = sceneRight(w, h);
+    int x0 = sceneX(w), x1 = sceneRight(w, h);
     if (px < float(x0) || px >= float(x1)) return;
+    // Side by side: a click in B's half is cast against B's surface; both halves then pick the
+    // foot point nearest to the hit, each in its own run.
+    const bool inB = splitView() && px >= float(splitX(w, h)) && shownComparison;
+    if (splitView()) (inB ? x0 : x1) = splitX(w, h);
     camera.ray(px - float(x0), py, x1 - x0, h, o, d);
     // With the clipping plane on, the first hit the eye sees: clipped-away parts are skipped.
     std::optional<glm::vec4> keep;
     if (settings.clip.enabled) keep = Renderer::clipPlane(scene, settings.clip);
-    const auto hit = scene.raycast(*shown, o, d, keep);
+    const auto hit = inB ? sceneB.raycast(*shownComparison, o, d, keep) : scene.raycast(*shown, o, d, keep);
     if (!hit) {
         scene.pick(*shown, -1);
+        if (shownComparison && opt.sideBySide) sceneB.pick(*shownComparison, -1);
         return;
     }
     scene.pick(*shown, scene.nearestFootVertex(*shown, *hit));
+    if (shownComparison && opt.sideBySide) sceneB.pick(*shownComparison, sceneB.nearestFootVertex(*shownComparison, *hit));
 }
 
 Plane Explorer::slicePlane() const {
@@ -226,7 +251,83 @@ void Explorer::drawSliceView(int w, int h) {
 }
 
 void Explorer::pickVertex(int v) {
-    if (shown) scene.pick(*shown, v);
+    if (!shown) return;
+    scene.pick(*shown, v);
+    syncPickToB();
+}
+
+void Explorer::syncPickToB() {
+    if (!opt.sideBySide || !shownComparison || !shownComparison->foot || !shown || !shown->foot) return;
+    const int v = scene.pickedVertex();
+    if (v < 0 || std::size_t(v) >= shown->foot->vertices.size()) {
+        sceneB.pick(*shownComparison, -1);
+        return;
+    }
+    const glm::vec3 p = toGlm(shown->foot->vertices[std::size_t(v)].geom.p);
+    sceneB.pick(*shownComparison, sceneB.nearestFootVertex(*shownComparison, p));
+}
+
+bool Explorer::framePick() {
+    const int v = scene.pickedVertex();
+    if (!shown || !shown->foot || v < 0 || std::size_t(v) >= shown->foot->vertices.size()) return false;
+    const Vec3 foot = shown->foot->vertices[std::size_t(v)].geom.p;
+    const double D = shown->mesh ? shown->mesh->stats.diameter : 1.0;
+    // The picked element is the foot point with its maximal spheres: the box holds the foot
+    // point and every bounded sphere up to D across, and at least kFocusFraction D.
+    Vec3 lo = foot - Vec3::Constant(kFocusFraction * D), hi = foot + Vec3::Constant(kFocusFraction * D);
+    if (shown->spheres)
+        for (const auto* side : {&shown->spheres->inner, &shown->spheres->outer}) {
+            if (std::size_t(v) >= side->size()) continue;
+            const MedialSphere& s = (*side)[std::size_t(v)];
+            if (s.status == SphereStatus::Unbounded || !(s.radius < 0.5 * D)) continue;
+            lo = lo.cwiseMin(s.centre - Vec3::Constant(s.radius));
+            hi = hi.cwiseMax(s.centre + Vec3::Constant(s.radius));
+        }
+    const Camera home = camera;
+    camera.frame(toGlm(lo), toGlm(hi));
+    camera.yaw = home.yaw, camera.pitch = home.pitch;
+    camera.homeTarget = home.homeTarget;
+    camera.homeDistance = home.homeDistance;
+    return true;
+}
+
+void Explorer::drawViewLabels(int w, int h) {
+    if (!splitView() || !shown) return;
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const bool current = shownComparison && scene.comparison() == shownComparison.get() && !comparison.busy();
+    const std::string a = "A: " + describeRun(shown->params);
+    const std::string b = "B: " + (shownComparison ? describeRun(shownComparison->params) : std::string("-")) +
+                          (current ? "" : "  (running...)");
+    const float pad = 6.0f;
+    const int mid = splitX(w, h);
+    auto label = [&](float x, float right, const std::string& text) {
+        dl->PushClipRect(ImVec2(x, 0), ImVec2(right - 2, float(h)));
+        const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+        dl->AddRectFilled(ImVec2(x + pad - 3, pad - 2), ImVec2(x + pad + size.x + 3, pad + size.y + 2),
+                          IM_COL32(255, 255, 255, 210), 3.0f);
+        dl->AddText(ImVec2(x + pad, pad), IM_COL32(20, 20, 20, 255), text.c_str());
+        dl->PopClipRect();
+    };
+    label(float(sceneX(w)), float(mid), a);
+    label(float(mid), float(sceneRight(w, h)), b);
+    // The seam between the halves.
+    dl->AddLine(ImVec2(float(mid) + 0.5f, 0), ImVec2(float(mid) + 0.5f, float(h)), IM_COL32(90, 90, 90, 255), 1.0f);
+}
+
+void Explorer::drawReadout(int w, int h) {
+    if (!readout) return;
+    std::string text;
+    for (const auto& l : scene.layers())
+        if (l->visible)
+            for (const std::string& line : l->readout()) text += (text.empty() ? "" : "\n") + line;
+    if (text.empty()) return;
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const float pad = 6.0f, x = float(sceneX(w)) + 2 * pad, y = float(h) - size.y - 3 * pad;
+    dl->AddRectFilled(ImVec2(x - pad, y - pad), ImVec2(x + size.x + pad, y + size.y + pad), IM_COL32(255, 255, 255, 225),
+                      3.0f);
+    dl->AddRect(ImVec2(x - pad, y - pad), ImVec2(x + size.x + pad, y + size.y + pad), IM_COL32(90, 90, 90, 255), 3.0f);
+    dl->AddText(ImVec2(x, y), IM_COL32(20, 20, 20, 255), text.c_str());
 }
 
 bool Explorer::focusVertex(int v) {
@@ -331,6 +432,7 @@ void Explorer::onKey(int key, bool ctrl) {
             }
             break;
         case GLFW_KEY_R: camera.reset(); break;
+        case GLFW_KEY_C: framePick(); break;
         case GLFW_KEY_LEFT: camera.orbit(0.1f, 0); break;
         case GLFW_KEY_RIGHT: camera.orbit(-0.1f, 0); break;
         case GLFW_KEY_UP: camera.orbit(0, 0.1f); break;

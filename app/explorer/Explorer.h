@@ -2,6 +2,7 @@
 // Application state shared by the window and headless modes: pipeline model, scene
 // (layers), renderer, camera, panel state, input handling.
 #include "Camera.h"
+#include "ComparisonSpec.h"
 #include "DataDirs.h"
 #include "FrameTimes.h"
 #include "Model.h"
@@ -32,9 +33,14 @@ struct ExplorerOptions {
     int threads = 0;
     bool printFrameTimes = false;
     bool hideTimings = false;  // panel shows no times (reproducible --ui screenshots)
-    // Also run the pipeline with the other evaluator (Explorer::comparison), for the EV
-    // panel's second radii and the lfs-difference map; on by itself when a shown layer needs it.
-    bool compareEvaluators = false;
+    // Also run the comparison run B (Explorer::comparison): the shown parameters changed by
+    // COMPAREWITH, the other evaluator when that is empty. For the EV panel's second radii, the
+    // lfs-difference map and the side-by-side view; on by itself when a shown layer needs it.
+    bool compare = false;
+    ComparisonSpec compareWith;
+    // The 3D view split in two: A (the shown run) left, B right, one camera, the same layers
+    // and colour ranges, each half labelled with its run's parameters.
+    bool sideBySide = false;
 };
 
 class Explorer {
@@ -46,16 +52,23 @@ public:
     // Starts the pipeline on the current options (background in the window), and the
     // comparison run when it is wanted.
     void runPipeline(bool synchronous);
-    bool comparisonWanted() const { return opt.compareEvaluators || scene.wantsComparison(); }
+    bool comparisonWanted() const {
+        return opt.compare || opt.sideBySide || !opt.compareWith.empty() || scene.wantsComparison();
+    }
     // Starts the comparison run of the shown result if it is wanted and not yet run for it
     // (a layer switched to the difference map after the run); window mode, once a frame.
     void ensureComparison();
-    // Starts a rerun of the shown result with the tessellation rates when a visible layer
-    // shows them and the shown run has none (a layer switched to the rate colouring); once a
-    // frame in the window, from tick().
-    void ensureRates();
-    // PARAMS with the other evaluator, no eps-sampling: what the comparison model runs.
-    static medialoop::PipelineParams comparisonParams(const medialoop::PipelineParams& params);
+    // Starts a rerun of the shown result with the tessellation rates or the eps-sampling when a
+    // visible layer shows them and the shown run has none (a layer switched to the rate
+    // colouring, the eps layer ticked); every other stage is reused. Once a frame in the
+    // window, from tick().
+    void ensureOnDemandStages();
+    // What the comparison model runs for a shown run with PARAMS (ComparisonSpec.h).
+    medialoop::PipelineParams comparisonParams(const medialoop::PipelineParams& params) const {
+        return explorer::comparisonParams(params, opt.compareWith, opt.sideBySide);
+    }
+    // Side by side and B has geometry to show: the 3D view is split.
+    bool splitView() const { return opt.sideBySide && sceneB.hasGeometry && scene.comparison(); }
     // Display tessellation level: recomputed (with its lfs) by the worker from the shown
     // result's parameters.
     void setDisplayLevel(int level);
@@ -77,8 +90,18 @@ public:
     int sceneX(int w) const { return showUi && w > 2 * kPanelWidth ? kPanelWidth : 0; }
     // Right edge of the 3D view: left of the slice view when it is open.
     int sceneRight(int w, int h) const { return slice.open ? std::max(sceneX(w) + 16, w - slice.width(w, h) - 16) : w; }
+    // Side by side: where the 3D view splits into A (left) and B (right).
+    int splitX(int w, int h) const { return (sceneX(w) + sceneRight(w, h)) / 2; }
+    // Side by side: "A: l = 8, bfr, ..." over each half (ImGui foreground draw list).
+    void drawViewLabels(int w, int h);
+    // --readout (figures): the visible layers' readout lines (Layer::readout, the picked
+    // sphere's values) as a small text box at the bottom left of the 3D view (ImGui foreground
+    // draw list, also without the panel).
+    bool readout = false;
+    void drawReadout(int w, int h);
     static constexpr int kPanelWidth = 366;
     void drawPanel(int w, int h);  // ImGui calls; Panel.cpp
+    void comparisonControls();     // the panel's run-B rows
     // The slice view's window (ImGui), when open; its plane is the clipping plane's (also
     // when clipping is off).
     void drawSliceView(int w, int h);
@@ -91,6 +114,11 @@ public:
     // direction, and picks it; the home view (R) stays the scene's. False if V is no vertex.
     bool focusVertex(int v);
     static constexpr float kFocusFraction = 0.03f;
+    // Camera onto the picked foot point and its bounded maximal spheres, from the current
+    // direction (key C, the readout's *frame* button, --frame-pick); false without a pick.
+    bool framePick();
+    // Side by side: B picks the foot point of its own run nearest to A's picked one.
+    void syncPickToB();
     // PATH empty: the next free OutputNames name in opt.outputDir.
     void saveScreenshot(const std::string& path, int w, int h);
     void exportObj();
@@ -114,8 +142,9 @@ public:
 
     ExplorerOptions opt;
     Model model;
-    Model comparison;  // the same parameters with the other evaluator
+    Model comparison;  // run B: the shown parameters changed by opt.compareWith
     Scene scene;
+    Scene sceneB;  // B's layers for the side-by-side view; their settings follow SCENE's
     Renderer renderer;
     Camera camera;
     RenderSettings settings;

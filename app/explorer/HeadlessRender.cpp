@@ -22,7 +22,7 @@ using Clock = std::chrono::steady_clock;
 
 void drawHeadlessFrames(Explorer& app, int w, int h, bool ui) {
     app.showUi = ui;
-    const bool imgui = ui || app.slice.open;
+    const bool imgui = ui || app.slice.open || app.splitView() || app.readout;
     const int frames = imgui ? 3 : 1;
     for (int f = 0; f < frames; ++f) {
         const auto frameStart = Clock::now();
@@ -31,6 +31,8 @@ void drawHeadlessFrames(Explorer& app, int w, int h, bool ui) {
             imguiNewFrame(nullptr, w, h, 1.0f / 60.0f);
             if (ui) app.drawPanel(w, h);
             app.drawSliceView(w, h);
+            app.drawViewLabels(w, h);
+            app.drawReadout(w, h);
             imguiRender();
         }
         glFinish();
@@ -67,6 +69,9 @@ ExplorerOptions jobOptions(const BatchJob& job, const ExplorerOptions& base) {
     if (job.evaluator) opt.params.evaluator = medialoop::LimitSurface::parseEvaluator(*job.evaluator);
     if (job.criterion) opt.params.criterion = medialoop::parseEpsCriterion(*job.criterion);
     if (job.method) opt.params.method = medialoop::parseMedialMethod(*job.method);
+    if (job.compareWith) opt.compareWith = parseComparisonSpec(*job.compareWith);
+    if (job.sideBySide) opt.sideBySide = true;
+    if (!opt.compareWith.empty() || opt.sideBySide) opt.compare = true;
     opt.cameraFromFile = !job.cameraFile.empty() || !job.cameraJson.empty();
     if (!job.cameraFile.empty()) opt.cameraPath = job.cameraFile;
     return opt;
@@ -117,6 +122,9 @@ JobOutcome renderJob(const BatchJob& job, const BatchOptions& o, const std::stri
     }
     if (job.focusVertex >= 0 && !app.focusVertex(job.focusVertex))
         throw InputError("focus_vertex " + std::to_string(job.focusVertex) + " is not a control vertex");
+    if (job.framePick && !app.framePick()) throw InputError("frame_pick needs a pick (pick_vertex)");
+    if (job.balls > 0) app.scene.find("balls")->setCount(job.balls);
+    app.readout = job.readout;
     if (job.yawDeg) app.camera.yaw = float(*job.yawDeg * M_PI / 180.0);
     if (job.pitchDeg) app.camera.pitch = float(*job.pitchDeg * M_PI / 180.0);
     app.camera.distance /= job.zoom;
@@ -126,7 +134,7 @@ JobOutcome renderJob(const BatchJob& job, const BatchOptions& o, const std::stri
     OffscreenTarget target(w, h, job.msaa.value_or(o.msaa));
     out.samples = target.samples();
     app.settings.backgroundAlpha = transparent ? 0.0f : 1.0f;
-    const bool imgui = job.ui || app.slice.open;
+    const bool imgui = job.ui || app.slice.open || app.splitView() || app.readout;
     if (imgui) imguiInit(nullptr);
     const float yaw0 = app.camera.yaw;
     const int frames = std::max(job.turntable, 1);

@@ -1,5 +1,8 @@
 #include "LfsDifference.h"
 
+#include "ComparisonSpec.h"
+#include "RunParameters.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -30,8 +33,8 @@ LfsDifference lfsDifference(const PipelineResult& a, const PipelineResult* b) {
         d.why = "no comparison run yet";
         return d;
     }
-    if (a.params.evaluator == b->params.evaluator) {
-        d.why = "both runs use the same evaluator";
+    if (sameRun(a.params, b->params)) {
+        d.why = "both runs have the same parameters";
         return d;
     }
     if (!hasDisplayLfs(a) || !hasDisplayLfs(*b)) {
@@ -42,9 +45,15 @@ LfsDifference lfsDifference(const PipelineResult& a, const PipelineResult* b) {
         d.why = "the display tessellations differ";
         return d;
     }
-    const bool aExact = a.params.evaluator == LimitSurface::Evaluator::Exact;
-    const std::vector<double>& exact = aExact ? *a.displayLfs : *b->displayLfs;
-    const std::vector<double>& bfr = aExact ? *b->displayLfs : *a.displayLfs;
+    // Only the evaluator differs: exact - Bfr in either order.
+    PipelineParams onlyEvaluator = a.params;
+    onlyEvaluator.evaluator = b->params.evaluator;
+    const bool evaluators = sameRun(onlyEvaluator, b->params);
+    const bool swap = evaluators && a.params.evaluator != LimitSurface::Evaluator::Exact;
+    const std::vector<double>& exact = swap ? *b->displayLfs : *a.displayLfs;  // the minuend
+    const std::vector<double>& bfr = swap ? *a.displayLfs : *b->displayLfs;
+    if (evaluators) d.minuend = "exact", d.subtrahend = "Bfr";
+    d.differ = describeDifference(swap ? b->params : a.params, swap ? a.params : b->params);
     const double D = a.mesh ? a.mesh->stats.diameter : 1.0;
     const double roundOff = 1e-12;
     d.perVertex.resize(exact.size());

@@ -1,6 +1,8 @@
 #pragma once
-// lfs(exact) - lfs(Bfr) per display-tessellation vertex, from a run with each evaluator: the
-// surface layer's difference map. Display tessellations of one control mesh at one level list
+// lfs(A) - lfs(B) per display-tessellation vertex, from the shown run A and the comparison run
+// B (ComparisonSpec.h: another level, evaluator, approx level, method or eps): the surface
+// layer's difference map. When only the evaluator differs it is lfs(exact) - lfs(Bfr), whichever
+// run is shown, as the spike inspector always read it. Display tessellations of one control mesh at one level list
 // the same (patch, u, v) in the same order whatever the evaluator (Tessellation.h's canonical
 // order), so the two displayLfs arrays line up vertex by vertex; this checks it.
 #include "medialoop/pipeline/Pipeline.h"
@@ -11,9 +13,11 @@
 namespace explorer {
 
 struct LfsDifference {
-    std::vector<float> perVertex;  // lfs(exact) - lfs(Bfr), in units of D; empty if unavailable
+    std::vector<float> perVertex;  // the difference, in units of D; empty if unavailable
+    std::string minuend = "A", subtrahend = "B";  // "exact", "Bfr" when only the evaluator differs
+    std::string differ;            // the runs' differing parameters (describeDifference)
     float maxAbs = 0;              // largest |difference|: the symmetric colour range
-    int positive = 0, negative = 0;  // vertices where exact is larger / smaller (beyond round-off)
+    int positive = 0, negative = 0;  // vertices where the minuend is larger / smaller (beyond round-off)
     std::string why;               // why there is none ("no comparison run", ...)
 };
 

@@ -37,6 +37,45 @@ bool intParameter(const char* label, int& value, const IntRange& range, int hi =
 
 }  // namespace
 
+// Run B: which parameter it changes (one here; --compare-with takes several), and the split
+// view. The comparison reruns by itself (ensureComparison) when the spec changes.
+void Explorer::comparisonControls() {
+    ImGui::Checkbox("comparison run B", &opt.compare);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("a second run of the shown parameters with one changed: the EV panel's starred radii, "
+                          "the lfs A - B map and the side-by-side view");
+    ImGui::SameLine();
+    ImGui::Checkbox("side by side", &opt.sideBySide);
+    if (!comparisonWanted()) return;
+    ComparisonSpec& c = opt.compareWith;
+    const char* keys[] = {"other evaluator", "level l", "approx level", "method", "eps"};
+    int key = c.level ? 1 : c.approxLevel ? 2 : c.method ? 3 : c.eps ? 4 : 0;
+    const PipelineParams& a = opt.params;
+    if (ImGui::Combo("B changes", &key, keys, int(std::size(keys)))) {
+        c = ComparisonSpec{};
+        if (key == 1) c.level = std::max(1, a.level / 2);
+        if (key == 2) c.approxLevel = std::max(kApproxLevel.lo, a.approxLevelSmooth - 2);
+        if (key == 3) c.method = a.method == MedialMethod::Smooth ? MedialMethod::VoronoiPoles : MedialMethod::Smooth;
+        if (key == 4) c.eps = a.eps > 0.5 ? a.eps / 2 : std::min(1.0, a.eps * 2);
+    }
+    if (c.level) intParameter("B: level l", *c.level, kFootLevel, 32);
+    if (c.approxLevel) intParameter("B: approx level", *c.approxLevel, kApproxLevel);
+    if (c.method) {
+        int m = 0;
+        const char* methods[std::size(kMedialMethods)];
+        for (std::size_t i = 0; i < std::size(kMedialMethods); ++i) {
+            methods[i] = toString(kMedialMethods[i]);
+            if (kMedialMethods[i] == *c.method) m = int(i);
+        }
+        if (ImGui::Combo("B: method", &m, methods, int(std::size(kMedialMethods)))) c.method = kMedialMethods[std::size_t(m)];
+    }
+    if (c.eps) {
+        float e = float(*c.eps);
+        if (ImGui::SliderFloat("B: eps", &e, 0.05f, 1.0f, "%.2f")) c.eps = e;
+    }
+    if (shown) textWrapped("A | B: " + describeDifference(shown->params, comparisonParams(shown->params)));
+}
+
 void Explorer::drawPanel(int w, int h) {
     (void)w;
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
@@ -101,7 +140,7 @@ void Explorer::drawPanel(int w, int h) {
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("medial spheres and MA soups: smooth (this project), or a baseline on the same foot "
                               "points: Voronoi poles, shrinking ball on the points, power crust's power shape");
-        ImGui::Checkbox("comparison run (other evaluator)", &opt.compareEvaluators);
+        comparisonControls();
         const IntRange threadRange{"threads", 0, int(std::max(1u, std::thread::hardware_concurrency()))};
         intParameter("threads (0=auto)", opt.threads, threadRange);
         ImGui::Checkbox("cache", &p.useCache);
@@ -151,6 +190,7 @@ void Explorer::drawPanel(int w, int h) {
     ctx.shown = shown.get();
     ctx.comparison = scene.comparison();
     ctx.focusVertex = [this](int v) { focusVertex(v); };
+    ctx.framePick = [this] { framePick(); };
     ctx.hideTimings = opt.hideTimings;
     ctx.displayLevel = opt.displayLevel;
     ctx.setDisplayLevel = [this](int level) { setDisplayLevel(level); };

@@ -97,15 +97,18 @@ glm::vec4 Renderer::clipPlane(const Scene& scene, const ClipPlaneSettings& c) {
     return glm::vec4(-n, glm::dot(n, p));
 }
 
-void Renderer::render(const Scene& scene, const Camera& cam, int x0, int fullW, int h, const RenderSettings& s) {
+void Renderer::render(const Scene& scene, const Camera& cam, int x0, int fullW, int h, const RenderSettings& s,
+                      bool clear) {
     glViewport(0, 0, fullW, h);
-    // A transparent background is black at alpha 0: the colour buffer then holds premultiplied
-    // colour, which the MSAA resolve averages correctly.
-    const float a = s.backgroundAlpha;
-    glClearColor(s.background.r * a, s.background.g * a, s.background.b * a, a);
-    glClearDepth(1.0);
-    glDepthMask(GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (clear) {
+        // A transparent background is black at alpha 0: the colour buffer then holds
+        // premultiplied colour, which the MSAA resolve averages correctly.
+        const float a = s.backgroundAlpha;
+        glClearColor(s.background.r * a, s.background.g * a, s.background.b * a, a);
+        glClearDepth(1.0);
+        glDepthMask(GL_TRUE);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
     if (!scene.hasGeometry) return;
     const int w = std::max(fullW - x0, 16);
     glViewport(fullW - w, 0, w, h);
@@ -122,6 +125,8 @@ void Renderer::render(const Scene& scene, const Camera& cam, int x0, int fullW, 
         glEnable(GL_CLIP_DISTANCE0);
     else
         glDisable(GL_CLIP_DISTANCE0);
+    // The outer-MA box (shaders/mesh.vert writes 1 where a mesh is not box-clipped).
+    for (int i = 1; i <= 6; ++i) glEnable(GLenum(GL_CLIP_DISTANCE0 + i));
 
     const glm::mat4 view = cam.view();
     const glm::mat4 proj = cam.projection(float(w) / float(std::max(h, 1)));
@@ -163,6 +168,7 @@ void Renderer::render(const Scene& scene, const Camera& cam, int x0, int fullW, 
     for (const DrawPass pass : {DrawPass::Wireframes, DrawPass::Features, DrawPass::Overlay})
         for (const auto& l : layers)
             if (l->visible) l->draw(pass, ctx, scene);
+    for (int i = 1; i <= 6; ++i) glDisable(GLenum(GL_CLIP_DISTANCE0 + i));  // ImGui writes none
     glBindVertexArray(0);
     glUseProgram(0);
 }

@@ -37,8 +37,10 @@ public:
     // Needs a current GL 3.3 context with glad loaded. Throws std::runtime_error.
     void init(const std::string& shaderDir);
     void reloadShaders();  // throws; keeps the old programs on failure
-    // Clears the whole WIDTH x HEIGHT framebuffer, draws the scene in the part right of X0.
-    void render(const Scene& scene, const Camera& camera, int x0, int width, int height, const RenderSettings& s);
+    // Clears the whole framebuffer (unless CLEAR is false: the second half of a side-by-side
+    // view), then draws the scene in the columns [X0, X1) of a frame HEIGHT pixels high.
+    void render(const Scene& scene, const Camera& camera, int x0, int x1, int height, const RenderSettings& s,
+                bool clear = true);
     const std::string& shaderDir() const { return shaderDir_; }
 
     // World-space plane (n, d) with dot(n, x) + d >= 0 kept.

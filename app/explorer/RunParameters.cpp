@@ -8,8 +8,10 @@ using namespace medialoop;
 
 namespace {
 auto runKey(const PipelineParams& p) {
-    return std::make_tuple(p.meshPath, p.level, p.singularRings, p.startLevel, p.tolExp, p.eps, int(p.criterion),
-                           p.delta, p.approxLevelSmooth, int(p.evaluator), p.computeAxis, p.computeSampling,
+    // eps, its criterion and delta only matter to the sampling and the rates.
+    const bool usesEps = p.computeSampling || p.computeRates;
+    return std::make_tuple(p.meshPath, p.level, p.singularRings, p.startLevel, p.tolExp, usesEps ? p.eps : 0.0,
+                           usesEps ? int(p.criterion) : 0, usesEps ? p.delta : 0.0, p.approxLevelSmooth, int(p.evaluator), p.computeAxis, p.computeSampling,
                            p.computeRates, p.useCache, int(p.search), int(p.method), p.displayLevel);
 }
 }  // namespace

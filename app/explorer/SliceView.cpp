@@ -96,6 +96,8 @@ void SliceView::update(const PipelineResult& r, const Plane& plane, int pickedVe
     if (computed_ && k == key_) return;
     key_ = k;
     computed_ = true;
+    ++generation_;
+    innerColour_ = style.inner, outerColour_ = style.outer, diameter_ = style.diameter;
     const auto t0 = std::chrono::steady_clock::now();
     planeAxes(plane, u_, v_);
     origin_ = plane.offset * plane.normal;
@@ -132,6 +134,49 @@ void SliceView::update(const PipelineResult& r, const Plane& plane, int pickedVe
     for (const Curve& c : surface_)
         for (const glm::vec2& p : c.points) lo_ = glm::min(lo_, p), hi_ = glm::max(hi_, p);
     cutMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<Vertex> SliceView::lines3d() const {
+    std::vector<Vertex> out;
+    if (!computed_) return out;
+    // The clipping plane keeps the side opposite to the slice plane's normal (Explorer::slicePlane).
+    const Vec3 nudge = -1e-4 * diameter_ * key_.normal.normalized();
+    auto world = [&](const glm::vec2& p) { return toGlm(origin_ + double(p.x) * u_ + double(p.y) * v_ + nudge); };
+    auto segment = [&](const glm::vec2& a, const glm::vec2& b, const glm::vec4& c) {
+        Vertex va, vb;
+        va.pos = world(a), vb.pos = world(b);
+        va.color = vb.color = c;
+        out.push_back(va);
+        out.push_back(vb);
+    };
+    auto curves = [&](const std::vector<Curve>& cs, const glm::vec4& c) {
+        for (const Curve& k : cs) {
+            for (std::size_t i = 1; i < k.points.size(); ++i) segment(k.points[i - 1], k.points[i], c);
+            if (k.closed && k.points.size() > 2) segment(k.points.back(), k.points.front(), c);
+        }
+    };
+    auto circle = [&](const glm::vec2& centre, float r, const glm::vec4& c) {
+        constexpr int kSegments = 48;
+        for (int i = 0; i < kSegments; ++i) {
+            const float a0 = float(2 * M_PI * i / kSegments), a1 = float(2 * M_PI * (i + 1) / kSegments);
+            segment(centre + r * glm::vec2(std::cos(a0), std::sin(a0)), centre + r * glm::vec2(std::cos(a1), std::sin(a1)), c);
+        }
+    };
+    const glm::vec4 inner(innerColour_, 1.0f), outer(outerColour_, 1.0f);
+    const glm::vec4 innerPale(glm::mix(innerColour_, glm::vec3(1.0f), 0.45f), 1.0f),
+        outerPale(glm::mix(outerColour_, glm::vec3(1.0f), 0.45f), 1.0f);
+    curves(surface_, glm::vec4(0.12f, 0.12f, 0.14f, 1.0f));
+    curves(inner_, inner);
+    curves(outer_, outer);
+    for (const Disc& d : discs_) {
+        if (innerDiscs && d.hasInner) circle(d.innerCentre, d.innerRadius, innerPale);
+        if (outerDiscs && d.hasOuter) circle(d.outerCentre, d.outerRadius, outerPale);
+    }
+    if (hasPick_) {
+        if (pick_.hasInner) circle(pick_.innerCentre, pick_.innerRadius, inner);
+        if (pick_.hasOuter) circle(pick_.outerCentre, pick_.outerRadius, outer);
+    }
+    return out;
 }
 
 void SliceView::panelToggle() {

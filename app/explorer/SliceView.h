@@ -5,6 +5,8 @@
 // ImDrawList at equal axis scale, with a scale bar in units of D and a legend, so that the MA
 // of the 2D section reads like a textbook figure. The geometry is core's
 // (base/PlaneSection.h, medial/SliceDiscs.h); this class caches it per plane and draws it.
+#include "GpuMesh.h"
+
 #include "medialoop/base/PlaneSection.h"
 #include "medialoop/medial/SliceDiscs.h"
 #include "medialoop/pipeline/Pipeline.h"
@@ -46,6 +48,13 @@ public:
     void panelToggle();
     void panelSettings();
 
+    // The last update()'s section curves and discs as coloured line segments (GL_LINES pairs)
+    // in the plane, in world coordinates, for the 3D view's slice layer (layers/SliceLayer):
+    // surface curves dark grey, MA curves and discs in the MA layers' colours (discs paler).
+    // Nudged by 1e-4 D to the kept side, so that the clipping plane does not cut them away.
+    std::vector<Vertex> lines3d() const;
+    std::uint64_t generation() const { return generation_; }  // changes with every recomputation
+
     // What the last update() found (tests, statistics).
     std::size_t surfaceCurves() const { return surface_.size(); }
     std::size_t discs() const { return discs_.size(); }
@@ -78,6 +87,9 @@ private:
 
     Key key_;
     bool computed_ = false;
+    std::uint64_t generation_ = 0;
+    glm::vec3 innerColour_{1, 0, 0}, outerColour_{0, 0, 1};
+    double diameter_ = 1;
     medialoop::Vec3 u_ = medialoop::Vec3::UnitX(), v_ = medialoop::Vec3::UnitY(), origin_ = medialoop::Vec3::Zero();
     std::vector<Curve> surface_, inner_, outer_;
     std::vector<Disc> discs_;

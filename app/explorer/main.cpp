@@ -91,6 +91,7 @@ void cbKey(GLFWwindow*, int key, int, int action, int mods) {
 // One picture: the scene (and with UI the panel) into an offscreen target, multisampled with
 // MSAA > 1 and resolved before readback; TRANSPARENT keeps the background's alpha 0.
 int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex, int focusVertex,
+                bool framePick,
                 const std::string& sliceSvg, int msaa, bool transparent) {
     HeadlessContext ctx(w, h);
     app.initGl();
@@ -108,7 +109,12 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
     }
     if (focusVertex >= 0 && !app.focusVertex(focusVertex))
         fail("--focus-vertex " + std::to_string(focusVertex) + " is not a control vertex");
-    const bool imgui = ui || app.slice.open;  // the slice view is an ImGui window too
+    if (framePick && !app.framePick()) fail("--frame-pick needs a pick (--pick-vertex N)");
+    // --growth-step, --eps-step: the replay layers traced the pick (or patch) as it was made.
+    for (const auto& l : app.scene.layers())
+        if (const std::string e = l->replayError(); !e.empty()) fail(e);
+    // The slice view is an ImGui window too, and the side-by-side labels ImGui text.
+    const bool imgui = ui || app.slice.open || app.splitView() || app.readout;
     if (imgui) imguiInit(nullptr);
     std::unique_ptr<OffscreenTarget> target;
     try {
@@ -194,10 +200,12 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
             continue;
         }
         app.renderScene(fw, fh);
-        if (app.showUi || app.slice.open) {
+        if (app.showUi || app.slice.open || app.splitView() || app.readout) {
             imguiNewFrame(win.window(), fw, fh, 0);
             if (app.showUi) app.drawPanel(fw, fh);
             app.drawSliceView(fw, fh);
+            app.drawViewLabels(fw, fh);
+            app.drawReadout(fw, fh);
             imguiRender();
         }
         ++frame;
@@ -288,6 +296,21 @@ int main(int argc, char** argv) {
     cli.add_option("--overlay", overlay,
                    "Mesh file (OBJ, OFF, PLY, STL) to show as the overlay layer, e.g. a remesh, rates or sample "
                    "output; layer 'overlay' (with edges) or 'overlay-shaded'");
+    bool readout = false;
+    cli.add_flag("--readout", readout,
+                 "Draw the picked sphere's readout (foot, patch, u, v, radii, lfs) as a text box in the 3D view");
+    std::string growthSide;
+    int growthStep = 0, epsPatch = -1, epsStep = 0;
+    auto* growthSideOpt = cli.add_option(
+        "--growth-side", growthSide, "Layer 'growth': replay the picked foot point's inner or outer sphere search (inner|outer)");
+    auto* growthStepOpt =
+        cli.add_option("--growth-step", growthStep, "Layer 'growth': show this step of the search (-1: the sphere found)");
+    auto* epsPatchOpt =
+        cli.add_option("--eps-patch", epsPatch, "Layer 'eps-replay': replay this patch's eps-recursion (default: the pick's)");
+    auto* epsStepOpt = cli.add_option("--eps-step", epsStep, "Layer 'eps-replay': show this step of the recursion (-1: the last)");
+    int balls = 0;
+    cli.add_option("--balls", balls, "Layer 'balls': show this many inner medial balls (the union of balls)")
+        ->check(CLI::Range(1, 2000));
     bool slice = false;
     int sliceDiscs = SliceView{}.discCount;
     cli.add_flag("--slice", slice, "Open the slice view: the section by the clipping plane (set by --clip), in 2D");
@@ -299,8 +322,16 @@ int main(int argc, char** argv) {
     cli.add_flag("--no-cache", noCache, "Do not read or write the medial-axis cache");
     cli.add_flag("--print-frame-times", opt.printFrameTimes, "Print frame times to stdout (once a second)");
     cli.add_flag("--no-timings", opt.hideTimings, "Panel shows no times (reproducible screenshots)");
-    cli.add_flag("--compare", opt.compareEvaluators,
-                 "Also run the other evaluator (EV panel radii; on by itself for lfs-diff)");
+    cli.add_flag("--compare", opt.compare,
+                 "Also run B, the other evaluator or --compare-with (EV panel radii; on by itself for lfs-diff)");
+    std::string compareWith;
+    cli.add_option("--compare-with", compareWith,
+                   "Run B changes these of the shown parameters: KEY=VALUE,... with keys level, evaluator, "
+                   "approx-level, method, eps, criterion (implies --compare)");
+    cli.add_flag("--side-by-side", opt.sideBySide,
+                 "The 3D view split: the shown run left, run B right, one camera (implies --compare)");
+    bool framePickFlag = false;
+    cli.add_flag("--frame-pick", framePickFlag, "Headless: frame the camera on the picked foot point and its spheres");
     std::vector<std::string> opacities;
     cli.add_option("--opacity", opacities, "Layer opacity LAYER=F, e.g. --opacity surface=0.4 (repeatable)");
     cli.add_flag("!--no-vsync", vsync, "Window: do not wait for vertical sync");
@@ -334,6 +365,8 @@ int main(int argc, char** argv) {
         opt.params.evaluator = medialoop::LimitSurface::parseEvaluator(evaluator);
         opt.params.criterion = medialoop::parseEpsCriterion(criterion);
         opt.params.method = medialoop::parseMedialMethod(method);
+        opt.compareWith = parseComparisonSpec(compareWith);
+        if (!opt.compareWith.empty() || opt.sideBySide) opt.compare = true;
         if (noCache) opt.params.useCache = false;
         int w = 0, h = 0;
         parseSize(size, w, h);
@@ -345,6 +378,23 @@ int main(int argc, char** argv) {
         if (!(outerBox >= 1.0f)) throw InputError("--outer-box must be >= 1");
         app.settings.outerBoxScale = outerBox;
         if (!layerList.empty()) app.scene.applyLayerList(layerList);  // before --opacity
+        if (balls > 0) app.scene.find("balls")->setCount(balls);
+        // The replays (growth, eps-replay layers): checked against the trace once it is computed.
+        if (growthSideOpt->count() > 0 || growthStepOpt->count() > 0) {
+            if (growthSideOpt->count() > 0 && growthSide != "inner" && growthSide != "outer")
+                throw InputError("--growth-side must be inner or outer, got '" + growthSide + "'");
+            if (growthStep < -1)
+                throw InputError("--growth-step must be a step number or -1 for the last, got " + std::to_string(growthStep));
+            app.scene.find("growth")->setReplay(growthSide == "outer" ? 1 : -1, growthStep);
+        }
+        if (epsPatchOpt->count() > 0 || epsStepOpt->count() > 0) {
+            if (epsPatchOpt->count() > 0 && epsPatch < 0)
+                throw InputError("--eps-patch must be a patch number >= 0, got " + std::to_string(epsPatch));
+            if (epsStep < -1)
+                throw InputError("--eps-step must be a step number or -1 for the last, got " + std::to_string(epsStep));
+            app.scene.find("eps-replay")->setReplay(epsPatch, epsStep);
+        }
+        app.readout = readout;
         if (!overlay.empty()) {
             // Headless, a bad file is an error like any bad input; the window opens anyway and
             // the layer's row says what is wrong with the file.
@@ -392,7 +442,8 @@ int main(int argc, char** argv) {
             if (opt.meshPath.empty()) throw InputError("--headless needs a mesh (--mesh M)");
             if (screenshot.empty()) throw InputError("--headless needs --screenshot out.png");
             if (!sliceSvg.empty() && !slice) throw InputError("--slice-svg needs --slice");
-            return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, sliceSvg, msaa, transparent);
+            return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, framePickFlag, sliceSvg, msaa,
+                               transparent);
         }
         return runWindow(app, w, h, vsync, msaa, frames, screenshot, alwaysRedraw);
     } catch (const InputError& e) {

@@ -45,3 +45,5 @@ foreach(t test_study_convergence test_study_tolerance test_study_torus)
   add_dependencies(${t} medialoop)
 endforeach()
 medialoop_add_test(test_sphere_emptiness LIBS CGAL::CGAL)
+# The medial axis transform's teaching aids (issue 14): covering balls, lfs side.
+medialoop_add_test(test_ball_selection LIBS CGAL::CGAL)

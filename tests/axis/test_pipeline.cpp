@@ -120,3 +120,31 @@ TEST(Pipeline, SelfIntersectingLimitSurfaceIsStated) {
         EXPECT_EQ(warned, folded);
     }
 }
+
+// The display vertices' lfs source (PipelineResult::displayLfsSide) comes with displayLfs from
+// the same queries: one side per vertex, the oracle's own answer, and displayLfs unchanged by
+// it; a rerun that reuses the display lfs reuses the sides too.
+TEST(Pipeline, DisplayLfsSideComesWithTheDisplayLfs) {
+    PipelineParams p = params("hand480.off", 2);
+    p.computeSampling = false;
+    p.displayLevel = 3;
+    const auto r = runPipeline(p, nullptr, {}, nullptr);
+    ASSERT_TRUE(r->error.empty()) << r->error;
+    ASSERT_TRUE(r->display && r->displayLfs && r->displayLfsSide && r->lfs);
+    ASSERT_EQ(r->displayLfsSide->size(), r->display->vertices.size());
+    ASSERT_EQ(r->displayLfs->size(), r->display->vertices.size());
+    int inner = 0, outer = 0;
+    for (std::size_t i = 0; i < r->display->vertices.size(); ++i) {
+        const Vec3& q = r->display->vertices[i].geom.p;
+        LfsSide side;
+        EXPECT_EQ(r->lfs->lfs(q, side), (*r->displayLfs)[i]);
+        EXPECT_EQ(r->lfs->lfs(q), (*r->displayLfs)[i]) << "lfs values unchanged";
+        EXPECT_EQ(side, (*r->displayLfsSide)[i]) << i;
+        ((*r->displayLfsSide)[i] == LfsSide::Inner ? inner : outer)++;
+    }
+    EXPECT_GT(inner, 0);
+    EXPECT_GT(outer, 0) << "the hand's outer MA sets lfs between the fingers";
+    const auto again = runPipeline(p, r, {}, nullptr);
+    EXPECT_EQ(again->displayLfs, r->displayLfs);
+    EXPECT_EQ(again->displayLfsSide, r->displayLfsSide);
+}

@@ -58,6 +58,24 @@ TEST(BatchJobs, ABadEntryIsOneErrorAndTheOthersStay) {
     EXPECT_EQ(f.jobs[6].entry, 7);
 }
 
+TEST(BatchJobs, SideBySideFields) {
+    const BatchFile f = parseBatchJobs(R"({"jobs": [
+        {"mesh": "a.off", "compare_with": "level=8", "side_by_side": true, "frame_pick": true, "pick_vertex": 3,
+         "balls": 200, "readout": true},
+        {"mesh": "a.off", "side_by_side": "yes"},
+        {"mesh": "a.off", "compare_with": 8}]})",
+                                       "/d");
+    ASSERT_EQ(f.jobs.size(), 3u);
+    EXPECT_TRUE(f.jobs[0].error.empty()) << f.jobs[0].error;
+    EXPECT_EQ(f.jobs[0].compareWith.value_or(""), "level=8");
+    EXPECT_TRUE(f.jobs[0].sideBySide);
+    EXPECT_TRUE(f.jobs[0].framePick);
+    EXPECT_EQ(f.jobs[0].balls, 200);
+    EXPECT_TRUE(f.jobs[0].readout);
+    EXPECT_NE(f.jobs[1].error.find("side_by_side"), std::string::npos) << f.jobs[1].error;
+    EXPECT_NE(f.jobs[2].error.find("compare_with"), std::string::npos) << f.jobs[2].error;
+}
+
 TEST(BatchJobs, AFileThatIsNoJobListThrows) {
     EXPECT_THROW(parseBatchJobs("{", "/"), medialoop::InputError);
     EXPECT_THROW(parseBatchJobs("{\"jobs\": 3}", "/"), medialoop::InputError);

@@ -30,7 +30,7 @@ gtest_discover_tests(explorer_screenshot_tests
   DISCOVERY_TIMEOUT 60)
 
 # Unit tests of the explorer's non-GL pieces, on real pipeline runs (no context needed).
-add_executable(explorer_unit_tests LfsDifferenceTests.cpp ModelCancelTests.cpp PickTests.cpp RunParametersTests.cpp
+add_executable(explorer_unit_tests LfsDifferenceTests.cpp ComparisonSpecTests.cpp ModelCancelTests.cpp PickTests.cpp RunParametersTests.cpp
   OutputNamesTests.cpp FrameTimesTests.cpp StaleParametersTests.cpp BatchJobsTests.cpp CameraTests.cpp)
 target_link_libraries(explorer_unit_tests PRIVATE medialoop_explorer_lib GTest::gtest_main)
 target_compile_options(explorer_unit_tests PRIVATE ${MEDIALOOP_WARNINGS})

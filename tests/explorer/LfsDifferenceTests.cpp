@@ -35,13 +35,13 @@ TriMesh bipyramid8() {
     return m;
 }
 
-std::shared_ptr<const PipelineResult> run(LimitSurface::Evaluator evaluator, int displayLevel) {
+std::shared_ptr<const PipelineResult> run(LimitSurface::Evaluator evaluator, int displayLevel, int level = 3) {
     const fs::path mesh = fs::path(SCREENSHOT_OUT_DIR) / "lfs-difference-bipyramid8.obj";
     fs::create_directories(mesh.parent_path());
     writeObj(mesh.string(), bipyramid8());
     PipelineParams p;
     p.meshPath = mesh.string();
-    p.level = 3;
+    p.level = level;
     p.startLevel = 6;
     p.approxLevelSmooth = 2;
     p.evaluator = evaluator;
@@ -84,8 +84,28 @@ TEST(LfsDifference, RunsThatDoNotPairGiveNoMap) {
     EXPECT_TRUE(explorer::lfsDifference(*bfr, nullptr).perVertex.empty());
     const explorer::LfsDifference same = explorer::lfsDifference(*bfr, bfr.get());
     EXPECT_TRUE(same.perVertex.empty());
-    EXPECT_NE(same.why.find("same evaluator"), std::string::npos);
+    EXPECT_NE(same.why.find("same parameters"), std::string::npos) << same.why;
     const explorer::LfsDifference other = explorer::lfsDifference(*bfr, coarse.get());
     EXPECT_TRUE(other.perVertex.empty());
     EXPECT_NE(other.why.find("differ"), std::string::npos) << other.why;
+}
+
+// Run B with another foot-point level (ComparisonSpec.h): the map is lfs(A) - lfs(B) of the
+// shown run A, vertex by vertex, it names the level as the difference, swapping the runs
+// negates it, and the coarser foot points' error shows as a nonzero difference.
+TEST(LfsDifference, RunsOfTwoLevelsGiveAMinusB) {
+    const auto coarse = run(LimitSurface::Evaluator::Bfr, 5, 2), fine = run(LimitSurface::Evaluator::Bfr, 5, 5);
+    const explorer::LfsDifference d = explorer::lfsDifference(*coarse, fine.get());
+    ASSERT_EQ(d.perVertex.size(), coarse->display->vertices.size()) << d.why;
+    EXPECT_EQ(d.minuend, "A");
+    EXPECT_EQ(d.differ, "l = 2 | 5");
+    const double D = coarse->mesh->stats.diameter;
+    for (std::size_t i = 0; i < d.perVertex.size(); ++i)
+        ASSERT_NEAR(d.perVertex[i], ((*coarse->displayLfs)[i] - (*fine->displayLfs)[i]) / D, 1e-6) << i;
+    EXPECT_GT(d.maxAbs, 1e-5f) << "level 2's soups are coarser than level 5's";
+    EXPECT_LT(d.maxAbs, 0.2f) << "both are the lfs of one surface";
+    const explorer::LfsDifference swapped = explorer::lfsDifference(*fine, coarse.get());
+    ASSERT_EQ(swapped.perVertex.size(), d.perVertex.size());
+    for (std::size_t i = 0; i < d.perVertex.size(); ++i) ASSERT_EQ(swapped.perVertex[i], -d.perVertex[i]);
+    EXPECT_EQ(swapped.differ, "l = 5 | 2");
 }

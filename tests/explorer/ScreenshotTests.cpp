@@ -684,9 +684,9 @@ TEST_F(ExplorerScreenshots, UnknownLayerListsTheRegistry) {
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("medialoop-explorer: error: unknown layer 'nope' (known: control, extraordinary, ev-panel, "
                         "surface, patches, ev-patches, lfs, lfs-diff, rates, curvature-gaussian, curvature-mean, "
-                        "curvature-min, curvature-max, zebra, isophotes, tess-wire, gregory, ma-inner, "
-                        "ma-inner-status, ma-inner-radius, ma-outer, ma-outer-status, ma-outer-radius, eps, overlay, "
-                        "overlay-shaded, spheres)"),
+                        "curvature-min, curvature-max, zebra, isophotes, lfs-source, tess-wire, gregory, ma-inner, "
+                        "ma-inner-status, ma-inner-radius, ma-outer, ma-outer-status, ma-outer-radius, balls, eps, "
+                        "eps-zebra, overlay, overlay-shaded, overlay-zebra, slice-3d, spheres, growth, eps-replay)"),
               std::string::npos)
         << text;
     EXPECT_FALSE(fs::exists(out() / "unknown-layer.png"));
@@ -911,6 +911,262 @@ TEST_F(ExplorerScreenshots, ZebraStripes) {
         EXPECT_GT(double(dark) / shape, 0.2) << "black stripes";
         EXPECT_GT(double(light) / shape, 0.2) << "white stripes";
         EXPECT_GT(transitions, 2 * im.h) << "many stripes, not two halves";
+    });
+}
+
+// --- issue 14: the medial axis transform (union of balls, lfs source), zebra on outputs --------
+
+// Pixels in the balls layer's violet (0.58, 0.40, 0.86), hue 264, under any shading.
+double ballsFraction(const Image& im) { return hueFraction(im, 250, 280, 0.25f, 0.15f); }
+
+bool isBackground(const unsigned char* p) { return p[0] >= 250 && p[1] >= 250 && p[2] >= 250; }
+
+// The union of balls (the MAT's defining property): a few inner medial balls are beads along
+// the torus's core circle, a few hundred fill out the solid, seen as the limit surface's own
+// silhouette, and no ball shows where the surface does not (they are inside it).
+TEST_F(ExplorerScreenshots, UnionOfBallsFillsTheTorusAsTheCountGrows) {
+    const std::string common = "--mesh torus.obj --camera cam-torus.json --level 2";
+    const Image few = render("balls-few", common + " --layers balls --balls 6");
+    const Image many = render("balls-many", common + " --layers balls --balls 300");
+    const Image surface = render("balls-surface", common + " --layers surface");
+    compare("balls-few", few, [](const Image& im) { EXPECT_GT(ballsFraction(im), 0.02) << "the balls' violet"; });
+    compare("balls-many", many, [](const Image& im) { EXPECT_GT(ballsFraction(im), 0.12) << "the balls' violet"; });
+    EXPECT_GT(ballsFraction(many), 1.5 * ballsFraction(few)) << "more balls cover more";
+    long shape = 0, covered = 0, outside = 0;
+    for (int i = 0; i < surface.pixels(); ++i) {
+        const bool inShape = !isBackground(surface.at(i)), ball = !isBackground(many.at(i));
+        shape += inShape;
+        covered += inShape && ball;
+        outside += ball && !inShape;
+    }
+    ASSERT_GT(shape, surface.pixels() / 10);
+    EXPECT_GT(double(covered) / double(shape), 0.9) << "300 balls fill the torus's silhouette";
+    EXPECT_LT(double(outside) / double(shape), 0.01) << "balls poke out of the surface";
+}
+
+// The surface coloured by which MA sets lfs, on the default mesh: the inner MA (red) over most
+// of the hand, the outer MA (blue) in the gaps between the fingers and the thumb, where the
+// outer soup runs close to the surface. (The cross prism's concave edges are too rounded in
+// the limit: the inner MA sets lfs everywhere on it.)
+TEST_F(ExplorerScreenshots, LfsSourceShowsBothSoupsOnTheHand) {
+    const std::string hand = (fs::path(SCREENSHOT_DIR).parent_path() / "assets" / "hand480.off").string();
+    const Image img = render("lfs-source", "--mesh '" + hand + "' --level 3 --layers lfs-source");
+    compare("lfs-source", img, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.12);
+        EXPECT_GT(hueFraction(im, 350, 15, 0.4f, 0.2f), 0.08) << "red: the inner MA sets lfs";
+        EXPECT_GT(hueFraction(im, 205, 235, 0.4f, 0.2f), 0.005) << "blue: the outer MA sets lfs";
+    });
+}
+
+// Black-white stripes over the shape, few coloured pixels, many stripe transitions along rows:
+// the zebra checks of the limit surface's test, for any layer.
+void expectZebra(const Image& im, double minShape) {
+    long dark = 0, light = 0, shape = 0, transitions = 0, coloured = 0;
+    for (int y = 0; y < im.h; ++y) {
+        int last = -1;
+        for (int x = 0; x < im.w; ++x) {
+            const unsigned char* p = im.at(y * im.w + x);
+            if (isBackground(p)) {
+                last = -1;
+                continue;
+            }
+            ++shape;
+            float h, s, v;
+            hsv(p, h, s, v);
+            coloured += s > 0.2f;
+            const int band = v < 0.3f ? 0 : v > 0.75f ? 1 : -1;
+            dark += band == 0;
+            light += band == 1;
+            if (band >= 0 && last >= 0 && band != last) ++transitions;
+            if (band >= 0) last = band;
+        }
+    }
+    ASSERT_GT(shape, long(minShape * im.pixels()));
+    EXPECT_LT(double(coloured) / shape, 0.01) << "zebra is black and white";
+    EXPECT_GT(double(dark) / shape, 0.15) << "black stripes";
+    EXPECT_GT(double(light) / shape, 0.15) << "white stripes";
+    EXPECT_GT(transitions, im.h) << "many stripes";
+}
+
+// Reflection lines on the outputs: the eps-sampled mesh and a mesh file (the overlay), from
+// their angle-weighted vertex normals; the ordinary colourings of both layers are unchanged
+// (eps-over-surface, overlay).
+TEST_F(ExplorerScreenshots, ZebraOnTheEpsMeshAndTheOverlay) {
+    const Image eps = render("eps-zebra", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers eps-zebra --eps 0.5");
+    compare("eps-zebra", eps, [](const Image& im) { expectZebra(im, 0.125); });
+    const Image overlay = render("overlay-zebra", "--mesh cuboid.obj --camera cam-cuboid-close.json "
+                                                  "--layers overlay-zebra --overlay cuboid-level3.obj");
+    compare("overlay-zebra", overlay, [](const Image& im) { expectZebra(im, 0.125); });
+}
+
+// --readout (figures): the picked sphere's readout as a text box at the bottom left of the 3D
+// view, without the panel; the rest of the picture is the render without it.
+TEST_F(ExplorerScreenshots, ReadoutBoxForFigures) {
+    const std::string common = "--mesh cuboid.obj --camera cam-cuboid-close.json --layers surface,spheres --pick-vertex 5";
+    const Image with = render("readout", common + " --readout");
+    const Image without = render("readout-off", common);
+    ASSERT_EQ(with.pixels(), without.pixels());
+    // The box: six lines of 13 px text, at most 300 px wide, in the bottom-left corner.
+    const int boxW = 300, boxH = 6 * 13 + 30;
+    long differsIn = 0, differsOut = 0, inPixels = 0;
+    for (int y = 0; y < with.h; ++y)
+        for (int x = 0; x < with.w; ++x) {
+            const unsigned char *a = with.at(y * with.w + x), *b = without.at(y * with.w + x);
+            const bool differs = std::abs(int(a[0]) - int(b[0])) + std::abs(int(a[1]) - int(b[1])) +
+                                     std::abs(int(a[2]) - int(b[2])) > 24;
+            const bool in = x < boxW && y >= with.h - boxH;
+            inPixels += in;
+            (in ? differsIn : differsOut) += differs;
+        }
+    EXPECT_GT(double(differsIn) / double(inPixels), 0.05) << "the readout box";
+    EXPECT_EQ(differsOut, 0) << "the readout stays in its corner";
+    compare("readout", with, [&](const Image& im) {
+        long dark = 0;  // the text
+        for (int y = im.h - boxH; y < im.h; ++y)
+            for (int x = 0; x < boxW; ++x) dark += im.at(y * im.w + x)[0] < 80;
+        EXPECT_GT(dark, 300) << "the readout's text";
+    });
+}
+
+// Image X columns [X0, X0 + W), rows from Y0 down, as an image of its own.
+Image crop(const Image& im, int x0, int y0, int w, int h) {
+    Image c;
+    c.w = w, c.h = h;
+    c.rgb.resize(std::size_t(w) * std::size_t(h) * 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            std::copy_n(im.at((y0 + y) * im.w + x0 + x), 3, c.rgb.data() + 3 * (std::size_t(y) * std::size_t(w) + std::size_t(x)));
+    return c;
+}
+
+// Side by side (issue 14): the shown run A (level 2) left and run B (--compare-with level=6)
+// right, one camera. Each half must be the render of its run alone at half the width (below
+// the labels, beside the seam): the same camera, layers and opacity, and B really its own run;
+// and the halves must differ, level 2's soup being coarser.
+TEST_F(ExplorerScreenshots, SideBySideHalvesAreTheTwoRunsFromOneCamera) {
+    const std::string common = "--mesh cross.obj --camera cam-cross.json --layers surface,ma-inner "
+                               "--opacity surface=0.35";
+    const Image both = render("side-by-side", common + " --level 2 --compare-with level=6 --side-by-side", 640, 320);
+    const Image a = render("side-by-side-a", common + " --level 2", 320, 320);
+    const Image b = render("side-by-side-b", common + " --level 6", 320, 320);
+    ASSERT_EQ(both.w, 640);
+    const int top = 24;  // the labels
+    // Two columns beside the seam (its antialiased line) are left out.
+    const Image left = crop(both, 0, top, 318, 320 - top), right = crop(both, 322, top, 318, 320 - top);
+    EXPECT_LT(differingFraction(left, crop(a, 0, top, 318, 320 - top)), 0.001) << "left half is run A";
+    EXPECT_LT(differingFraction(right, crop(b, 2, top, 318, 320 - top)), 0.001) << "right half is run B";
+    EXPECT_GT(differingFraction(left, right), 0.005) << "the two levels' medial axes differ";
+    compare("side-by-side", both, [](const Image& im) {
+        EXPECT_GT(hueFraction(crop(im, 0, 24, 320, 296), 340, 15, 0.35f, 0.2f), 0.01) << "A's inner MA (red)";
+        EXPECT_GT(hueFraction(crop(im, 320, 24, 320, 296), 340, 15, 0.35f, 0.2f), 0.01) << "B's inner MA (red)";
+        long dark = 0;  // the labels' text
+        for (int y = 0; y < 24; ++y)
+            for (int x = 0; x < im.w; ++x) dark += im.at(y * im.w + x)[0] < 80;
+        EXPECT_GT(dark, 100) << "both halves are labelled";
+    });
+}
+
+// --compare-with: a bad spec is one line and exit 2.
+TEST_F(ExplorerScreenshots, BadComparisonSpecFailsWithOneLine) {
+    for (const char* spec : {"level=0", "colour=red", "method=voronoi", "eps=2", "level"}) {
+        const std::string cmd = "'" + std::string(EXPLORER_BIN) + "' --headless --mesh '" + (out() / "cross.obj").string() +
+                                "' --screenshot '" + (out() / "never.png").string() + "' --compare-with " + spec +
+                                " > '" + (out() / "bad-spec.log").string() + "' 2>&1";
+        const int rc = std::system(cmd.c_str());
+        EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << spec;
+        const std::string log = readText(out() / "bad-spec.log");
+        EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << spec << ": " << log;
+        EXPECT_NE(log.find("--compare-with"), std::string::npos) << log;
+        EXPECT_FALSE(fs::exists(out() / "never.png"));
+    }
+}
+
+// --- issue 14: step-by-step replays (sphere growth, eps-recursion) ----------------------------
+
+// Pixels in the growth layer's green (0.15, 0.78, 0.35), hue 138, as a translucent ball over the
+// grey surface.
+double growthBallFraction(const Image& im) { return hueFraction(im, 115, 160, 0.2f, 0.2f); }
+
+// The picked foot point's inner sphere search on the cuboid: step 0 is the first bound's large
+// ball with the orange point that rejects it, the last step the sphere found; both show the
+// ball's green and the yellow foot point, and they are different pictures.
+TEST_F(ExplorerScreenshots, SphereGrowthReplayFirstAndLastStep) {
+    const std::string common = "--mesh cuboid.obj --camera cam-cuboid-close.json --layers surface,growth "
+                               "--opacity surface=0.3 --pick-vertex 20 --growth-side inner";
+    const Image first = render("growth-step0", common + " --growth-step 0");
+    const Image last = render("growth-last", common + " --growth-step -1");
+    auto checks = [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
+        EXPECT_GT(growthBallFraction(im), 0.01) << "the growth ball's green";
+        EXPECT_GT(hueFraction(im, 50, 70, 0.6f, 0.8f), 0.00005) << "the yellow foot point";
+    };
+    compare("growth-step0", first, checks);
+    compare("growth-last", last, checks);
+    EXPECT_GT(hueFraction(first, 18, 35, 0.85f, 0.8f), 0.00005) << "the orange point that forces the shrink";
+    EXPECT_GT(differingFraction(first, last), 0.02) << "step 0 and the last step look alike";
+    EXPECT_GT(growthBallFraction(first), growthBallFraction(last)) << "the first ball is the larger";
+}
+
+// Bad replay values are one line and exit 2: a side that is none, a step past the last, a
+// step without a pick, a patch that is none.
+TEST_F(ExplorerScreenshots, ReplayFlagsWithBadValuesFailWithOneLine) {
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"--pick-vertex 20 --growth-side sideways", "--growth-side"},
+        {"--pick-vertex 20 --growth-step 100000", "--growth-step 100000"},
+        {"--growth-step 1", "--growth-step"},
+        {"--pick-vertex 20 --growth-step -3", "--growth-step"},
+        {"--eps-patch 100000", "--eps-patch 100000"},
+        {"--eps-patch 3 --eps-step 100000", "--eps-step 100000"},
+        {"--eps-step 2", "--eps-step"},
+    };
+    for (const auto& [args, mention] : cases) {
+        const fs::path log = out() / "bad-replay.log";
+        const std::string cmd = "'" + std::string(EXPLORER_BIN) + "' --headless --no-cache --mesh '" +
+                                (out() / "cuboid.obj").string() + "' --screenshot '" + (out() / "never.png").string() +
+                                "' " + args + " > '" + log.string() + "' 2>&1";
+        const int rc = std::system(cmd.c_str());
+        EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << args;
+        const std::string text = readText(log);
+        EXPECT_EQ(text.rfind("medialoop-explorer: error: ", 0), 0u) << args << ": " << text;
+        EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << args << ": " << text;
+        EXPECT_NE(text.find(mention), std::string::npos) << args << ": " << text;
+        EXPECT_FALSE(fs::exists(out() / "never.png")) << args;
+    }
+}
+
+// One patch's eps-recursion with the seed criterion (an enclosing ball at every step): early,
+// the current sub-triangle (red: split) inside its orange ball; at the last step the accepted
+// leaves (teal) tile the patch, the current one green.
+TEST_F(ExplorerScreenshots, EpsRecursionReplayOfAPatch) {
+    const std::string common = "--mesh cuboid.obj --camera cam-cuboid-close.json --layers surface,eps-replay "
+                               "--criterion seed --eps 0.5 --eps-patch 6";
+    const Image first = render("eps-replay-step0", common + " --eps-step 0");
+    const Image last = render("eps-replay-last", common + " --eps-step -1");
+    compare("eps-replay-step0", first, [](const Image& im) {
+        // Patch 6 faces the camera: step 0 is the whole patch, split, in a ball larger than the shape.
+        EXPECT_GT(hueFraction(im, 20, 45, 0.3f, 0.3f), 0.05) << "the enclosing ball's orange";
+        EXPECT_GT(hueFraction(im, 0, 17, 0.4f, 0.3f), 0.01) << "the split sub-triangle's red";
+    });
+    compare("eps-replay-last", last, [](const Image& im) {
+        EXPECT_GT(hueFraction(im, 170, 200, 0.25f, 0.4f), 0.02) << "accepted leaves (seed: teal)";
+        EXPECT_GT(hueFraction(im, 100, 150, 0.3f, 0.3f), 0.00005) << "the accepted current sub-triangle (green)";
+    });
+    EXPECT_GT(differingFraction(first, last), 0.05);
+}
+
+// The slice view's section in the 3D view (layer slice-3d): the cross cut at mid-height shows
+// its inner MA's section and inner discs (red) and the outer MA's rays at the concave corners
+// with their discs (blue) over a grey surface that has neither colour without the layer.
+TEST_F(ExplorerScreenshots, SliceIn3dDrawsTheSectionInThePlane) {
+    const std::string common = "--mesh cross.obj --camera cam-cross.json --clip 0,90,0 --layers surface";
+    const Image plain = render("slice-3d-plain", common);
+    const Image img = render("slice-3d", common + ",slice-3d");
+    EXPECT_LT(hueFraction(plain, 340, 15, 0.35f, 0.2f), 0.0005);
+    EXPECT_LT(hueFraction(plain, 200, 240, 0.35f, 0.2f), 0.0005);
+    EXPECT_GT(differingFraction(plain, img), 0.02);
+    compare("slice-3d", img, [](const Image& im) {
+        EXPECT_GT(hueFraction(im, 340, 15, 0.2f, 0.2f), 0.003) << "inner section and discs (red)";
+        EXPECT_GT(hueFraction(im, 200, 240, 0.2f, 0.2f), 0.003) << "outer rays and discs (blue)";
     });
 }
 

@@ -105,5 +105,36 @@ TEST(StaleParameters, TheRateColouringHasTheWorkerComputeTheRates) {
     EXPECT_FALSE(app.scene.wantsRates());
     EXPECT_FALSE(app.parametersStale());
     app.opt.params.criterion = EpsCriterion::Seed;
-    EXPECT_TRUE(app.parametersStale()) << "criterion edited";
+    EXPECT_FALSE(app.parametersStale()) << "no layer shows anything of eps or its criterion";
+    app.scene.applyLayerList("eps");
+    EXPECT_TRUE(app.parametersStale()) << "criterion edited, and the eps layer shows the sampling";
+}
+
+// The eps-sampling on demand: the worker runs it only while the eps layer is shown (the first
+// look has none); switched on after a run, the rerun reuses every other stage; an eps edit
+// with no eps layer leaves the view up to date, with it the view is stale.
+TEST(StaleParameters, TheEpsLayerHasTheWorkerRunTheSampling) {
+    explorer::HeadlessContext gl(64, 64);
+    explorer::ExplorerOptions o = smallRun("", false);
+    o.params.computeSampling = true;  // what the options say is overruled by the layers
+    explorer::Explorer app(o);
+    EXPECT_FALSE(app.scene.wantsSampling()) << "the first look shows no eps mesh";
+    app.runPipeline(true);
+    app.syncWithModel();
+    ASSERT_TRUE(app.shown && app.shown->error.empty());
+    EXPECT_FALSE(app.shown->eps);
+    EXPECT_TRUE(app.shown->axis);
+    app.opt.params.eps = 0.25;
+    EXPECT_FALSE(app.parametersStale()) << "eps changes nothing shown";
+    const auto axis = app.shown->axis;
+    app.scene.applyLayerList("eps");
+    EXPECT_TRUE(app.parametersStale());
+    app.runPipeline(true);
+    app.syncWithModel();
+    ASSERT_TRUE(app.shown && app.shown->eps);
+    EXPECT_EQ(app.shown->axis, axis) << "only the sampling is new";
+    EXPECT_EQ(app.shown->params.eps, 0.25);
+    EXPECT_FALSE(app.parametersStale());
+    app.opt.params.eps = 0.5;
+    EXPECT_TRUE(app.parametersStale()) << "eps edited while the eps layer shows";
 }

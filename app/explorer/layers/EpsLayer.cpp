@@ -1,11 +1,15 @@
 // "eps": the eps-sampled mesh, flat triangles coloured by the recursion depth of their
 // deepest corner (depth 0 = control vertex; viridis steps over 0..max depth), with its
-// edges, and a depth legend under its row in the panel.
+// edges, and a depth legend under its row in the panel; or (alias "eps-zebra", the colour
+// choice in its row) shaded with zebra stripes, the reflection lines of shaders/mesh.frag, from
+// angle-weighted vertex normals of the mesh itself (base/VertexNormals.h): the output has no limit
+// normals, and its own are what show how smoothly its facets follow the surface.
 #include "layers/Layer.h"
 #include "PanelText.h"
 
 #include "Colormap.h"
 
+#include "medialoop/base/VertexNormals.h"
 #include "medialoop/sampling/EpsSampling.h"
 
 #include <imgui.h>
@@ -23,6 +27,10 @@ class EpsLayer final : public Layer {
 public:
     using Layer::Layer;
 
+    std::vector<std::string> aliases() const override { return {"eps-zebra"}; }
+    void applyAlias(const std::string&) override { zebra_ = true; }
+    bool wantsSampling() const override { return true; }
+
     void build(const PipelineResult& r, const Scene&) override {
         if (r.eps == eps_) return;
         eps_ = r.eps;
@@ -32,6 +40,7 @@ public:
         available = false;
         if (!eps_) return;
         const EpsSampling& e = *eps_;
+        const std::vector<Vec3> normals = angleWeightedNormals(e.mesh());
         std::vector<Vertex> v, wire;
         v.reserve(e.triangles.size() * 3);
         wire.reserve(e.triangles.size() * 6);
@@ -43,6 +52,7 @@ public:
             for (std::size_t c = 0; c < 3; ++c) {
                 Vertex x;
                 x.pos = toGlm(e.samples[std::size_t(t[c])].p);
+                x.normal = toGlm(normals[std::size_t(t[c])]);
                 x.color = col;
                 x.scalar = float(d);
                 v.push_back(x);
@@ -63,10 +73,11 @@ public:
     void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
         if (pass == DrawPass::Surfaces) {
             MeshStyle s;
-            s.colorMode = 1;
-            s.flat = true;
+            s.colorMode = zebra_ ? 3 : 1;
+            s.flat = !zebra_;  // the depth colouring shows the facets; zebra the vertex normals
+            s.stripes = float(stripes_);
             ctx.mesh(mesh_, color, opacity, s);
-        } else if (pass == DrawPass::Wireframes) {
+        } else if (pass == DrawPass::Wireframes && !zebra_) {
             ctx.lines(wire_, glm::vec3(0.1f), 0.5f, LineStyle{});
         }
     }
@@ -74,6 +85,13 @@ public:
     // One swatch per recursion depth, in the layer's colours, labelled with the depth.
     void panelRow(PanelContext&) override {
         if (!visible || samples_ <= 0 || maxDepth_ < 0) return;
+        ImGui::PushID(this);
+        int mode = zebra_ ? 1 : 0;
+        const char* modes[] = {"recursion depth", "zebra (reflection lines)"};
+        if (ImGui::Combo("eps colour", &mode, modes, 2)) zebra_ = mode == 1;
+        if (zebra_) ImGui::SliderInt("eps stripes", &stripes_, 2, 40);
+        ImGui::PopID();
+        if (zebra_) return;
         ImDrawList* dl = ImGui::GetWindowDrawList();
         const ImVec2 p = ImGui::GetCursorScreenPos();
         const float w = ImGui::GetContentRegionAvail().x, h = 14.0f;
@@ -99,6 +117,8 @@ private:
     std::shared_ptr<const EpsSampling> eps_;
     GpuMesh mesh_, wire_;
     int samples_ = 0, triangles_ = 0, maxDepth_ = 0;
+    bool zebra_ = false;
+    int stripes_ = 8;
 };
 
 }  // namespace

@@ -6,6 +6,8 @@
 // frames the camera on the EV and picks it. Alias "ev-panel" also opens (and scrolls to) the
 // section.
 #include "layers/Layer.h"
+#include "ComparisonSpec.h"
+#include "RunParameters.h"
 #include "layers/Scene.h"
 
 #include "Colormap.h"
@@ -123,12 +125,21 @@ public:
         const PipelineResult* other = ctx.comparison;
         const double D = r->mesh->stats.diameter;
         const char* here = LimitSurface::toString(r->params.evaluator);
-        const char* there = LimitSurface::toString(r->params.evaluator == LimitSurface::Evaluator::Exact
+        // The comparison run of the other evaluator is named by it; one of other parameters
+        // (ComparisonSpec.h) by the parameters in which it differs.
+        std::string there = LimitSurface::toString(r->params.evaluator == LimitSurface::Evaluator::Exact
                                                        ? LimitSurface::Evaluator::Bfr
                                                        : LimitSurface::Evaluator::Exact);
+        if (other) {
+            PipelineParams x = r->params;
+            x.evaluator = other->params.evaluator;
+            x.computeSampling = other->params.computeSampling;
+            x.computeRates = other->params.computeRates;
+            if (!sameRun(x, other->params)) there = "B, " + describeDifference(r->params, other->params);
+        }
         ImGui::TextWrapped("Maximal radii at the EV in units of D. in/out: %s (approx level %d); in*/out*: %s "
                            "(comparison run). Click a row to frame and pick the EV.",
-                           here, r->params.approxLevelSmooth, there);
+                           here, r->params.approxLevelSmooth, there.c_str());
         legendLine();
         if (!other) ImGui::TextDisabled("in*/out*: turn on the comparison run");
         const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersV |

@@ -74,6 +74,7 @@ struct PanelContext {
     int displayLevel = 0;                   // the requested display tessellation level
     std::function<void(int)> setDisplayLevel;  // recomputes the display tessellation (worker)
     std::function<void(int)> focusVertex;  // Explorer::focusVertex: frame and pick a control vertex
+    std::function<void()> framePick;       // Explorer::framePick: frame the picked foot point
 };
 
 class Layer {
@@ -110,9 +111,30 @@ public:
     // True while the layer shows the per-patch tessellation rates (PipelineResult::rates), so
     // that the explorer has the worker compute them.
     virtual bool wantsRates() const { return false; }
+    // True while the layer shows the eps-sampling (PipelineResult::eps): the worker runs the
+    // sampling only then (PipelineParams::computeSampling), the costliest stage on most meshes.
+    virtual bool wantsSampling() const { return false; }
     // A layer that shows a file (the overlay): reads PATH and shows it; the error line, or
     // empty on success. Needs no GL context (the upload waits for the next build or frame).
     virtual std::string openFile(const std::string& path) { return std::string("layer '") + key_ + "' shows no file: " + path; }
+    // A layer that shows N of something (the medial balls, --balls N): shows N from now on;
+    // false if the layer has no count. Needs no GL context.
+    virtual bool setCount(int /*n*/) { return false; }
+    // A replay layer (growth, eps-replay; --growth-side/--growth-step, --eps-patch/--eps-step):
+    // shows trace WHICH (the sphere's side -1 / +1; a patch, -1 for the pick's) at STEP (-1: the
+    // last) once there is a result to trace, and switches itself on; false if the layer has no
+    // replay. replayError(): what was wrong with the request once applied, empty if nothing.
+    virtual bool setReplay(int /*which*/, int /*step*/) { return false; }
+    virtual std::string replayError() const { return {}; }
+    // Window: true while the layer plays by itself (a replay's play button), so that the window
+    // keeps drawing; tick() once a frame advances it.
+    virtual bool playing() const { return false; }
+    virtual void tick() {}
+
+    // Side by side (Scene::copySettingsFrom): take OTHER's settings, a layer of the same kind
+    // in the other half's scene, so that both halves draw alike (colourings, colour ranges);
+    // visibility, colour and opacity are copied by the scene.
+    virtual void copySettings(const Layer& /*other*/) {}
 
     // --- data -----------------------------------------------------------------------
     // Called with every new snapshot, in registry order: rebuild what depends on changed
@@ -135,6 +157,9 @@ public:
     virtual void panelSettings(PanelContext&) {}    // after the layer list
     virtual void panelSection(PanelContext&) {}     // its own header after "Layers"
     virtual void panelStatistics(PanelContext&) {}  // lines under "Statistics"
+    // Short lines for a figure's readout box (--readout, Explorer::drawReadout): what the
+    // layer shows of the pick; empty if nothing.
+    virtual std::vector<std::string> readout() const { return {}; }
 
 private:
     const char* key_;

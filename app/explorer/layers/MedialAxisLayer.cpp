@@ -41,6 +41,13 @@ public:
         colouring_ = name.size() > 7 && name.compare(name.size() - 7, 7, "-radius") == 0 ? Colouring::Radius : Colouring::Status;
     }
 
+    void copySettings(const Layer& other) override {
+        const auto* o = dynamic_cast<const MedialAxisLayer*>(&other);
+        if (!o || o->colouring_ == colouring_) return;
+        colouring_ = o->colouring_;
+        if (axis_) rebuild();  // the colours are the vertices'
+    }
+
     void build(const PipelineResult& r, const Scene&) override {
         const bool changed = r.axis != axis_ || r.spheres != spheres_;
         if (r.spheres != spheres_) {

@@ -4,10 +4,13 @@
 // the same checks as for a control mesh's file, no validation: a triangle soup is fine);
 // the file comes from --overlay FILE or the path field under the layer's row. Alias
 // "overlay-shaded" shows it without edges (a mesh of 10^5+ triangles is all edges at
-// screenshot size).
+// screenshot size); "overlay-zebra" (or the colour choice in its row) with zebra stripes,
+// the reflection lines of shaders/mesh.frag, from angle-weighted vertex normals of the file's
+// mesh (base/VertexNormals.h), to judge a remesh's smoothness as the limit surface's zebra does.
 #include "layers/Layer.h"
 #include "PanelText.h"
 
+#include "medialoop/base/VertexNormals.h"
 #include "medialoop/mesh/MeshIO.h"
 
 #include <imgui.h>
@@ -27,8 +30,11 @@ class OverlayLayer final : public Layer {
 public:
     using Layer::Layer;
 
-    std::vector<std::string> aliases() const override { return {"overlay-shaded"}; }
-    void applyAlias(const std::string&) override { wire_ = false; }
+    std::vector<std::string> aliases() const override { return {"overlay-shaded", "overlay-zebra"}; }
+    void applyAlias(const std::string& name) override {
+        wire_ = false;
+        zebra_ = name == "overlay-zebra";
+    }
 
     std::string openFile(const std::string& path) override {
         std::snprintf(pathBuf_, sizeof pathBuf_, "%s", path.c_str());
@@ -40,6 +46,11 @@ public:
             return error_;
         }
         // Polygons as triangle fans: the display needs triangles, a file may hold quads.
+        TriMesh fans;
+        fans.points = soup.points;
+        for (const auto& poly : soup.polygons)
+            for (std::size_t j = 1; j + 1 < poly.size(); ++j) fans.faces.push_back({poly[0], poly[j], poly[j + 1]});
+        const std::vector<Vec3> normals = angleWeightedNormals(fans);
         std::vector<Vertex> tris, wire;
         glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
         long triangles = 0;
@@ -58,6 +69,7 @@ public:
                 for (std::size_t c : {std::size_t(0), j, j + 1}) {
                     Vertex v;
                     v.pos = toGlm(soup.points[std::size_t(poly[c])]);
+                    v.normal = toGlm(normals[std::size_t(poly[c])]);
                     tris.push_back(v);
                 }
                 ++triangles;
@@ -93,7 +105,11 @@ public:
     void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
         if (pass == DrawPass::Surfaces) {
             MeshStyle s;
-            s.flat = true;  // face normals facing the viewer: a file's orientation is unknown
+            // Face normals facing the viewer: a file's orientation is unknown. Zebra needs the
+            // vertex normals (a back-facing side is shown darker by the shader).
+            s.flat = !zebra_;
+            s.colorMode = zebra_ ? 3 : 0;
+            s.stripes = float(stripes_);
             ctx.mesh(tris_, color, opacity, s);
         } else if (pass == DrawPass::Wireframes && wire_) {
             ctx.lines(wireMesh_, glm::vec3(0.1f), 0.6f, LineStyle{});
@@ -118,6 +134,9 @@ public:
             textWrapped(error_, &red);
         } else if (available) {
             ImGui::Checkbox("overlay edges", &wire_);
+            ImGui::SameLine();
+            ImGui::Checkbox("zebra##overlay", &zebra_);
+            if (zebra_) ImGui::SliderInt("overlay stripes", &stripes_, 2, 40);
         }
     }
 
@@ -144,6 +163,8 @@ private:
     std::vector<Vertex> pendingTris_, pendingWire_;
     bool pending_ = false;
     bool wire_ = true;
+    bool zebra_ = false;
+    int stripes_ = 8;
     GpuMesh tris_, wireMesh_;
     glm::vec3 lo_{0.0f}, hi_{0.0f};
     long triangles_ = 0, vertices_ = 0;

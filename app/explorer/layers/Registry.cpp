@@ -19,9 +19,13 @@ namespace explorer {
     X(makeGregoryLayer,         "gregory",       "Gregory cap footprint",     false, (0.0f, 0.9f, 0.35f),   1.0f,   1.0f)  \
     X(makeInnerMedialAxisLayer, "ma-inner",      "Inner medial axis",         true,  (0.86f, 0.22f, 0.18f), 1.0f,   1.0f)  \
     X(makeOuterMedialAxisLayer, "ma-outer",      "Outer medial axis",         false, (0.18f, 0.42f, 0.92f), 1.0f,   1.0f)  \
+    X(makeBallsLayer,           "balls",         "Medial balls (union)",      false, (0.58f, 0.40f, 0.86f), 1.0f,   1.0f)  \
     X(makeEpsLayer,             "eps",           "eps-sampled mesh (depth)",  false, (0.9f, 0.9f, 0.9f),    1.0f,   1.0f)  \
     X(makeOverlayLayer,         "overlay",       "Mesh file (overlay)",       false, (0.93f, 0.72f, 0.45f), 1.0f,   1.0f)  \
-    X(makeSpheresLayer,         "spheres",       "Medial spheres (pick)",     true,  (1.0f, 1.0f, 1.0f),    0.35f,  0.35f)
+    X(makeSliceLayer,           "slice-3d",      "Slice in 3D (lines)",       false, (1.0f, 1.0f, 1.0f),    1.0f,   1.0f)  \
+    X(makeSpheresLayer,         "spheres",       "Medial spheres (pick)",     true,  (1.0f, 1.0f, 1.0f),    0.35f,  0.35f)  \
+    X(makeGrowthLayer,          "growth",        "Sphere growth (replay)",    false, (0.15f, 0.78f, 0.35f), 0.3f,   0.3f)   \
+    X(makeEpsReplayLayer,       "eps-replay",    "eps recursion (replay)",    false, (0.95f, 0.55f, 0.1f),  0.3f,   0.3f)
 
 #define EXPLORER_DECLARE_LAYER(factory, ...) std::unique_ptr<Layer> factory(const LayerSpec&);
 EXPLORER_LAYER_TABLE(EXPLORER_DECLARE_LAYER)

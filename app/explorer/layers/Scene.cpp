@@ -1,5 +1,6 @@
 #include "layers/Scene.h"
 
+#include "ComparisonSpec.h"
 #include "RunParameters.h"
 
 #include "medialoop/base/Errors.h"
@@ -56,9 +57,25 @@ void Scene::applyLayerList(const std::string& list) {
     if (!any) throw InputError("--layers is empty");
 }
 
+bool Scene::playing() const {
+    for (const auto& l : layers_)
+        if (l->playing()) return true;
+    return false;
+}
+
+void Scene::tick() {
+    for (auto& l : layers_) l->tick();
+}
+
 bool Scene::wantsComparison() const {
     for (const auto& l : layers_)
         if (l->visible && l->wantsComparison()) return true;
+    return false;
+}
+
+bool Scene::wantsSampling() const {
+    for (const auto& l : layers_)
+        if (l->visible && l->wantsSampling()) return true;
     return false;
 }
 
@@ -69,18 +86,24 @@ bool Scene::wantsRates() const {
 }
 
 namespace {
-// A comparison run goes with R when it is of the same mesh file and parameters except the
-// evaluator (the worker may still be on an older run).
+// A comparison run goes with R when it is of the same mesh file, control points and display
+// level, and differs only in what a ComparisonSpec may change (the worker may still be on an
+// older run).
 bool matches(const PipelineResult& r, const PipelineResult& c) {
-    PipelineParams b = c.params;  // c's parameters with r's evaluator and sampling
-    b.evaluator = r.params.evaluator;
-    b.eps = r.params.eps;
-    b.computeSampling = r.params.computeSampling;
-    b.computeRates = r.params.computeRates;
-    return sameRun(r.params, b) && r.params.evaluator != c.params.evaluator && r.mesh && c.mesh &&
-           r.mesh->mesh.points == c.mesh->mesh.points;
+    return isComparisonOf(r.params, c.params) && r.mesh && c.mesh && r.mesh->mesh.points == c.mesh->mesh.points;
 }
 }  // namespace
+
+void Scene::copySettingsFrom(const Scene& other) {
+    for (std::size_t i = 0; i < layers_.size() && i < other.layers_.size(); ++i) {
+        Layer& l = *layers_[i];
+        const Layer& o = *other.layers_[i];
+        l.visible = o.visible;
+        l.color = o.color;
+        l.opacity = o.opacity;
+        l.copySettings(o);
+    }
+}
 
 void Scene::rebuild(const PipelineResult& r, std::shared_ptr<const PipelineResult> comparison) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -16,6 +16,8 @@
 
 namespace explorer {
 
+class SliceView;
+
 class Scene {
 public:
     Scene();
@@ -39,12 +41,24 @@ public:
     void rebuild(const medialoop::PipelineResult& r,
                  std::shared_ptr<const medialoop::PipelineResult> comparison = nullptr);
     // The comparison run of the last rebuild() if it is of the same control mesh and
-    // display level as the shown one and has the other evaluator, else null.
+    // display level as the shown one and differs only in what ComparisonSpec.h may change,
+    // else null.
     const medialoop::PipelineResult* comparison() const { return comparison_.get(); }
+    // The slice view whose section the slice-3d layer draws (null: none, B's half).
+    const SliceView* slice() const { return slice_; }
+    void setSlice(const SliceView* s) { slice_ = s; }
+    // Side by side: every layer as OTHER's (same registry): visibility, colour, opacity and
+    // its own settings (Layer::copySettings: colourings, colour ranges).
+    void copySettingsFrom(const Scene& other);
+    // Some layer plays by itself (Layer::playing); tick() advances every layer once a frame.
+    bool playing() const;
+    void tick();
     // Some visible layer shows the comparison run.
     bool wantsComparison() const;
     // Some visible layer shows the per-patch tessellation rates (PipelineParams::computeRates).
     bool wantsRates() const;
+    // Some visible layer shows the eps-sampling (PipelineParams::computeSampling).
+    bool wantsSampling() const;
     double rebuildSeconds = 0;
 
     // Scene box: union of the layers' bounds (control mesh, display tessellation).
@@ -76,6 +90,7 @@ private:
                                                   int slot) const;
     std::vector<std::unique_ptr<Layer>> layers_;
     int picked_ = -1;
+    const SliceView* slice_ = nullptr;
     PickAnchor anchor_;
     std::shared_ptr<const medialoop::ValidatedMesh> lastMesh_;
     std::shared_ptr<const medialoop::Tessellation> lastFoot_;  // the foot tessellation anchor_ was last mapped to

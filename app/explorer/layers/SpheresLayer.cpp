@@ -76,6 +76,7 @@ public:
 
     void picked(const PipelineResult& r, const Scene& scene) override {
         pick_ = PickInfo{};
+        diameter_ = r.mesh ? r.mesh->stats.diameter : 1.0;
         points_.clear();
         lines_.clear();
         const int v = scene.pickedVertex();
@@ -163,7 +164,7 @@ public:
 
     bool hasOpacitySlider() const override { return true; }
 
-    void panelSection(PanelContext&) override {
+    void panelSection(PanelContext& ctx) override {
         if (!ImGui::CollapsingHeader("Medial spheres (click the surface)", ImGuiTreeNodeFlags_DefaultOpen)) return;
         const PickInfo& p = pick_;
         if (!p.valid) {
@@ -189,10 +190,31 @@ public:
             ImGui::TextDisabled("no spheres computed");
         }
         if (p.hasLfs) textWrapped(format("lfs = %.5g", p.lfs));
+        if (ctx.framePick && ImGui::SmallButton("frame the pick (C)")) ctx.framePick();
+    }
+
+    // For figures (--readout): the pick in a few lines, radii and lfs in units of D.
+    std::vector<std::string> readout() const override {
+        const PickInfo& p = pick_;
+        if (!p.valid) return {};
+        std::vector<std::string> lines;
+        lines.push_back(format("foot (%.4g, %.4g, %.4g)", double(p.foot.x), double(p.foot.y), double(p.foot.z)));
+        lines.push_back(format("patch %d, (u, v) = (%.4g, %.4g)", p.patch, p.u, p.v));
+        if (p.hasSpheres)
+            for (int side = 0; side < 2; ++side) {
+                const MedialSphere& s = side == 0 ? p.inner : p.outer;
+                const char* name = side == 0 ? "inner" : "outer";
+                lines.push_back(s.status == SphereStatus::Unbounded
+                                    ? format("%s r: unbounded", name)
+                                    : format("%s r = %.4g D (%s)", name, s.radius / diameter_, toString(s.status)));
+            }
+        if (p.hasLfs) lines.push_back(format("lfs = %.4g D", p.lfs / diameter_));
+        return lines;
     }
 
 private:
     PickInfo pick_;
+    double diameter_ = 1.0;  // D, the readout's unit
     GpuMesh points_, lines_, sphere_;
 };
 

@@ -7,9 +7,11 @@
 // log2 of the rate, with legend), or by a curvature of the limit surface
 // (PipelineResult::displayCurvature, core's SurfaceCurvature.h from the evaluator's derivatives;
 // CurvatureMap.h: diverging map, symmetric range, optional signed log), or as zebra stripes or
-// isophotes (shaders/mesh.frag, from the per-fragment normal). Aliases "patches", "ev-patches",
-// "lfs", "lfs-diff", "rates", "curvature-gaussian", "curvature-mean", "curvature-min",
-// "curvature-max", "zebra" and "isophotes" switch it on in that colouring.
+// isophotes (shaders/mesh.frag, from the per-fragment normal), or by which MA soup sets lfs at
+// each display vertex (PipelineResult::displayLfsSide: inner red, outer blue, in the MA layers'
+// colours, with the two counts). Aliases "patches", "ev-patches", "lfs", "lfs-diff", "rates",
+// "curvature-gaussian", "curvature-mean", "curvature-min", "curvature-max", "zebra",
+// "isophotes" and "lfs-source" switch it on in that colouring.
 #include "layers/Layer.h"
 #include "PanelText.h"
 
@@ -39,12 +41,12 @@ namespace {
 // In the panel combo's order.
 enum class Coloring {
     Uniform, Patches, Extraordinary, Lfs, LfsDiff, Rates,
-    CurvatureGaussian, CurvatureMean, CurvatureMin, CurvatureMax, Zebra, Isophotes
+    CurvatureGaussian, CurvatureMean, CurvatureMin, CurvatureMax, Zebra, Isophotes, LfsSource
 };
 // The --layers aliases, by Coloring (Uniform is the layer's own key).
 const char* const kAliases[] = {"surface", "patches", "ev-patches", "lfs", "lfs-diff", "rates",
                                 "curvature-gaussian", "curvature-mean", "curvature-min", "curvature-max",
-                                "zebra", "isophotes"};
+                                "zebra", "isophotes", "lfs-source"};
 constexpr int kColorings = int(sizeof kAliases / sizeof kAliases[0]);
 
 bool isCurvature(Coloring c) { return c >= Coloring::CurvatureGaussian && c <= Coloring::CurvatureMax; }
@@ -61,6 +63,20 @@ public:
     }
     bool wantsComparison() const override { return coloring_ == Coloring::LfsDiff; }
     bool wantsRates() const override { return coloring_ == Coloring::Rates; }
+
+    void copySettings(const Layer& other) override {
+        const auto* o = dynamic_cast<const SurfaceLayer*>(&other);
+        if (!o) return;
+        // lfs is drawn from the range in the shader: the other half's range, for equal colours.
+        stripes_ = o->stripes_;
+        lfsLog_ = o->lfsLog_;
+        lfsMin_ = o->lfsMin_, lfsMax_ = o->lfsMax_;
+        const bool recolour = coloring_ != o->coloring_ || curvRange_ != o->curvRange_ || curvLog_ != o->curvLog_ ||
+                              diffRange_ != o->diffRange_;
+        coloring_ = o->coloring_;
+        curvRange_ = o->curvRange_, curvLog_ = o->curvLog_, diffRange_ = o->diffRange_;
+        if (recolour) uploadColors();
+    }
 
     void build(const PipelineResult& r, const Scene& scene) override {
         const PipelineResult* other = scene.comparison();
@@ -88,11 +104,16 @@ public:
         const bool ratesChanged = geomChanged || r.rates != rates_;
         rates_ = r.rates;
         if (ratesChanged) buildRates();
+        const bool sideChanged = geomChanged || r.displayLfsSide != lfsSide_;
+        lfsSide_ = r.displayLfsSide;
+        if (sideChanged) countSides();
+        for (int side = 0; side < 2; ++side)
+            if (const Layer* ma = scene.find(side == 0 ? "ma-inner" : "ma-outer")) sideColor_[side] = ma->color;
         const bool curvatureChanged = geomChanged || r.displayCurvature != curvature_;
         curvature_ = r.displayCurvature;
         diameter_ = r.mesh ? r.mesh->stats.diameter : 1.0;
         if (curvatureChanged) buildCurvature();
-        if (lfsChanged || diffChanged || ratesChanged || curvatureChanged) uploadColors();
+        if (lfsChanged || diffChanged || ratesChanged || curvatureChanged || sideChanged) uploadColors();
     }
 
     bool bounds(glm::vec3& lo, glm::vec3& hi) const override {
@@ -151,9 +172,9 @@ public:
     void panelSettings(PanelContext& ctx) override {
         int c = int(coloring_);
         const char* modes[] = {"uniform", "patch colours", "extraordinary patches", "lfs (viridis)",
-                               "lfs exact - bfr", "tessellation rate", "Gaussian curvature", "mean curvature",
+                               "lfs A - B", "tessellation rate", "Gaussian curvature", "mean curvature",
                                "min principal curvature", "max principal curvature", "zebra (reflection lines)",
-                               "isophotes"};
+                               "isophotes", "lfs source (inner / outer MA)"};
         static_assert(sizeof modes / sizeof modes[0] == kColorings);
         if (ImGui::Combo("surface colour", &c, modes, kColorings)) setColoring(Coloring(c));
         int dl = ctx.displayLevel;
@@ -177,6 +198,7 @@ public:
         if (coloring_ == Coloring::LfsDiff) diffPanel();
         if (coloring_ == Coloring::Rates) ratesPanel(ctx);
         if (isCurvature(coloring_)) curvaturePanel();
+        if (coloring_ == Coloring::LfsSource) lfsSourcePanel();
         if (coloring_ == Coloring::Zebra || coloring_ == Coloring::Isophotes)
             ImGui::SliderInt("stripes", &stripes_, 2, 40);
     }
@@ -338,6 +360,12 @@ private:
                 }
                 case Coloring::Zebra:
                 case Coloring::Isophotes: v.color = glm::vec4(base, 1.0f); break;
+                case Coloring::LfsSource: {
+                    const std::size_t g = std::size_t(globalVertex_[i]);
+                    v.color = !hasSides() ? glm::vec4(base * 0.6f, 1.0f)
+                              : glm::vec4(sideColor_[(*lfsSide_)[g] == LfsSide::Inner ? 0 : 1], 1.0f);
+                    break;
+                }
                 case Coloring::LfsDiff: {
                     const int g = globalVertex_[i];
                     v.color = diff_.perVertex.empty() ? glm::vec4(base * 0.6f, 1.0f)
@@ -389,6 +417,31 @@ private:
                            r.facetsFailingAtRateCap));
     }
 
+    bool hasSides() const { return lfsSide_ && display_ && lfsSide_->size() == display_->vertices.size(); }
+
+    void countSides() {
+        innerSide_ = outerSide_ = 0;
+        if (!hasSides()) return;
+        for (LfsSide s : *lfsSide_) (s == LfsSide::Inner ? innerSide_ : outerSide_)++;
+    }
+
+    // The two colours and how many display vertices each soup wins.
+    void lfsSourcePanel() const {
+        if (!hasSides()) {
+            ImGui::TextDisabled("lfs source: none (no lfs at the display vertices yet)");
+            return;
+        }
+        for (int side = 0; side < 2; ++side) {
+            const glm::vec3& c = sideColor_[side];
+            ImGui::ColorButton(side == 0 ? "##inner" : "##outer", ImVec4(c.r, c.g, c.b, 1.0f),
+                               ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker);
+            ImGui::SameLine();
+            const int n = side == 0 ? innerSide_ : outerSide_;
+            const double share = 100.0 * n / std::max(1, innerSide_ + outerSide_);
+            textWrapped(format("%s MA nearer: %d vertices (%.1f %%)", side == 0 ? "inner" : "outer", n, share));
+        }
+    }
+
     // The viridis bar with the range's ends and middle.
     void legend() const {
         auto value = [&](float t) {
@@ -416,9 +469,10 @@ private:
         }
         colourBar([](float t) { return diverging(2.0f * t - 1.0f); }, number("%.2e", -diffRange_), "0",
                   number("%.2e", diffRange_));
-        ImGui::TextWrapped("lfs(exact) - lfs(bfr) in D: red exact larger (%d vertices), blue smaller (%d); "
+        const char *m = diff_.minuend.c_str(), *t = diff_.subtrahend.c_str();
+        textWrapped(format("lfs(%s) - lfs(%s) in D (%s): red %s larger (%d vertices), blue smaller (%d); "
                            "max |diff| %.2e",
-                           diff_.positive, diff_.negative, double(diff_.maxAbs));
+                           m, t, diff_.differ.c_str(), m, diff_.positive, diff_.negative, double(diff_.maxAbs)));
     }
 
     // The 98th percentile of the nonzero |differences|: a few spike vertices would otherwise
@@ -440,6 +494,9 @@ private:
     float curvRange_ = 1.0f;
     bool curvLog_ = false;
     int stripes_ = 8;  // zebra / isophote stripe pairs
+    std::shared_ptr<const std::vector<LfsSide>> lfsSide_;  // per display vertex
+    int innerSide_ = 0, outerSide_ = 0;
+    glm::vec3 sideColor_[2] = {glm::vec3(0.86f, 0.22f, 0.18f), glm::vec3(0.18f, 0.42f, 0.92f)};
     LfsDifference diff_;
     float diffRange_ = 1e-6f;
     std::shared_ptr<const std::vector<double>> otherLfs_;

@@ -59,4 +59,18 @@ std::vector<double> LfsOracle::lfs(const std::vector<Vec3>& qs) const {
     return out;
 }
 
+double LfsOracle::lfs(const Vec3& q, LfsSide& side) const {
+    const auto p = toPoint(q);
+    const double inner = impl_->inner.distance2(p), outer = impl_->outer.distance2(p);
+    side = inner <= outer ? LfsSide::Inner : LfsSide::Outer;
+    return std::sqrt(std::min(inner, outer));
+}
+
+std::vector<double> LfsOracle::lfs(const std::vector<Vec3>& qs, std::vector<LfsSide>& side) const {
+    std::vector<double> out(qs.size());
+    side.assign(qs.size(), LfsSide::Inner);
+    tbb::parallel_for(std::size_t(0), qs.size(), [&](std::size_t i) { out[i] = lfs(qs[i], side[i]); });
+    return out;
+}
+
 }  // namespace medialoop

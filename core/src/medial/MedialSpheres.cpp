@@ -1,4 +1,5 @@
 #include "medialoop/medial/MedialSpheres.h"
+#include "medialoop/medial/SphereGrowthTrace.h"
 #include "medialoop/base/Geometry.h"
 #include "medialoop/mesh/ExtraordinaryVertices.h"
 #include "medialoop/base/Parameters.h"
@@ -23,6 +24,16 @@ const char* toString(SphereStatus s) {
         case SphereStatus::Focal: return "focal";
         case SphereStatus::IterationCap: return "iteration-cap";
         case SphereStatus::Singular: return "singular";
+    }
+    return "?";
+}
+
+const char* toString(GrowthStart s) {
+    switch (s) {
+        case GrowthStart::PatchHull: return "patch hull bound (Eq. 3.11)";
+        case GrowthStart::Fallback: return "fallback bound (D inside, 10 D outside)";
+        case GrowthStart::Curvature: return "curvature bound 1/k";
+        case GrowthStart::Neighbour: return "neighbour's touch point";
     }
     return "?";
 }
@@ -102,15 +113,32 @@ void makeUnbounded(MedialSphere& m, const SearchContext& c) {
     m.touch = m.centre;
 }
 
+// The first bound's origin, before a neighbour may lower it.
+GrowthStart startOf(const SearchContext& c) {
+    if (c.rho < c.r0) return GrowthStart::Curvature;
+    return c.fallback ? GrowthStart::Fallback : GrowthStart::PatchHull;
+}
+
+// Trace steps record only what the search computed anyway, so the search is unchanged by them.
+SphereGrowthStep traceStep(const SearchContext& c, double r, const SurfaceHit& hit) {
+    SphereGrowthStep s;
+    s.radius = r;
+    s.centre = c.p + r * c.d;
+    s.hit = hit.patch >= 0;
+    if (s.hit) s.patch = hit.patch, s.u = hit.u, s.v = hit.v, s.point = hit.p;
+    return s;
+}
+
 // Shrinking ball: the tangent ball through the nearest surface point q of the current
 // centre, r <- |q - p|^2 / (2 <d, q - p>), until no surface point is closer than r - tau.
 // Every tangent ball through a surface point contains the medial ball, so r never drops
 // below the medial radius; it stops only at a certified empty ball.
-MedialSphere shrinkingBall(const SearchContext& c, const MedialSphere* neighbour) {
+MedialSphere shrinkingBall(const SearchContext& c, const MedialSphere* neighbour, SphereGrowthTrace* trace) {
     MedialSphere m;
     const bool curvatureLimited = c.rho < c.r0;
     double r = std::min(c.r0, c.rho);
     bool touched = false, empty = false;
+    if (trace) trace->start = startOf(c);
     // A neighbouring foot point's touch point is a surface point like any the search finds: the
     // tangent ball through it contains the medial ball, so it may start the shrinking where
     // the neighbour's sphere ended instead of at r0 (seed 7.2.2). Only one farther than
@@ -125,13 +153,16 @@ MedialSphere shrinkingBall(const SearchContext& c, const MedialSphere* neighbour
             m.touchV = neighbour->touchV;
             m.touch = neighbour->touch;
             touched = true;
+            if (trace) trace->start = GrowthStart::Neighbour;
         }
     }
+    if (trace) trace->initialRadius = r;
     int it = 0;
     for (; it < kMaxSphereSteps; ++it) {
         const Vec3 centre = c.p + r * c.d;
         SurfaceHit hit = c.bvh.pointInside(centre, r - c.tau, c.cp);
         m.closestPointCalls += hit.closestPointCalls;
+        if (trace) trace->steps.push_back(traceStep(c, r, hit));
         if (hit.patch < 0) {
             empty = true;
             break;
@@ -176,11 +207,12 @@ bool tessellationPreCheck(const SearchContext& c, const Vec3& centre, double r, 
 }
 
 // The seed's radius bisection with the tessellation pre-check (ch. 3.2).
-MedialSphere bisection(const SearchContext& c) {
+MedialSphere bisection(const SearchContext& c, SphereGrowthTrace* trace) {
     MedialSphere m;
     const bool curvatureLimited = c.rho < c.r0;
     double rmin = 0, rmax = std::min(c.r0, c.rho) + c.tau, rold = -1;
     bool touched = false;
+    if (trace) trace->start = startOf(c), trace->initialRadius = rmax;
     int it = 0;
     for (; it < kMaxSphereSteps; ++it) {
         const double r = 0.5 * (rmin + rmax);
@@ -200,6 +232,12 @@ MedialSphere bisection(const SearchContext& c) {
             touched = true;
         } else {
             rmin = r;
+        }
+        if (trace) {
+            SphereGrowthStep s = traceStep(c, r, hit);
+            s.lower = rmin;
+            s.upper = rmax;
+            trace->steps.push_back(s);
         }
         if (std::abs(r - rold) < c.tau) break;
         rold = r;
@@ -238,15 +276,27 @@ SingularProximity singularProximity(const LimitSurface& surface, int patch, doub
 }
 
 MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot, int side,
-                              const MedialSphereOptions& options, const MedialSphere* neighbour) {
+                              const MedialSphereOptions& options, const MedialSphere* neighbour,
+                              SphereGrowthTrace* trace) {
     const SearchContext c = makeContext(surface, bvh, foot, side, options);
-    MedialSphere m = options.search == RadiusSearch::Bisection ? bisection(c) : shrinkingBall(c, neighbour);
+    if (trace) {
+        *trace = SphereGrowthTrace{};
+        trace->search = options.search;
+        trace->side = side;
+        trace->foot = c.p;
+        trace->direction = c.d;
+        trace->tau = c.tau;
+        trace->diameter = c.D;
+    }
+    MedialSphere m =
+        options.search == RadiusSearch::Bisection ? bisection(c, trace) : shrinkingBall(c, neighbour, trace);
     // A focal sphere next to a singular EV is limited by the EV's unbounded curvature, not by a
     // regular point's: say so. At the EV itself every bounded sphere is (seed ch. 7.2.1).
     if (m.status != SphereStatus::Unbounded) {
         const SingularProximity near = singularProximity(surface, foot.patch, foot.u, foot.v);
         if (near.atSingular || (near.nearSingular && m.status == SphereStatus::Focal)) m.status = SphereStatus::Singular;
     }
+    if (trace) trace->result = m;
     return m;
 }
 

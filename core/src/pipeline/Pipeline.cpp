@@ -44,6 +44,23 @@ MedialMethod parseMedialMethod(const std::string& name) {
     throw InputError("unknown medial-axis method '" + name + "' (smooth, poles, shrinking-points or power-shape)");
 }
 
+MedialSphereOptions medialSphereOptions(const PipelineParams& params) {
+    MedialSphereOptions o;
+    o.startLevel = params.startLevel;
+    o.tolExp = params.tolExp;
+    o.search = params.search;
+    return o;
+}
+
+EpsSamplingOptions epsSamplingOptions(const PipelineParams& params, double diameter) {
+    EpsSamplingOptions o;
+    o.eps = params.eps;
+    o.criterion = params.criterion;
+    o.tolExp = params.tolExp;
+    o.singularRadius = params.delta * diameter;
+    return o;
+}
+
 std::shared_ptr<const PipelineResult> runPipeline(
     const PipelineParams& params, std::shared_ptr<const PipelineResult> prev, const ProgressCallback& progress,
     const CancelToken* cancel, const std::function<void(std::shared_ptr<const PipelineResult>)>& onStage) {
@@ -143,12 +160,8 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 if (!res->bvh)
                     timed("patch bvh", [&] { res->bvh = std::make_shared<PatchBvh>(*res->surface, params.startLevel, progress, cancel); });
                 timed("medial spheres", [&] {
-                    MedialSphereOptions o;
-                    o.startLevel = params.startLevel;
-                    o.tolExp = params.tolExp;
-                    o.search = params.search;
-                    res->spheres = std::make_shared<MedialSpheres>(
-                        computeMedialSpheres(*res->surface, *res->bvh, *res->foot, o, progress, cancel));
+                    res->spheres = std::make_shared<MedialSpheres>(computeMedialSpheres(
+                        *res->surface, *res->bvh, *res->foot, medialSphereOptions(params), progress, cancel));
                 });
                 if (cacheable) storeCachedSpheres(dir, key, *res->spheres);
             }
@@ -163,11 +176,15 @@ std::shared_ptr<const PipelineResult> runPipeline(
         if (res->display) {
             if (prev && prev->displayLfs && prev->display == res->display && prev->lfs == res->lfs) {
                 res->displayLfs = prev->displayLfs;
+                res->displayLfsSide = prev->displayLfsSide;
             } else {
                 std::vector<Vec3> q;
                 q.reserve(res->display->vertices.size());
                 for (const auto& v : res->display->vertices) q.push_back(v.geom.p);
-                res->displayLfs = std::make_shared<const std::vector<double>>(res->lfs->lfs(q));
+                // The nearer soup comes with the same two distance queries as lfs, at no cost.
+                auto side = std::make_shared<std::vector<LfsSide>>();
+                res->displayLfs = std::make_shared<const std::vector<double>>(res->lfs->lfs(q, *side));
+                res->displayLfsSide = std::move(side);
                 publish();
             }
         }
@@ -177,13 +194,8 @@ std::shared_ptr<const PipelineResult> runPipeline(
             if (sameEps) res->eps = prev->eps;
             else {
                 timed("eps sampling", [&] {
-                    EpsSamplingOptions o;
-                    o.eps = params.eps;
-                    o.criterion = params.criterion;
-                    o.tolExp = params.tolExp;
-                    o.singularRadius = params.delta * res->surface->diameter();
-                    res->eps = std::make_shared<EpsSampling>(
-                        computeEpsSampling(*res->surface, *res->lfs, o, progress, cancel));
+                    res->eps = std::make_shared<EpsSampling>(computeEpsSampling(
+                        *res->surface, *res->lfs, epsSamplingOptions(params, res->surface->diameter()), progress, cancel));
                 });
             }
         }

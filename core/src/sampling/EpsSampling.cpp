@@ -1,4 +1,5 @@
 #include "medialoop/sampling/EpsSampling.h"
+#include "medialoop/sampling/EpsRecursionTrace.h"
 #include "medialoop/base/Parameters.h"
 #include "medialoop/base/Geometry.h"
 #include "medialoop/sampling/EnclosingSphere.h"
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string>
 
 namespace medialoop {
 namespace {
@@ -42,8 +44,11 @@ double minHeight(const Vec3& a, const Vec3& b, const Vec3& c) {
     return longest > 0 ? area2 / longest : 0.0;
 }
 
+// TRACE (optional, the replay of EpsRecursionTrace.h) records what the recursion computes
+// anyway; its only extra work is keeping the tight test's bounds.
 PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch, const EpsSamplingOptions& o,
-                         double tau, double delta, int centreLevel, const CancelToken* cancel) {
+                         double tau, double delta, int centreLevel, const CancelToken* cancel,
+                         EpsRecursionTrace* trace = nullptr) {
     PatchSamples out;
     const std::vector<Vec3> singular = singularCornerPoints(s, patch);
     auto withinDelta = [&](const Vec3& c, double r) {
@@ -70,26 +75,55 @@ PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch,
         const Item t = work.back();
         work.pop_back();
         const Vec2 ua = toUV(t.a), ub = toUV(t.b), uc = toUV(t.c);
+        EpsRecursionStep* step = nullptr;
+        if (trace) {
+            trace->steps.emplace_back();
+            step = &trace->steps.back();
+            step->a = ua, step->b = ub, step->c = uc, step->depth = t.depth;
+        }
+        auto outcome = [&](EpsOutcome e) {
+            if (step) step->outcome = e;
+        };
         const Vec3 pa = s.position(patch, ua.x(), ua.y()), pb = s.position(patch, ub.x(), ub.y()),
                    pc = s.position(patch, uc.x(), uc.y());
         if (minHeight(pa, pb, pc) < tau) {
             ++out.discarded;
+            outcome(EpsOutcome::Discarded);
             continue;
         }
         ++out.subTriangles;
         // Tight: the certified cover (Eq. T) or, failing it, the seed's Eq. (3.13), so that the
         // tight criterion accepts every sub-patch the seed's accepts (never more samples).
-        if (o.criterion == EpsCriterion::Tight && epsCovered(s, lfs, patch, ua, ub, uc, o.eps, cover)) continue;
+        if (o.criterion == EpsCriterion::Tight) {
+            if (step) step->tightTested = true;
+            if (epsCovered(s, lfs, patch, ua, ub, uc, o.eps, cover, step ? &step->tight : nullptr)) {
+                outcome(EpsOutcome::CoveredTight);
+                continue;
+            }
+        }
         const EnclosingSphere ball = enclosingSphere(s, patch, ua, ub, uc, centreLevel, tau);
-        if (lfs.lfs(ball.centre) > 3 * ball.radius / o.eps) continue;  // Eq. (3.13) holds
+        const double lfsCentre = lfs.lfs(ball.centre);
+        if (step) {
+            step->seedTested = true;
+            step->ball = ball;
+            step->lfsCentre = lfsCentre;
+            step->seedBound = 3 * ball.radius / o.eps;
+        }
+        if (lfsCentre > 3 * ball.radius / o.eps) {  // Eq. (3.13) holds
+            outcome(EpsOutcome::AcceptedSeed);
+            continue;
+        }
         if (withinDelta(ball.centre, ball.radius)) {
             ++out.unproven;
+            outcome(EpsOutcome::Unproven);
             continue;
         }
         if (t.depth >= maxDepth) {
             ++out.depthCapped;
+            outcome(EpsOutcome::DepthCapped);
             continue;
         }
+        outcome(EpsOutcome::Split);
         const Key ab{(t.a.U + t.b.U) / 2, (t.a.V + t.b.V) / 2}, bc{(t.b.U + t.c.U) / 2, (t.b.V + t.c.V) / 2},
             ca{(t.c.U + t.a.U) / 2, (t.c.V + t.a.V) / 2};
         const int d = t.depth + 1;
@@ -102,6 +136,8 @@ PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch,
         work.push_back({ca, bc, t.c, d});
         work.push_back({ab, bc, ca, d});
     }
+    if (trace)
+        for (const auto& [key, d] : out.depth) trace->samples.push_back(toUV(key));
     return out;
 }
 
@@ -148,6 +184,35 @@ std::vector<Vec3> singularCornerPoints(const LimitSurface& s, int patch) {
         if (info.cornerExtraordinary[i] && !loopEigenstructure(info.cornerValence[i]).boundedCurvature)
             out.push_back(s.position(patch, cu[i], cv[i]));
     return out;
+}
+
+const char* toString(EpsOutcome e) {
+    switch (e) {
+        case EpsOutcome::Discarded: return "discarded (thinner than tau)";
+        case EpsOutcome::CoveredTight: return "accepted (tight: covered)";
+        case EpsOutcome::AcceptedSeed: return "accepted (seed: lfs(c) > 3r/eps)";
+        case EpsOutcome::Unproven: return "unproven (near a singular EV)";
+        case EpsOutcome::DepthCapped: return "depth cap";
+        case EpsOutcome::Split: return "split 1-to-4";
+    }
+    return "?";
+}
+
+EpsRecursionTrace traceEpsRecursion(const LimitSurface& s, const LfsOracle& lfs, const EpsSamplingOptions& o,
+                                    int patch) {
+    checkEps(o.eps);
+    if (patch < 0 || patch >= s.numPatches())
+        throw InputError("patch " + std::to_string(patch) + " is not a patch (" + std::to_string(s.numPatches()) +
+                         " patches)");
+    EpsRecursionTrace trace;
+    trace.patch = patch;
+    trace.eps = o.eps;
+    trace.criterion = o.criterion;
+    trace.tau = tauMesh(s.diameter(), o.tolExp);
+    trace.delta = singularRadius(o, s.diameter());
+    // The same call as computeEpsSampling's for this patch.
+    samplePatch(s, lfs, patch, o, trace.tau, trace.delta, o.centreLevel, nullptr, &trace);
+    return trace;
 }
 
 double singularRadius(const EpsSamplingOptions& o, double diameter) {

@@ -3,10 +3,14 @@
 // AABB trees built up front so that concurrent queries only read.
 #include "medialoop/medial/MedialAxis.h"
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
 namespace medialoop {
+
+// Which soup sets lfs(q): the nearer one (ties go to the inner soup).
+enum class LfsSide : std::int8_t { Inner = -1, Outer = 1 };
 
 // lfs(q) ~ min distance to the inner and outer soups; thread-safe const queries.
 class LfsOracle {
@@ -17,6 +21,10 @@ public:
     LfsOracle& operator=(const LfsOracle&) = delete;
     double lfs(const Vec3& q) const;
     std::vector<double> lfs(const std::vector<Vec3>& qs) const;  // parallel
+    // lfs(q) (the same value as lfs(q) above) and which soup is nearer, from the same two
+    // distance queries; SIDE is resized to QS. Parallel.
+    double lfs(const Vec3& q, LfsSide& side) const;
+    std::vector<double> lfs(const std::vector<Vec3>& qs, std::vector<LfsSide>& side) const;
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;

@@ -7,6 +7,7 @@
 namespace medialoop {
 
 class PatchBvh;
+struct SphereGrowthTrace;  // medial/SphereGrowthTrace.h
 
 enum class SphereStatus : std::uint8_t {
     Converged = 0,     // touches the surface a second time, away from the foot point
@@ -66,8 +67,11 @@ SingularProximity singularProximity(const LimitSurface& surface, int patch, doub
 // One sphere, for tests and the explorer's readout. SIDE = -1 inner, +1 outer. NEIGHBOUR: a
 // sphere of the same side at a nearby foot point, whose touch point starts the shrinking ball
 // (any converged sphere is valid; the result stays within tau of the medial radius).
+// TRACE (optional): also records every step of the search (SphereGrowthTrace.h); the sphere is
+// the same with or without it.
 MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot, int side,
-                              const MedialSphereOptions& options, const MedialSphere* neighbour = nullptr);
+                              const MedialSphereOptions& options, const MedialSphere* neighbour = nullptr,
+                              SphereGrowthTrace* trace = nullptr);
 
 // Foot points per chunk of the parallel sphere search; within a chunk each starts from its
 // predecessor's sphere, so the chunks are fixed (not the scheduler's) for reproducible output.

@@ -69,6 +69,8 @@ struct PipelineResult {
     // For viewers (PipelineParams::displayLevel): computed here so that no UI thread waits.
     std::shared_ptr<const Tessellation> display;
     std::shared_ptr<const std::vector<double>> displayLfs;  // per display vertex, with lfs
+    // Per display vertex, which MA soup sets its lfs (from the same queries as displayLfs).
+    std::shared_ptr<const std::vector<LfsSide>> displayLfsSide;
     // Per display vertex, from its stored derivatives (curvature colourings of the surface).
     std::shared_ptr<const std::vector<SurfaceCurvature>> displayCurvature;
     bool axisFromCache = false;
@@ -84,5 +86,11 @@ std::shared_ptr<const PipelineResult> runPipeline(
     const PipelineParams& params, std::shared_ptr<const PipelineResult> previous, const ProgressCallback& progress,
     const CancelToken* cancel,
     const std::function<void(std::shared_ptr<const PipelineResult>)>& onStage = {});
+
+// The options runPipeline hands the sphere search and the eps-sampling for PARAMS (DIAMETER: the
+// limit surface's D), so that a replay of one sphere or one patch (SphereGrowthTrace.h,
+// EpsRecursionTrace.h) runs exactly what the pipeline ran.
+MedialSphereOptions medialSphereOptions(const PipelineParams& params);
+EpsSamplingOptions epsSamplingOptions(const PipelineParams& params, double diameter);
 
 }  // namespace medialoop

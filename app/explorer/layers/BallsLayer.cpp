@@ -1,0 +1,143 @@
+// "balls": the medial axis transform's defining property shown with a few balls. The union
+// of all inner maximal balls is the solid; N of the inner medial spheres (converged ones),
+// chosen by core's coveringBallOrder (medial/BallSelection.h: largest first, skipping balls
+// whose centre lies in one already taken), drawn as opaque shaded spheres, so that their
+// union visibly fills out the shape as N grows. N is the panel's count slider (log scale,
+// 1..2000) or --balls N. One merged low-poly sphere mesh (fewer facets per ball the more
+// balls), so 2000 balls are one draw call.
+#include "layers/Layer.h"
+#include "PanelText.h"
+
+#include "medialoop/medial/BallSelection.h"
+#include "medialoop/mesh/ShapeGenerators.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace explorer {
+
+using namespace medialoop;
+
+namespace {
+
+constexpr int kMaxBalls = 2000;
+
+class BallsLayer final : public Layer {
+public:
+    using Layer::Layer;
+
+    // Before a GL context exists (the command line): the mesh is built by the next build().
+    bool setCount(int n) override {
+        count_ = std::clamp(n, 1, kMaxBalls);
+        dirty_ = true;
+        return true;
+    }
+
+    void build(const PipelineResult& r, const Scene&) override {
+        available = r.spheres != nullptr;
+        if (r.spheres != spheres_) {
+            spheres_ = r.spheres;
+            // Every prefix of the order is the greedy choice for that count, so the slider
+            // only takes a prefix; the order is computed once per sphere set.
+            order_ = spheres_ ? coveringBallOrder(spheres_->inner, kMaxBalls) : std::vector<int>{};
+            dirty_ = true;
+        }
+        if (dirty_) rebuildMesh();
+    }
+
+    bool bounds(glm::vec3& lo, glm::vec3& hi) const override {
+        if (!hasBounds_) return false;
+        lo = lo_;
+        hi = hi_;
+        return true;
+    }
+
+    void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
+        if (pass != DrawPass::Surfaces) return;
+        if (mesh_.empty()) return;
+        MeshStyle s;
+        s.colorMode = 1;
+        ctx.mesh(mesh_, color, opacity, s);
+    }
+
+    bool hasOpacitySlider() const override { return true; }
+
+    void panelRow(PanelContext&) override {
+        ImGui::PushID(this);
+        int n = count_;
+        // Logarithmic: 1, 10, 100 and 1000 balls each get a readable stretch of the slider.
+        if (ImGui::SliderInt("balls", &n, 1, kMaxBalls, "%d", ImGuiSliderFlags_Logarithmic) && n != count_) {
+            setCount(n);
+            rebuildMesh();
+        }
+        if (spheres_)
+            textWrapped(format("%d of %d ordered inner balls (converged; largest first, centres outside the "
+                               "balls before)", std::min(count_, int(order_.size())), int(order_.size())));
+        ImGui::PopID();
+    }
+
+    void panelStatistics(PanelContext&) override {
+        if (spheres_) textWrapped(format("medial balls shown: %d", std::min(count_, int(order_.size()))));
+    }
+
+private:
+    void rebuildMesh() {
+        dirty_ = false;
+        hasBounds_ = false;
+        const int n = std::min(count_, int(order_.size()));
+        if (!spheres_ || n <= 0) {
+            mesh_.clear();
+            return;
+        }
+        // Facets per ball: 1280 for a few, 320 for hundreds, 80 for thousands (the merged
+        // mesh stays below ~0.5 M vertices; smooth normals hide the facets).
+        const int level = n <= 60 ? 3 : n <= 400 ? 2 : 1;
+        if (level != unitLevel_) {
+            unit_ = makeIcosphere(level);
+            unitLevel_ = level;
+        }
+        std::vector<Vertex> v;
+        v.reserve(std::size_t(n) * unit_.faces.size() * 3);
+        lo_ = glm::vec3(std::numeric_limits<float>::max());
+        hi_ = -lo_;
+        for (int k = 0; k < n; ++k) {
+            const MedialSphere& s = spheres_->inner[std::size_t(order_[std::size_t(k)])];
+            const glm::vec3 c = toGlm(s.centre);
+            const float r = float(s.radius);
+            // One hue, a lightness per ball (a fixed hash of its rank), so that neighbouring
+            // balls of the union stay apart.
+            const float shade = 0.78f + 0.3f * float((k * 2654435761u) % 1000u) / 1000.0f;
+            const glm::vec4 col(glm::min(color * shade, glm::vec3(1.0f)), 1.0f);
+            for (const Tri& t : unit_.faces)
+                for (std::size_t j = 0; j < 3; ++j) {
+                    Vertex x;
+                    x.normal = glm::normalize(toGlm(unit_.points[std::size_t(t[j])]));
+                    x.pos = c + r * x.normal;
+                    x.color = col;
+                    v.push_back(x);
+                }
+            lo_ = glm::min(lo_, c - glm::vec3(r));
+            hi_ = glm::max(hi_, c + glm::vec3(r));
+        }
+        hasBounds_ = true;
+        mesh_.upload(v, GL_TRIANGLES);
+    }
+
+    std::shared_ptr<const MedialSpheres> spheres_;
+    std::vector<int> order_;  // coveringBallOrder of the inner spheres
+    int count_ = 24;
+    bool dirty_ = true;
+    TriMesh unit_;
+    int unitLevel_ = -1;
+    GpuMesh mesh_;
+    bool hasBounds_ = false;
+    glm::vec3 lo_{0.0f}, hi_{0.0f};
+};
+
+}  // namespace
+
+std::unique_ptr<Layer> makeBallsLayer(const LayerSpec& spec) { return std::make_unique<BallsLayer>(spec); }
+
+}  // namespace explorer
