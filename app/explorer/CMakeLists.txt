@@ -42,6 +42,7 @@ add_library(medialoop_explorer_lib STATIC
   ShaderProgram.cpp
   GpuMesh.cpp
   ComparisonSpec.cpp
+  ReplayControls.cpp
   LfsDifference.cpp
   CurvatureMap.cpp
   # The layers: Layer.h is the interface, Registry.cpp the table, one file per layer.

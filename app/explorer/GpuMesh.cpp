@@ -2,7 +2,23 @@
 
 #include <cstddef>
 
+#include "medialoop/mesh/ShapeGenerators.h"
+
 namespace explorer {
+
+std::vector<Vertex> unitSphereTriangles(int level) {
+    const medialoop::TriMesh ico = medialoop::makeIcosphere(level);
+    std::vector<Vertex> v;
+    v.reserve(ico.faces.size() * 3);
+    for (const medialoop::Tri& t : ico.faces)
+        for (std::size_t c = 0; c < 3; ++c) {
+            Vertex x;
+            x.pos = glm::normalize(toGlm(ico.points[std::size_t(t[c])]));
+            x.normal = x.pos;
+            v.push_back(x);
+        }
+    return v;
+}
 
 GpuMesh::~GpuMesh() { clear(); }
 

@@ -36,6 +36,10 @@ private:
     int count_ = 0;
 };
 
+// The unit sphere as an icosphere of LEVEL subdivisions, unrolled into triangles with radial
+// normals: the mesh the sphere-drawing layers scale and place with MeshStyle::model.
+std::vector<Vertex> unitSphereTriangles(int level);
+
 inline glm::vec3 toGlm(const medialoop::Vec3& v) { return glm::vec3(float(v.x()), float(v.y()), float(v.z())); }
 
 }  // namespace explorer

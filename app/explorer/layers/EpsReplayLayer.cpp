@@ -10,8 +10,8 @@
 #include "layers/Layer.h"
 #include "layers/Scene.h"
 #include "PanelText.h"
+#include "ReplayControls.h"
 
-#include "medialoop/mesh/ShapeGenerators.h"
 #include "medialoop/sampling/EpsRecursionTrace.h"
 
 #include <imgui.h>
@@ -27,7 +27,6 @@ using namespace medialoop;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr double kStepSeconds = 0.5;  // one step per half second while playing
 constexpr int kEdgeSegments = 12;     // and its outline as a polyline of this many segments a side
 
@@ -54,18 +53,7 @@ public:
 
     void build(const PipelineResult& r, const Scene&) override {
         available = r.surface && r.lfs;
-        if (sphere_.empty()) {
-            const TriMesh ico = makeIcosphere(3);
-            std::vector<Vertex> v;
-            for (const Tri& t : ico.faces)
-                for (std::size_t c = 0; c < 3; ++c) {
-                    Vertex x;
-                    x.pos = glm::normalize(toGlm(ico.points[std::size_t(t[c])]));
-                    x.normal = x.pos;
-                    v.push_back(x);
-                }
-            sphere_.upload(v, GL_TRIANGLES);
-        }
+        if (sphere_.empty()) sphere_.upload(unitSphereTriangles(3), GL_TRIANGLES);
         surface_ = r.surface;
         lfs_ = r.lfs;
         params_ = r.params;
@@ -97,15 +85,13 @@ public:
         return {};
     }
 
-    bool playing() const override { return playing_ && hasTrace_; }
+    bool playing() const override { return clock_.playing && hasTrace_; }
 
     void tick() override {
         if (!playing()) return;
-        const auto now = Clock::now();
-        if (std::chrono::duration<double>(now - lastAdvance_).count() < kStepSeconds) return;
-        lastAdvance_ = now;
+        if (!clock_.due(kStepSeconds)) return;
         if (step_ >= lastStep()) {
-            playing_ = false;
+            clock_.playing = false;
             return;
         }
         setStep(step_ + 1);
@@ -161,19 +147,7 @@ public:
             ImGui::TextDisabled(surface_ && lfs_ ? "pick a foot point or enter a patch" : "no lfs yet (run the pipeline)");
             return;
         }
-        if (ImGui::Button(playing_ ? "pause##eps-replay" : "play##eps-replay")) {
-            if (!playing_ && step_ >= lastStep()) setStep(0);
-            playing_ = !playing_;
-            lastAdvance_ = Clock::now();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("-##eps-replay") && step_ > 0) setStep(step_ - 1), playing_ = false;
-        ImGui::SameLine();
-        if (ImGui::Button("+##eps-replay") && step_ < lastStep()) setStep(step_ + 1), playing_ = false;
-        ImGui::SameLine();
-        int step = step_;
-        ImGui::SetNextItemWidth(-1);
-        if (ImGui::SliderInt("##eps-replay-step", &step, 0, lastStep(), "step %d")) setStep(step), playing_ = false;
+        replayControls("eps-replay", step_, lastStep(), clock_, [this](int k) { setStep(k); });
         for (const std::string& line : stepText()) textWrapped(line);
     }
 
@@ -212,7 +186,7 @@ private:
         key_ = key;
         trace_ = traceEpsRecursion(*surface_, *lfs_, epsSamplingOptions(params_, surface_->diameter()), patch);
         hasTrace_ = !trace_.steps.empty();
-        playing_ = false;
+        clock_.playing = false;
         if (!hasTrace_) return;
         buildLeaves();
         int step = 0;
@@ -230,7 +204,7 @@ private:
 
     void clearTrace() {
         hasTrace_ = false;
-        playing_ = false;
+        clock_.playing = false;
         key_ = Key{};
         leaves_.clear();
         leafEdges_.clear();
@@ -352,8 +326,7 @@ private:
     EpsRecursionTrace trace_;
     bool hasTrace_ = false;
     int step_ = 0;
-    bool playing_ = false;
-    Clock::time_point lastAdvance_;
+    ReplayClock clock_;
     bool hasRequest_ = false;  // --eps-patch / --eps-step
     int requestedStep_ = 0;
     std::string requestError_;

@@ -10,9 +10,9 @@
 #include "layers/Layer.h"
 #include "layers/Scene.h"
 #include "PanelText.h"
+#include "ReplayControls.h"
 
 #include "medialoop/medial/SphereGrowthTrace.h"
-#include "medialoop/mesh/ShapeGenerators.h"
 #include "medialoop/surface/PatchBvh.h"
 
 #include <imgui.h>
@@ -28,7 +28,6 @@ using namespace medialoop;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr double kStepSeconds = 0.5;  // one step per half second while playing
 
 const glm::vec3 kFootColor(1.0f, 1.0f, 0.2f);       // as the spheres layer's foot point
@@ -42,18 +41,7 @@ public:
 
     void build(const PipelineResult& r, const Scene&) override {
         available = r.surface && r.bvh && r.foot;
-        if (sphere_.empty()) {
-            const TriMesh ico = makeIcosphere(3);
-            std::vector<Vertex> v;
-            for (const Tri& t : ico.faces)
-                for (std::size_t c = 0; c < 3; ++c) {
-                    Vertex x;
-                    x.pos = glm::normalize(toGlm(ico.points[std::size_t(t[c])]));
-                    x.normal = x.pos;
-                    v.push_back(x);
-                }
-            sphere_.upload(v, GL_TRIANGLES);
-        }
+        if (sphere_.empty()) sphere_.upload(unitSphereTriangles(3), GL_TRIANGLES);
     }
 
     void picked(const PipelineResult& r, const Scene& scene) override {
@@ -95,15 +83,13 @@ public:
         return requestError_;
     }
 
-    bool playing() const override { return playing_ && hasTrace_; }
+    bool playing() const override { return clock_.playing && hasTrace_; }
 
     void tick() override {
         if (!playing()) return;
-        const auto now = Clock::now();
-        if (std::chrono::duration<double>(now - lastAdvance_).count() < kStepSeconds) return;
-        lastAdvance_ = now;
+        if (!clock_.due(kStepSeconds)) return;
         if (step_ >= lastStep()) {
-            playing_ = false;  // stays on the sphere found
+            clock_.playing = false;  // stays on the sphere found
             return;
         }
         setStep(step_ + 1);
@@ -159,19 +145,7 @@ public:
             ImGui::TextDisabled("no trace (the run has no surface search yet)");
             return;
         }
-        if (ImGui::Button(playing_ ? "pause##growth" : "play##growth")) {
-            if (!playing_ && step_ >= lastStep()) setStep(0);  // play again from the start
-            playing_ = !playing_;
-            lastAdvance_ = Clock::now();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("-##growth") && step_ > 0) setStep(step_ - 1), playing_ = false;
-        ImGui::SameLine();
-        if (ImGui::Button("+##growth") && step_ < lastStep()) setStep(step_ + 1), playing_ = false;
-        ImGui::SameLine();
-        int step = step_;
-        ImGui::SetNextItemWidth(-1);
-        if (ImGui::SliderInt("##growth-step", &step, 0, lastStep(), "step %d")) setStep(step), playing_ = false;
+        replayControls("growth", step_, lastStep(), clock_, [this](int k) { setStep(k); });
         for (const std::string& line : stepText()) textWrapped(line);
         if (method_ != MedialMethod::Smooth)
             ImGui::TextDisabled("(the smooth method's search; the run's MA is %s)", toString(method_));
@@ -207,7 +181,7 @@ private:
 
     void clearTrace() {
         hasTrace_ = false;
-        playing_ = false;
+        clock_.playing = false;
         vertex_ = -1;
         surface_.reset();
         bvh_.reset();
@@ -222,7 +196,7 @@ private:
         trace_ = SphereGrowthTrace{};
         growMedialSphere(*surface_, *bvh_, foot_, side_, options_, nullptr, &trace_);
         hasTrace_ = true;
-        playing_ = false;
+        clock_.playing = false;
         requestError_.clear();
         int step = 0;
         if (hasRequest_) {
@@ -338,8 +312,7 @@ private:
     SphereGrowthTrace trace_;
     bool hasTrace_ = false;
     int step_ = 0;
-    bool playing_ = false;
-    Clock::time_point lastAdvance_;
+    ReplayClock clock_;
     // The command line's request (--growth-side, --growth-step).
     bool hasRequest_ = false;
     int requestedStep_ = 0;

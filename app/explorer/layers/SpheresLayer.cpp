@@ -6,7 +6,6 @@
 #include "PanelText.h"
 
 #include "medialoop/medial/MedialSpheres.h"
-#include "medialoop/mesh/ShapeGenerators.h"
 
 #include <imgui.h>
 
@@ -60,18 +59,7 @@ public:
 
     void build(const PipelineResult& r, const Scene&) override {
         available = r.spheres && r.foot;
-        if (sphere_.empty()) {
-            const TriMesh ico = makeIcosphere(3);
-            std::vector<Vertex> v;
-            for (const Tri& t : ico.faces)
-                for (std::size_t c = 0; c < 3; ++c) {
-                    Vertex x;
-                    x.pos = glm::normalize(toGlm(ico.points[std::size_t(t[c])]));
-                    x.normal = x.pos;
-                    v.push_back(x);
-                }
-            sphere_.upload(v, GL_TRIANGLES);
-        }
+        if (sphere_.empty()) sphere_.upload(unitSphereTriangles(3), GL_TRIANGLES);
     }
 
     void picked(const PipelineResult& r, const Scene& scene) override {
