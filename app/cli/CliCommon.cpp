@@ -9,6 +9,7 @@
 #include <map>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -44,7 +45,20 @@ double secondsLeft(double elapsed, double fraction) {
     return elapsed * (1 - fraction) / fraction;
 }
 
-ProgressBar::ProgressBar(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO)) {}
+namespace {
+// A stage draws once it has run this long, so quick stages stay silent. Tests set
+// MEDIALOOP_PROGRESS_AFTER=0: how fast a machine is must not decide what a log shows.
+double progressAfterSeconds() {
+    const char* env = std::getenv("MEDIALOOP_PROGRESS_AFTER");
+    if (!env || !*env) return 1.0;
+    char* end = nullptr;
+    const double s = std::strtod(env, &end);
+    return (*end == '\0' && s >= 0 && s < 1e6) ? s : 1.0;
+}
+}  // namespace
+
+ProgressBar::ProgressBar(bool enabled)
+    : enabled_(enabled), tty_(isatty(STDERR_FILENO)), after_(progressAfterSeconds()) {}
 ProgressBar::~ProgressBar() { done(); }
 
 ProgressCallback ProgressBar::callback() {
@@ -63,7 +77,7 @@ void ProgressBar::draw(const std::string& stage, double fraction) {
         stageStart_ = now;
     }
     double elapsed = std::chrono::duration<double>(now - stageStart_).count();
-    if (elapsed < 1.0) return;
+    if (elapsed < after_) return;
     const double left = secondsLeft(elapsed, fraction);
     char eta[48] = "";
     if (left >= 0) std::snprintf(eta, sizeof eta, ", about %.0f s left", left);

@@ -34,7 +34,8 @@ struct Interrupted : std::runtime_error {
     Interrupted() : std::runtime_error("interrupted") {}
 };
 
-// Draws a one-line progress bar on stderr once a stage has run for a second. When stderr is
+// Draws a one-line progress bar on stderr once a stage has run for a second (or
+// $MEDIALOOP_PROGRESS_AFTER seconds). When stderr is
 // not a terminal it prints one "STAGE ..." line per slow stage, or, after
 // setProgressLines(true) (--progress), a line "medialoop: STAGE NN% (T s, about R s left)" per
 // 10 percent. Both give the time left once a stage is 5 % done (secondsLeft).
@@ -52,6 +53,7 @@ private:
     void draw(const std::string& stage, double fraction);
     bool enabled_;
     bool tty_;
+    double after_;  // seconds a stage runs before it draws (MEDIALOOP_PROGRESS_AFTER, default 1)
     std::mutex mutex_;
     std::string stage_;
     std::chrono::steady_clock::time_point stageStart_;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -207,12 +209,16 @@ TEST(AxisCli, OutputsAppearAllOrNoneWhenASignalArrivesAnyTime) {
         for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
         return names;
     };
-    reset();
-    const auto t0 = std::chrono::steady_clock::now();
-    ASSERT_EQ(std::system(run.c_str()), 0);
-    const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // The shorter of two runs: one slowed by a busy machine would put every signal too late.
+    double full = 1e9;
+    for (int run_ = 0; run_ < 2; ++run_) {
+        reset();
+        const auto t0 = std::chrono::steady_clock::now();
+        ASSERT_EQ(std::system(run.c_str()), 0);
+        full = std::min(full, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
     int stopped = 0, finished = 0;
-    for (double f : {0.2, 0.5, 0.8, 0.95}) {
+    for (double f : {0.1, 0.2, 0.5, 0.8, 0.95}) {
         reset();
         char delay[32];
         std::snprintf(delay, sizeof delay, "%.3f", f * full);
@@ -245,7 +251,11 @@ TEST(AxisCli, OutputsAppearAllOrNoneWhenASignalArrivesAnyTime) {
 // Without it a log gets at most one "STAGE ..." line per slow stage and no percentages.
 TEST(AxisCli, ProgressLinesGoToStderrAndLeaveTheJsonAlone) {
     TempDir t;
+    // Lines start once a stage has run for MEDIALOOP_PROGRESS_AFTER seconds (1 by default): at 0
+    // every stage draws, however fast the machine.
+    setenv("MEDIALOOP_PROGRESS_AFTER", "0", 1);
     const CliResult r = runCli("--json --progress axis " + kMesh + " -l 6 --no-cache -o " + t.str("o"));
+    unsetenv("MEDIALOOP_PROGRESS_AFTER");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const nlohmann::json summary = nlohmann::json::parse(r.out);
     EXPECT_TRUE(summary.contains("medial_axis")) << r.out;
@@ -270,7 +280,7 @@ TEST(AxisCli, ProgressLinesGoToStderrAndLeaveTheJsonAlone) {
         if (percent < 30 || total <= 2) continue;
         EXPECT_NEAR(std::log2(std::max(finish, 0.5) / total), 0.0, 1.0) << "at " << percent << "%\n" << r.err;
     }
-    ASSERT_GE(percents.size(), 3u) << r.err;  // the l = 6 sphere search takes seconds
+    ASSERT_GE(percents.size(), 3u) << r.err;
     for (std::size_t i = 1; i < percents.size(); ++i) EXPECT_GT(percents[i], percents[i - 1]) << r.err;
     EXPECT_EQ(percents.back(), 100) << r.err;
     for (int p : percents) EXPECT_EQ(p % 10, 0) << r.err;
