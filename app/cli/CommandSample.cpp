@@ -1,5 +1,6 @@
 #include "PipelineOptions.h"
 #include "SizeGuard.h"
+#include "medialoop/sampling/EpsSizeEstimate.h"
 #include "medialoop/sampling/EpsAnalysis.h"
 #include "medialoop/sampling/TriangleBudget.h"
 #include "medialoop/base/Errors.h"
@@ -53,6 +54,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         double estimate = 0;
         if (*triangles == 0) {
             estimate = checkEpsSamplingSize(*r, a->params.eps, a->force);
+            a->params.epsSubTriangleLimit = epsSubTriangleBudget(estimate);  // --force: none (runWithProgress)
             a->params.computeSampling = true;
             r = runWithProgress(*a, g, r);
         }
@@ -132,7 +134,7 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         checkCountLimit("--analysis-level", std::to_string(*level), 0.5 * faces * std::pow(*level, 2), "analysis points", a->force);
         if (*uniform > 0) checkCountLimit("--uniform-level", std::to_string(*uniform), faces * std::pow(*uniform, 2), "triangles", a->force);
         if (*uniform == 0) {
-            checkEpsSamplingSize(*r, a->params.eps, a->force);
+            a->params.epsSubTriangleLimit = epsSubTriangleBudget(checkEpsSamplingSize(*r, a->params.eps, a->force));
             a->params.computeSampling = true;
             r = runWithProgress(*a, g, r);
         }

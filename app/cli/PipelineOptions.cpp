@@ -61,12 +61,19 @@ std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const Glo
     a.params.evaluator = LimitSurface::parseEvaluator(a.evaluator);
     a.params.method = parseMedialMethod(a.method);
     a.params.criterion = parseEpsCriterion(a.criterion);
+    if (a.force) a.params.epsSubTriangleLimit = 0;
     ProgressBar bar(!g.quiet);
     const bool first = previous == nullptr;
     const auto earlierTimings = first ? std::vector<std::pair<std::string, double>>{} : previous->timings;
     std::shared_ptr<const PipelineResult> r = runPipeline(a.params, std::move(previous), bar.callback(), &interruptToken());
     if (r->cancelled) throw Interrupted();
     bar.done();
+    if (r->epsLimitReached) {
+        // Where lfs is near 0 on a curve: a baseline's medial axis that cuts the surface.
+        const std::string which = a.params.method == MedialMethod::Smooth ? "" : " (--method " + a.method + ")";
+        throw InputError("--eps " + formatNumber(a.params.eps) + ": " + r->error +
+                         "; a medial axis" + which + " that meets the surface does that; use --force to run anyway");
+    }
     if (!r->error.empty()) throw InputError(r->error);
     if (!first) {  // the summary's timings cover both runs
         auto all = std::make_shared<PipelineResult>(*r);

@@ -5,12 +5,14 @@
 #include "AxisTestUtil.h"
 
 #include "medialoop/mesh/ShapeGenerators.h"
+#include "medialoop/pipeline/Pipeline.h"
 #include "medialoop/sampling/EpsSizeEstimate.h"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 
 using namespace axistest;
@@ -45,11 +47,15 @@ TEST_P(EpsSizeEstimateCase, IsWithinAFactorTwoOfTheSampling) {
         o.eps = c.eps;
         o.criterion = criterion;
         const double estimate = estimateEpsTriangles(*run.surface, *run.lfs, o);
-        const double actual = double(computeEpsSampling(*run.surface, *run.lfs, o).triangles.size());
-        std::printf("%s eps %.3g, %s criterion: estimate %.0f, sampling %.0f triangles (ratio %.2f)\n", c.shape,
-                    c.eps, toString(criterion), estimate, actual, estimate / actual);
+        const EpsSampling sampling = computeEpsSampling(*run.surface, *run.lfs, o);
+        const double actual = double(sampling.triangles.size());
+        std::printf("%s eps %.3g, %s criterion: estimate %.0f, sampling %.0f triangles (ratio %.2f), %ld "
+                    "sub-triangles tested\n",
+                    c.shape, c.eps, toString(criterion), estimate, actual, estimate / actual, sampling.subTriangles);
         EXPECT_LT(estimate, 2 * actual) << toString(criterion);
         EXPECT_GT(estimate, 0.5 * actual) << toString(criterion);
+        // The budget the pipeline gives this sampling stops only runaway ones: 4x to spare here.
+        EXPECT_LT(4.0 * double(sampling.subTriangles + sampling.discarded), 16 * estimate) << toString(criterion);
     }
 }
 
@@ -85,3 +91,51 @@ TEST(EpsSizeEstimate, GrowsAsEpsToTheMinusTwoAndIsFastAndFiniteForTinyEps) {
 }
 
 }  // namespace
+
+// The sub-triangle limit (EpsSamplingOptions::maxSubTriangles) counts over all patches and
+// threads: a sampling that tests exactly N sub-triangles runs unchanged with the limit N and
+// stops, with EpsSamplingTooLarge, with N - 1, whatever the order the patches ran in.
+TEST(EpsSizeEstimate, TheSubTriangleLimitIsExactAndStopsWithItsError) {
+    const AxisRun& run = axisOf("eight400");
+    EpsSamplingOptions o;
+    o.eps = 0.5;
+    const EpsSampling free = computeEpsSampling(*run.surface, *run.lfs, o);
+    ASSERT_GT(free.subTriangles, 1000);
+    o.maxSubTriangles = free.subTriangles;
+    const EpsSampling limited = computeEpsSampling(*run.surface, *run.lfs, o);
+    EXPECT_EQ(limited.triangles, free.triangles);
+    EXPECT_EQ(limited.subTriangles, free.subTriangles);
+    o.maxSubTriangles = free.subTriangles - 1;
+    try {
+        computeEpsSampling(*run.surface, *run.lfs, o);
+        ADD_FAILURE() << "no error one below the count";
+    } catch (const EpsSamplingTooLarge& e) {
+        EXPECT_EQ(e.limit, free.subTriangles - 1);
+        EXPECT_NE(std::string(e.what()).find("lfs comes near 0"), std::string::npos) << e.what();
+    }
+    // The budget is 16x an estimate, at least 2e5: far above this sampling's count.
+    EXPECT_EQ(epsSubTriangleBudget(100), 200000);
+    EXPECT_EQ(epsSubTriangleBudget(1e6), 16000000);
+    EXPECT_GT(epsSubTriangleBudget(std::numeric_limits<double>::infinity()), 1000000000000L);
+}
+
+// The pipeline stops a sampling at params.epsSubTriangleLimit and says so in its result.
+TEST(EpsSizeEstimate, ThePipelineReportsTheLimit) {
+    mltest::TempDir tmp;
+    PipelineParams p;
+    p.meshPath = asset("eight400.off");
+    p.level = 3;
+    p.cacheDir = tmp.str("cache");
+    p.epsSubTriangleLimit = 100;
+    const auto r = runPipeline(p, nullptr, {}, nullptr);
+    EXPECT_TRUE(r->epsLimitReached);
+    EXPECT_FALSE(r->eps);
+    EXPECT_NE(r->error.find("limit of 100 sub-triangles"), std::string::npos) << r->error;
+    EXPECT_TRUE(r->lfs) << "the stages before it stay";
+    p.epsSubTriangleLimit = PipelineParams::kEpsLimitFromEstimate;
+    const auto ok = runPipeline(p, r, {}, nullptr);
+    EXPECT_TRUE(ok->error.empty()) << ok->error;
+    EXPECT_FALSE(ok->epsLimitReached);
+    ASSERT_TRUE(ok->eps);
+    EXPECT_GT(ok->eps->subTriangles, 100);
+}

@@ -8,6 +8,7 @@
 #include "medialoop/base/Errors.h"
 #include "medialoop/medial/PointBaselines.h"
 #include "medialoop/pipeline/Pipeline.h"
+#include "medialoop/mesh/MeshIO.h"
 #include "medialoop/mesh/ShapeGenerators.h"
 
 #include <gtest/gtest.h>
@@ -126,4 +127,40 @@ TEST(PointBaselines, PipelineMethodRunsTheBaselineOnTheSameFootPoints) {
     EXPECT_EQ(parseMedialMethod("shrinking-points"), MedialMethod::ShrinkingPoints);
     EXPECT_THROW(parseMedialMethod("power-crust"), InputError);
     EXPECT_FALSE(std::filesystem::exists(tmp.str("cache"))) << "baselines are not cached";
+}
+
+// Foot points on a flat face are coplanar up to round-off: the Delaunay slivers between them
+// have circumcentres far along the normal (1e15 on this prism at l = 2, before they were
+// dropped). Such a "pole" put an inner sphere outside the shape, its soup through the surface,
+// lfs = 0 along a curve, and the eps-sampling on it ran for hours.
+TEST(PointBaselines, FlatFacesGiveNoSliverPoles) {
+    const TriMesh cross = makeCrossPrism(0.5, 0.8);
+    for (int level : {2, 3, 4}) {
+        SCOPED_TRACE("level " + std::to_string(level));
+        const AxisRun run = runAxis(cross, level);
+        const double D = run.surface->diameter();
+        const MedialSpheres poles = voronoiPoles(run.foot, D);
+        int bounded = 0;
+        for (std::size_t i = 0; i < run.foot.vertices.size(); ++i) {
+            const MedialSphere& b = poles.inner[i];
+            if (b.status == SphereStatus::Unbounded) continue;
+            ++bounded;
+            EXPECT_LE(b.radius, D) << "foot point " << i;  // an inner ball fits in the shape
+            EXPECT_GE(nearestSample(run.foot, b.centre, i), b.radius * (1 - 1e-9)) << "foot point " << i;
+        }
+        EXPECT_GT(bounded, int(run.foot.vertices.size()) * 9 / 10);
+    }
+    TempDir tmp;
+    const std::string path = tmp.str("cross.obj");
+    writeObj(path, cross);
+    PipelineParams p;
+    p.meshPath = path;
+    p.level = 2;
+    p.method = MedialMethod::VoronoiPoles;
+    p.useCache = false;
+    const auto r = runPipeline(p, nullptr, {}, nullptr);
+    ASSERT_TRUE(r->error.empty()) << r->error;
+    ASSERT_TRUE(r->eps);
+    EXPECT_LT(r->eps->subTriangles, 20000) << "the sampling of lfs near 0 along a curve runs to its depth cap";
+    EXPECT_EQ(r->eps->depthCapped, 0);
 }

@@ -125,7 +125,7 @@ protected:
     static void SetUpTestSuite() {
         fs::create_directories(out());
         writeObj((out() / "cuboid.obj").string(), makeCuboid(2, 1, 1));
-        writeObj((out() / "cross.obj").string(), crossPrism());
+        writeObj((out() / "cross.obj").string(), makeCrossPrism(0.5, 0.8));
         writeObj((out() / "bipyramid8.obj").string(), bipyramid8());
         writeObj((out() / "torus.obj").string(), makeTorus(3, 1, 24, 12));
         // A mesh file for the overlay: the cuboid's limit surface as a coarse uniform
@@ -146,28 +146,6 @@ protected:
         std::ofstream f(out() / name);
         f << "{\"target\": " << target << ", \"distance\": " << dist << ", \"yaw\": " << yaw
           << ", \"pitch\": " << pitch << ", \"fov_deg\": 35, \"scene_radius\": 2.0}\n";
-    }
-
-    // Plus-shaped prism (arms 1.5 long, 1 wide, 0.8 high): four concave edges, so its
-    // limit surface has an outer medial axis (sheets along the diagonals).
-    static TriMesh crossPrism() {
-        const double a = 0.5, b = 1.5, h = 0.8;
-        const double poly[12][2] = {{a, -a}, {b, -a}, {b, a},   {a, a},   {a, b},   {-a, b},
-                                    {-a, a}, {-b, a}, {-b, -a}, {-a, -a}, {-a, -b}, {a, -b}};
-        TriMesh m;
-        for (double z : {-h / 2, h / 2})
-            for (const auto& p : poly) m.points.emplace_back(p[0], p[1], z);
-        m.points.emplace_back(0, 0, -h / 2);
-        m.points.emplace_back(0, 0, h / 2);
-        const int n = 12, cb = 24, ct = 25;
-        for (int i = 0; i < n; ++i) {
-            const int j = (i + 1) % n;
-            m.faces.push_back({i, j, n + j});
-            m.faces.push_back({i, n + j, n + i});
-            m.faces.push_back({ct, n + i, n + j});
-            m.faces.push_back({cb, j, i});
-        }
-        return m;
     }
 
     // Eight equator vertices (valence 4, bounded curvature) and two apexes of valence 8

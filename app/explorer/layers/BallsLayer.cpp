@@ -14,7 +14,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <limits>
 
 namespace explorer {
 
@@ -47,12 +46,8 @@ public:
         if (dirty_) rebuildMesh();
     }
 
-    bool bounds(glm::vec3& lo, glm::vec3& hi) const override {
-        if (!hasBounds_) return false;
-        lo = lo_;
-        hi = hi_;
-        return true;
-    }
+    // No bounds: the union of balls reconstructs the shape, which the surface frames, and a
+    // baseline's stray ball (a sliver's pole) must not push the camera away from it.
 
     void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
         if (pass != DrawPass::Surfaces) return;
@@ -85,7 +80,6 @@ public:
 private:
     void rebuildMesh() {
         dirty_ = false;
-        hasBounds_ = false;
         const int n = std::min(count_, int(order_.size()));
         if (!spheres_ || n <= 0) {
             mesh_.clear();
@@ -100,8 +94,6 @@ private:
         }
         std::vector<Vertex> v;
         v.reserve(std::size_t(n) * unit_.faces.size() * 3);
-        lo_ = glm::vec3(std::numeric_limits<float>::max());
-        hi_ = -lo_;
         for (int k = 0; k < n; ++k) {
             const MedialSphere& s = spheres_->inner[std::size_t(order_[std::size_t(k)])];
             const glm::vec3 c = toGlm(s.centre);
@@ -118,10 +110,7 @@ private:
                     x.color = col;
                     v.push_back(x);
                 }
-            lo_ = glm::min(lo_, c - glm::vec3(r));
-            hi_ = glm::max(hi_, c + glm::vec3(r));
         }
-        hasBounds_ = true;
         mesh_.upload(v, GL_TRIANGLES);
     }
 
@@ -132,8 +121,6 @@ private:
     TriMesh unit_;
     int unitLevel_ = -1;
     GpuMesh mesh_;
-    bool hasBounds_ = false;
-    glm::vec3 lo_{0.0f}, hi_{0.0f};
 };
 
 }  // namespace

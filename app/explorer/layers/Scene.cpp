@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -129,6 +130,8 @@ void Scene::rebuild(const PipelineResult& r, std::shared_ptr<const PipelineResul
     for (const auto& l : layers_) {
         glm::vec3 a, b;
         if (!l->bounds(a, b)) continue;
+        // A NaN or infinite corner (a corrupt overlay file) would leave the camera nowhere.
+        if (!std::isfinite(a.x + a.y + a.z + b.x + b.y + b.z)) continue;
         blo = glm::min(blo, a);
         bhi = glm::max(bhi, b);
         any = true;

@@ -76,8 +76,13 @@ MedialSpheres voronoiPoles(const Tessellation& foot, double diameter, const Prog
             const bool hullVertex = onHull[i];
             for (const Vec3& cc : centres[i]) {
                 const double side = (cc - p).dot(nrm), d = (cc - p).norm();
-                if (side < 0 && d > bestIn) bestIn = d, poleIn = cc;
-                if (side > 0 && d > bestOut) bestOut = d, poleOut = cc;
+                // Foot points on a flat region are coplanar up to round-off: the slivers between
+                // them have circumcentres anywhere along the normal (1e15 away on a prism at
+                // l = 2). An inner ball lies inside the surface, so its radius is below D; an
+                // outer one beyond the unbounded radius is one.
+                if (!std::isfinite(d)) continue;
+                if (side < 0 && d > bestIn && d <= diameter) bestIn = d, poleIn = cc;
+                if (side > 0 && d > bestOut && d < kUnboundedRadiusFactor * diameter) bestOut = d, poleOut = cc;
             }
             auto sphere = [&](const Vec3& c, double d, const Vec3& dir) {
                 if (d <= 0) return unbounded(p, dir, diameter);

@@ -28,6 +28,28 @@ TriMesh makeTorus(double R, double r, int nu, int nv) {
     return m;
 }
 
+TriMesh makeCrossPrism(double halfWidth, double height) {
+    if (!(halfWidth > 0 && height > 0) || !std::isfinite(halfWidth * height))
+        throw InputError("cross prism sizes must be positive");
+    const double a = halfWidth, b = 3 * halfWidth, h = height;
+    const double poly[12][2] = {{a, -a}, {b, -a}, {b, a},   {a, a},   {a, b},   {-a, b},
+                                {-a, a}, {-b, a}, {-b, -a}, {-a, -a}, {-a, -b}, {a, -b}};
+    TriMesh m;
+    for (double z : {-h / 2, h / 2})
+        for (const auto& p : poly) m.points.emplace_back(p[0], p[1], z);
+    m.points.emplace_back(0, 0, -h / 2);
+    m.points.emplace_back(0, 0, h / 2);
+    const int n = 12, bottom = 24, top = 25;
+    for (int i = 0; i < n; ++i) {
+        const int j = (i + 1) % n;
+        m.faces.push_back({i, j, n + j});
+        m.faces.push_back({i, n + j, n + i});
+        m.faces.push_back({top, n + i, n + j});
+        m.faces.push_back({bottom, j, i});
+    }
+    return m;
+}
+
 TriMesh makeCuboid(double sx, double sy, double sz) {
     if (!(sx > 0 && sy > 0 && sz > 0)) throw InputError("cuboid sizes must be positive");
     TriMesh m;

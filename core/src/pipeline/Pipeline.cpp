@@ -2,6 +2,7 @@
 #include "medialoop/base/Parameters.h"
 #include "medialoop/base/Geometry.h"
 #include "medialoop/sampling/EpsSampling.h"
+#include "medialoop/sampling/EpsSizeEstimate.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/medial/MedialAxisCache.h"
 #include "medialoop/surface/PatchBvh.h"
@@ -194,8 +195,13 @@ std::shared_ptr<const PipelineResult> runPipeline(
             if (sameEps) res->eps = prev->eps;
             else {
                 timed("eps sampling", [&] {
-                    res->eps = std::make_shared<EpsSampling>(computeEpsSampling(
-                        *res->surface, *res->lfs, epsSamplingOptions(params, res->surface->diameter()), progress, cancel));
+                    EpsSamplingOptions o = epsSamplingOptions(params, res->surface->diameter());
+                    o.maxSubTriangles =
+                        params.epsSubTriangleLimit == PipelineParams::kEpsLimitFromEstimate
+                            ? epsSubTriangleBudget(estimateEpsTriangles(*res->surface, *res->lfs, o, cancel))
+                            : std::max(params.epsSubTriangleLimit, 0L);
+                    res->eps = std::make_shared<EpsSampling>(
+                        computeEpsSampling(*res->surface, *res->lfs, o, progress, cancel));
                 });
             }
         }
@@ -217,6 +223,9 @@ std::shared_ptr<const PipelineResult> runPipeline(
         }
     } catch (const Cancelled& e) {
         res->cancelled = true;
+        res->error = e.what();
+    } catch (const EpsSamplingTooLarge& e) {
+        res->epsLimitReached = true;
         res->error = e.what();
     } catch (const InputError& e) {
         res->error = e.what();

@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <set>
@@ -46,9 +47,10 @@ double minHeight(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 // TRACE (optional, the replay of EpsRecursionTrace.h) records what the recursion computes
 // anyway; its only extra work is keeping the tight test's bounds.
+// TESTED (optional) counts sub-triangles over all patches, against o.maxSubTriangles.
 PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch, const EpsSamplingOptions& o,
                          double tau, double delta, int centreLevel, const CancelToken* cancel,
-                         EpsRecursionTrace* trace = nullptr) {
+                         EpsRecursionTrace* trace = nullptr, std::atomic<long>* tested = nullptr) {
     PatchSamples out;
     const std::vector<Vec3> singular = singularCornerPoints(s, patch);
     auto withinDelta = [&](const Vec3& c, double r) {
@@ -92,6 +94,8 @@ PatchSamples samplePatch(const LimitSurface& s, const LfsOracle& lfs, int patch,
             continue;
         }
         ++out.subTriangles;
+        if (tested && o.maxSubTriangles > 0 && tested->fetch_add(1, std::memory_order_relaxed) >= o.maxSubTriangles)
+            throw EpsSamplingTooLarge(o.maxSubTriangles);
         // Tight: the certified cover (Eq. T) or, failing it, the seed's Eq. (3.13), so that the
         // tight criterion accepts every sub-patch the seed's accepts (never more samples).
         if (o.criterion == EpsCriterion::Tight) {
@@ -168,6 +172,11 @@ TriMesh EpsSampling::mesh() const {
     return m;
 }
 
+EpsSamplingTooLarge::EpsSamplingTooLarge(long limit_)
+    : InputError("the eps-sampling stopped at its limit of " + std::to_string(limit_) +
+                 " sub-triangles: lfs comes near 0 on part of the surface"),
+      limit(limit_) {}
+
 const char* toString(EpsCriterion c) { return c == EpsCriterion::Seed ? "seed" : "tight"; }
 
 EpsCriterion parseEpsCriterion(const std::string& name) {
@@ -230,10 +239,11 @@ EpsSampling computeEpsSampling(const LimitSurface& s, const LfsOracle& lfs,
 
     // 1. Adaptive splitting, one independent worklist per patch (gather/scatter).
     std::vector<PatchSamples> per(K);
+    std::atomic<long> tested{0};
     {
         StageProgress stage("eps sampling", K, progress, cancel);
         tbb::parallel_for(0, K, [&](int k) {
-            per[k] = samplePatch(s, lfs, k, o, tau, delta, o.centreLevel, cancel);
+            per[k] = samplePatch(s, lfs, k, o, tau, delta, o.centreLevel, cancel, nullptr, &tested);
             stage.step();
         });
         stage.finish();

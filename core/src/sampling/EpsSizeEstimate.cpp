@@ -37,6 +37,11 @@ std::vector<Vec3> singularLimitPoints(const LimitSurface& s) {
 
 }  // namespace
 
+long epsSubTriangleBudget(double estimate) {
+    const double budget = std::max(16 * estimate, 2e5);
+    return budget < 1e18 ? long(budget) : long(1e18);
+}
+
 double estimateEpsTriangles(const LimitSurface& s, const LfsOracle& lfs, const EpsSamplingOptions& o,
                             const CancelToken* cancel) {
     checkEps(o.eps);

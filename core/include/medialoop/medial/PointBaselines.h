@@ -7,6 +7,8 @@
 // - Voronoi poles (Amenta, Choi, Kolluri 2001; the core of power crust): the Voronoi vertices
 //   of a sample farthest from it on the inner (-n) and the outer (+n) side, from CGAL's 3D
 //   Delaunay triangulation; a sample on the convex hull has an unbounded outer Voronoi cell.
+//   Circumcentres of slivers (coplanar samples) farther than D inside, or than the unbounded
+//   radius outside, are not poles.
 // - Shrinking ball on points (Ma, Bae, Choi, Ruan 2012): the ball tangent at the sample
 //   shrinks until no other sample lies inside, nearest samples from a CGAL kd-tree.
 // Their spheres are empty of SAMPLES only: the surface between samples may cut them.

@@ -13,6 +13,12 @@ TriMesh makeTorus(double R, double r, int nu, int nv);
 // six are extraordinary (valence 4). The seed's CUBOID.
 TriMesh makeCuboid(double sx, double sy, double sz);
 
+// Plus-shaped prism, arms 3 * HALF_WIDTH long from the centre and 2 * HALF_WIDTH wide, HEIGHT
+// high, capped by fans around one centre vertex per cap (valence 12: singular): four concave
+// edges give the limit surface an outer medial axis, and its flat faces put coplanar foot
+// points in the Voronoi baselines' way. (half width 0.5, height 0.8: the explorer tests' cross.)
+TriMesh makeCrossPrism(double halfWidth, double height);
+
 // Icosahedron split LEVEL times at edge midpoints, vertices on the unit sphere.
 TriMesh makeIcosphere(int level);
 

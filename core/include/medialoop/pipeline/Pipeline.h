@@ -49,6 +49,10 @@ struct PipelineParams {
     RadiusSearch search = RadiusSearch::ShrinkingBall;
     MedialMethod method = MedialMethod::Smooth;
     int displayLevel = 0;     // > 0: also a tessellation at this level and lfs at its vertices
+    // Sub-triangles the eps-sampling may test (EpsSamplingOptions::maxSubTriangles): > 0 this
+    // many, 0 no limit, kEpsLimitFromEstimate the budget of its size estimate (EpsSizeEstimate.h).
+    long epsSubTriangleLimit = kEpsLimitFromEstimate;
+    static constexpr long kEpsLimitFromEstimate = -1;
 };
 
 // Immutable snapshot: fields are filled stage by stage; a null field is not (yet) computed.
@@ -77,6 +81,7 @@ struct PipelineResult {
     std::vector<std::pair<std::string, double>> timings;  // stage -> seconds, in order
     std::string error;        // set when a stage failed (e.g. the mesh's validation message)
     bool cancelled = false;   // stopped by its CancelToken (error then says so too)
+    bool epsLimitReached = false;  // the eps-sampling hit params.epsSubTriangleLimit (error says so)
     bool finished = false;    // all requested stages done (or failed)
 };
 

@@ -5,6 +5,7 @@
 // (sup over the sub-patch of d(p, corners) - eps lfs(p) < 0, certified; docs/EPS_CRITERION.md).
 // The samples are triangulated per patch by a constrained Delaunay triangulation with the
 // shared control edges as constraints.
+#include "medialoop/base/Errors.h"
 #include "medialoop/medial/LfsOracle.h"
 #include "medialoop/sampling/CoveringRadius.h"
 #include "medialoop/surface/PatchSampleGrid.h"
@@ -30,6 +31,17 @@ struct EpsSamplingOptions {
     // delta of such a vertex's limit point is left unproven (counted) instead of split, so the
     // result is an eps-sample outside the disks of radius delta around them. 0: 1000 tau_mesh.
     double singularRadius = 0;
+    // Sub-triangles the whole sampling may test (0: no limit). Where lfs comes near 0 on a
+    // curve (a baseline's medial axis that cuts the surface) the recursion would run to
+    // maxDepth along it, 4^20 sub-triangles per patch: past the limit it stops with
+    // EpsSamplingTooLarge instead of running for hours (epsSubTriangleBudget, EpsSizeEstimate.h).
+    long maxSubTriangles = 0;
+};
+
+// Thrown by computeEpsSampling when OPTIONS.maxSubTriangles is exceeded.
+struct EpsSamplingTooLarge : InputError {
+    explicit EpsSamplingTooLarge(long limit);
+    long limit;
 };
 
 struct EpsSample {

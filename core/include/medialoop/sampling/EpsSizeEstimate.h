@@ -16,6 +16,13 @@ namespace medialoop {
 // eps = 0.25: 418k triangles in 30 s), so the limit is a run of about two minutes.
 inline constexpr double kEpsTriangleLimit = 2e6;
 
+// The sub-triangles an eps-sampling estimated at ESTIMATE triangles may test before it is
+// stopped (EpsSamplingOptions::maxSubTriangles): it tests about 1.2 per triangle it outputs
+// and the estimate is within 2x, so 16x the estimate (at least 2e5, a few seconds) only stops
+// a recursion that lfs near 0 sends to its depth cap, which the estimate's coarse
+// tessellation cannot see.
+long epsSubTriangleBudget(double estimate);
+
 // The expected number of triangles of computeEpsSampling(SURFACE, LFS, OPTIONS), within a
 // factor of about 2 (tests/axis/test_eps_size_estimate.cpp); never below one per patch. May
 // be +inf (eps = 1e-300). Checks CANCEL.
