@@ -7,6 +7,7 @@
 #include "medialoop/io/ResultIO.h"
 #include "medialoop/mesh/MeshIO.h"
 #include "medialoop/sampling/EpsAnalysis.h"
+#include "medialoop/sampling/EpsSizeEstimate.h"
 #include "medialoop/sampling/LfsRemesh.h"
 #include "medialoop/sampling/TriangleBudget.h"
 
@@ -93,6 +94,11 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         o.certify = !*noCertify;
         o.maxRounds = *rounds;
         o.singularRadius = a->params.delta * r->surface->diameter();
+        // The remesh has about the tight eps-sampling's size: the same refusal and, against
+        // lfs near 0 between the estimate's points, the same budget (EpsSizeEstimate.h).
+        if (*triangles > 0) o.maxTriangles = epsSubTriangleBudget(double(*triangles));
+        else o.maxTriangles = epsSubTriangleBudget(checkEpsSamplingSize(*r, a->params.eps, a->force));
+        if (a->force) o.maxTriangles = 0;
         ProgressBar bar(!g.quiet);
         // The closest-point structure: the pipeline's, or built here when the medial axis came from the cache.
         std::shared_ptr<const PatchBvh> bvh = r->bvh;
@@ -102,14 +108,18 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         // The remeshing alone (all Mesh_3 runs of a budget fit), without the pipeline and the
         // analysis: what the benchmark compares with the sampling's and the rates' stage times.
         const auto t0 = std::chrono::steady_clock::now();
-        if (*triangles > 0) {
-            RemeshBudgetFit fit = fitRemeshBudget(*bvh, *r->lfs, *triangles, o, bar.callback(), &interruptToken());
-            nlohmann::json probes = nlohmann::json::array();
-            for (const auto& [s, n] : fit.probes) probes.push_back({{"size_scale", s}, {"triangles", n}});
-            budget = {{"target", *triangles}, {"probes", probes}};
-            m = std::move(fit.remesh);
-        } else {
-            m = remeshLimitSurface(*bvh, *r->lfs, o, bar.callback(), &interruptToken());
+        try {
+            if (*triangles > 0) {
+                RemeshBudgetFit fit = fitRemeshBudget(*bvh, *r->lfs, *triangles, o, bar.callback(), &interruptToken());
+                nlohmann::json probes = nlohmann::json::array();
+                for (const auto& [s, n] : fit.probes) probes.push_back({{"size_scale", s}, {"triangles", n}});
+                budget = {{"target", *triangles}, {"probes", probes}};
+                m = std::move(fit.remesh);
+            } else {
+                m = remeshLimitSurface(*bvh, *r->lfs, o, bar.callback(), &interruptToken());
+            }
+        } catch (const RemeshTooLarge& e) {
+            throw InputError(e.what() + lfsNearZeroHint(*a));
         }
         const double remeshSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const TriMesh mesh = m.vertices.mesh();

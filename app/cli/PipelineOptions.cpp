@@ -54,6 +54,12 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
 
 void addCriterionOption(CLI::App* sub, PipelineArgs& a) { addCriterionOption(sub, a.criterion); }
 
+std::string lfsNearZeroHint(const PipelineArgs& a) {
+    // lfs near 0 along a curve: a baseline's medial axis that cuts the surface.
+    const std::string which = a.params.method == MedialMethod::Smooth ? "" : " (--method " + a.method + ")";
+    return "; a medial axis" + which + " that meets the surface does that; use --force to run anyway";
+}
+
 std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g,
                                                       std::shared_ptr<const PipelineResult> previous) {
     a.params.useCache = !a.noCache;
@@ -68,12 +74,7 @@ std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const Glo
     std::shared_ptr<const PipelineResult> r = runPipeline(a.params, std::move(previous), bar.callback(), &interruptToken());
     if (r->cancelled) throw Interrupted();
     bar.done();
-    if (r->epsLimitReached) {
-        // Where lfs is near 0 on a curve: a baseline's medial axis that cuts the surface.
-        const std::string which = a.params.method == MedialMethod::Smooth ? "" : " (--method " + a.method + ")";
-        throw InputError("--eps " + formatNumber(a.params.eps) + ": " + r->error +
-                         "; a medial axis" + which + " that meets the surface does that; use --force to run anyway");
-    }
+    if (r->epsLimitReached) throw InputError("--eps " + formatNumber(a.params.eps) + ": " + r->error + lfsNearZeroHint(a));
     if (!r->error.empty()) throw InputError(r->error);
     if (!first) {  // the summary's timings cover both runs
         auto all = std::make_shared<PipelineResult>(*r);

@@ -21,6 +21,10 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps);
 // --criterion seed|tight, for the commands that run the eps-sampling.
 void addCriterionOption(CLI::App* sub, PipelineArgs& a);
 
+// "; a medial axis (--method M) that meets the surface does that; use --force to run anyway":
+// the end of the line for a stage stopped at its budget where lfs comes near 0.
+std::string lfsNearZeroHint(const PipelineArgs& a);
+
 // Runs the pipeline with a progress bar, reusing the stages of PREVIOUS (then the mesh's
 // warnings, already printed, are not repeated); throws InputError with the stage's message.
 std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const GlobalOptions& g,

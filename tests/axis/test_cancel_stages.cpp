@@ -1,7 +1,7 @@
 // Every long stage stops within a second of its CancelToken being set from another thread,
 // mid-way: the sphere search, the patch sample grid behind the closest-point certification,
-// the uniform tessellation, the eps-sampling recursion and its triangulation, and the
-// analysis. Each stage runs in a worker thread; the test thread waits until the stage's
+// the uniform tessellation, the eps-sampling recursion and its triangulation, CGAL's Delaunay
+// refinement of the remesh, and the analysis. Each stage runs in a worker thread; the test thread waits until the stage's
 // progress shows it is under way (a fraction past its start), cancels, and times the return.
 #include "AxisTestUtil.h"
 
@@ -9,6 +9,7 @@
 #include "medialoop/mesh/ShapeGenerators.h"
 #include "medialoop/sampling/EpsAnalysis.h"
 #include "medialoop/sampling/EpsSampling.h"
+#include "medialoop/sampling/LfsRemesh.h"
 
 #include <gtest/gtest.h>
 
@@ -120,6 +121,16 @@ TEST(CancelStages, EpsTriangulation) {
     expectStopsWithinOneSecond(cancelMidway("triangulation", 0.0, 0.0, [&](const ProgressCallback& p, const CancelToken* c) {
         computeEpsSampling(*run.surface, *run.lfs, o, p, c);
     }));
+}
+
+TEST(CancelStages, RemeshDelaunayRefinement) {
+    const AxisRun& run = eightAxis();
+    RemeshOptions o;
+    o.eps = 0.05;  // ~0.5 M facets: CGAL's refinement alone runs for minutes
+    expectStopsWithinOneSecond(cancelMidway("remesh: Delaunay refinement (round 1)", 0.0, 1.0,
+                                            [&](const ProgressCallback& p, const CancelToken* c) {
+                                                remeshLimitSurface(*run.bvh, *run.lfs, o, p, c);
+                                            }));
 }
 
 TEST(CancelStages, Analysis) {

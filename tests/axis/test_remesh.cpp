@@ -111,6 +111,27 @@ TEST(RemeshRounds, RefineWhereTheCertificateFails) {
     EXPECT_LT(m.vertices.triangles.size(), remeshLimitSurface(*run.bvh, *run.lfs, o).vertices.triangles.size());
 }
 
+// RemeshOptions::maxTriangles stops CGAL's refinement from inside (it takes no budget): far
+// below the mesh's size it throws RemeshTooLarge, twice above it changes nothing.
+TEST(RemeshLimit, StopsTheRefinementAndLeavesALargerOneAlone) {
+    const AxisRun& run = axisOf("eight400");
+    RemeshOptions o;
+    o.eps = 0.5;
+    const Remesh free = remeshLimitSurface(*run.bvh, *run.lfs, o);
+    const long n = long(free.vertices.triangles.size());
+    ASSERT_GT(n, 1000);
+    o.maxTriangles = 2 * n;
+    const Remesh limited = remeshLimitSurface(*run.bvh, *run.lfs, o);
+    EXPECT_EQ(limited.vertices.triangles, free.vertices.triangles);
+    o.maxTriangles = n / 10;
+    try {
+        remeshLimitSurface(*run.bvh, *run.lfs, o);
+        ADD_FAILURE() << "a tenth of the mesh's size did not stop it";
+    } catch (const RemeshTooLarge& e) {
+        EXPECT_NE(std::string(e.what()).find("lfs comes near 0"), std::string::npos) << e.what();
+    }
+}
+
 TEST(RemeshOptionsCheck, RejectsBadParameters) {
     const AxisRun& run = axisOf("torus");
     RemeshOptions o;

@@ -52,7 +52,7 @@ TEST(RemeshCli, BadParametersFailWithOneLineAndWriteNothing) {
     const fs::path err = t.path / "err.txt";
     for (const std::string args : {"--eps 0", "--eps 1 --triangles 100", "--eps 1 --facet-angle 40",
                                    "--triangles 0", "--eps 1 --domain-level 40", "--triangles 100 --size-scale 0.3",
-                                   "--eps 1 --rounds 0", "--triangles 3000 --no-certify"}) {
+                                   "--eps 1 --rounds 0", "--triangles 3000 --no-certify", "--eps 0.001"}) {
         EXPECT_EQ(runQuiet("remesh " + kEight + " -l 3 " + args + t.cache() + " -o " + t.str("o"), err), 2) << args;
         const std::vector<std::string> msg = lines(slurp(err));
         ASSERT_EQ(msg.size(), 1u) << slurp(err);

@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/repair.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedral_mesh_domain_3.h>
@@ -25,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 
 namespace medialoop {
@@ -90,6 +92,20 @@ private:
 // facets at the disk's rim follow lfs), elsewhere at
 // least floorSize (a guard against endless refinement). Mesh_3 asks it at the surface
 // Delaunay balls' centres.
+// CGAL's Delaunay refinement takes no cancel token and no budget, but asks the size field at
+// every facet it considers: the field counts the queries (sequential, so the count is
+// deterministic) and throws from inside the refinement on cancellation or past the budget.
+struct RefinementGuard {
+    const CancelToken* cancel = nullptr;
+    long queries = 0;
+    long maxQueries = 0;  // 0: no budget
+    void tick() {
+        ++queries;
+        if (cancel && (queries & 255) == 0 && cancel->cancelled()) throw Cancelled();
+        if (maxQueries > 0 && queries > maxQueries) throw RemeshTooLarge(maxQueries);
+    }
+};
+
 struct LfsSizeField {
     using FT = K::FT;
     using Point_3 = Point3;
@@ -98,6 +114,7 @@ struct LfsSizeField {
     const std::vector<Vec3>* singular;
     const SizeRefinements* refinements;
     double scale, minSize, maxSize, floorSize, delta, fraction;
+    RefinementGuard* guard;
     double size(const Point_3& p) const {
         const Vec3 x = toVec(p);
         double lower = floorSize;
@@ -105,7 +122,10 @@ struct LfsSizeField {
             if ((x - e).norm() < 0.5 * delta) lower = minSize;
         return std::clamp(scale * refinements->at(p) * lfs->lfs(x), lower, maxSize);
     }
-    FT operator()(const Point_3& p, const int, const Index&) const { return fraction * size(p); }
+    FT operator()(const Point_3& p, const int, const Index&) const {
+        guard->tick();
+        return fraction * size(p);
+    }
 };
 
 double smallestAngleDeg(const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -122,8 +142,11 @@ void finishRemesh(const PatchBvh& bvh, SurfaceMesh& sm, double D, int tolExp, Re
     RemeshQuality& q = out.quality;
     q = {};
     q.closed = CGAL::is_closed(sm);
-    q.manifold = true;
-    for (auto v : sm.vertices()) q.manifold &= !PMP::is_non_manifold_vertex(v, sm);
+    // One pass over the mesh: is_non_manifold_vertex per vertex scans every halfedge (hours at
+    // 600k facets).
+    std::vector<SurfaceMesh::Halfedge_index> pinched;
+    PMP::non_manifold_vertices(sm, std::back_inserter(pinched));
+    q.manifold = pinched.empty();
     if (q.closed && !PMP::is_outward_oriented(sm)) PMP::reverse_face_orientations(sm);
     q.outward = q.closed && PMP::is_outward_oriented(sm);
 
@@ -174,6 +197,10 @@ double defaultRemeshSizeScale(const RemeshOptions& o) {
     return o.certify ? 0.8 * o.eps : 0.9 * o.eps / (1 + o.eps);
 }
 
+RemeshTooLarge::RemeshTooLarge(long sizeQueries)
+    : InputError("remesh: the Delaunay refinement stopped at its limit of " + std::to_string(sizeQueries) +
+                 " size queries: lfs comes near 0 on part of the surface") {}
+
 Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const RemeshOptions& o,
                           const ProgressCallback& progress, const CancelToken* cancel) {
     checkEps(o.eps);
@@ -217,10 +244,11 @@ Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const Remes
 
     for (int round = 1;; ++round) {
         StageProgress stage("remesh: Delaunay refinement (round " + std::to_string(round) + ")", 2, progress, cancel);
-        const LfsSizeField size{&lfs, &singular, &refinements, out.sizeScale, minSize, maxSize, floorSize, delta, 1.0};
-        const LfsSizeField distance{&lfs,     &singular, &refinements, out.sizeScale,
-                                    minSize,  maxSize,   floorSize,    delta,
-                                    o.distanceFraction};
+        RefinementGuard guard{cancel, 0, o.maxTriangles > 0 ? kSizeQueriesPerTriangle * o.maxTriangles : 0};
+        const LfsSizeField size{&lfs,    &singular, &refinements, out.sizeScale, minSize,
+                                maxSize, floorSize, delta,        1.0,           &guard};
+        const LfsSizeField distance{&lfs,    &singular, &refinements, out.sizeScale,       minSize,
+                                    maxSize, floorSize, delta,        o.distanceFraction, &guard};
         namespace params = CGAL::parameters;
         const Criteria criteria(params::facet_angle = o.facetAngle, params::facet_size = size,
                                 params::facet_distance = distance,

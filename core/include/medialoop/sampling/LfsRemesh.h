@@ -40,7 +40,21 @@ struct RemeshOptions {
     // 0: D / 4, delta / 4).
     double minSize = 0, maxSize = 0;
     double singularRadius = 0;   // delta (absolute; 0: 1000 tau_mesh)
+    // Triangles a meshing round may reach (0: no limit): where lfs comes near 0 on a curve (a
+    // baseline's medial axis that cuts the surface) the sizes shrink to their floor along it
+    // and the refinement would run for hours; past the limit it stops with RemeshTooLarge.
+    long maxTriangles = 0;
 };
+
+// Thrown by remeshLimitSurface past RemeshOptions::maxTriangles.
+struct RemeshTooLarge : InputError {
+    explicit RemeshTooLarge(long sizeQueries);
+};
+
+// The Delaunay refinement asks the size field about this many times per facet it keeps
+// (measured 6.0-6.1 on eight400, hand480 and bunny440 at eps 0.5 and 0.25), so maxTriangles
+// is enforced as this many queries per triangle.
+inline constexpr long kSizeQueriesPerTriangle = 6;
 
 struct RemeshQuality {
     double minAngleDeg = 0;
