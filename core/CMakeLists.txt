@@ -22,7 +22,7 @@ target_compile_definitions(medialoop_base PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHEC
 medialoop_layer(mesh
   SOURCES src/mesh/MeshIO.cpp src/mesh/MeshHeaderCheck.cpp src/mesh/MeshValidation.cpp src/mesh/ShapeGenerators.cpp
           src/mesh/LoopTopology.cpp src/mesh/LoopRefinement.cpp src/mesh/Decimation.cpp
-          src/mesh/ExtraordinaryVertices.cpp
+          src/mesh/ExtraordinaryVertices.cpp src/mesh/LoopLimitPoints.cpp
   PUBLIC medialoop_base PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 # Eigen's fixed-size quadrics trip GCC 12's -Wmaybe-uninitialized inside CGAL's
 # Garland-Heckbert policies (a false positive in library templates instantiated here).
@@ -41,14 +41,14 @@ medialoop_layer(medial
           src/medial/PointBaselines.cpp src/medial/PowerShape.cpp src/medial/SoupDistance.cpp
           src/medial/SliceDiscs.cpp src/medial/RadiusSensitivity.cpp src/medial/ConvergenceStudy.cpp
           src/medial/TorusStudy.cpp src/medial/ShrinkingCircle2d.cpp src/medial/SphereEmptiness.cpp
-          src/medial/BallSelection.cpp
+          src/medial/BallSelection.cpp src/medial/ReferenceMedialAxis.cpp src/medial/NearFootBound.cpp
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
 
 medialoop_layer(sampling
   SOURCES src/sampling/EnclosingSphere.cpp src/sampling/CoveringRadius.cpp src/sampling/EpsSampling.cpp src/sampling/EpsTriangulation.cpp
           src/sampling/EpsAnalysis.cpp src/sampling/TriangleBudget.cpp
           src/sampling/EpsSizeEstimate.cpp src/sampling/TessellationRates.cpp src/sampling/LfsRemesh.cpp
-          src/sampling/ReconstructionError.cpp src/sampling/EpsCertificate.cpp
+          src/sampling/ReconstructionError.cpp src/sampling/EpsCertificate.cpp src/sampling/ReferenceCheck.cpp
   PUBLIC medialoop_medial PRIVATE CGAL::CGAL)
 
 medialoop_layer(pipeline

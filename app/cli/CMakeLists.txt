@@ -20,6 +20,7 @@ add_executable(medialoop
   CommandStudyTorus.cpp
   StudyLists.cpp
   PlotScript.cpp
+  ReferenceOption.cpp
 )
 target_link_libraries(medialoop PRIVATE medialoop_core medialoop_app_common CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(medialoop PRIVATE ${MEDIALOOP_WARNINGS})

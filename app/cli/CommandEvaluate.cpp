@@ -2,6 +2,7 @@
 // triangle mesh) is from the limit surface, and its eps as a sampling (seed ch. 6.3).
 #include "PipelineOptions.h"
 #include "PlotScript.h"
+#include "ReferenceOption.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshIO.h"
@@ -56,6 +57,8 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto candidate = std::make_shared<std::string>();
     auto o = std::make_shared<ReconstructionErrorOptions>();
     auto noPlots = std::make_shared<bool>(false);
+    auto refPoints = std::make_shared<long>(0);
+    auto refEps = std::make_shared<double>(0.5);
     auto* sub = app.add_subcommand(
         "evaluate", "Distances between a candidate mesh (e.g. a reconstruction) and the limit surface, both ways, "
                     "and the candidate's vertices' eps as a sampling");
@@ -69,6 +72,11 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         ->check(rangeOf(kTessellationLevel))
         ->capture_default_str();
     sub->add_flag("--no-plots", *noPlots, "Write the CSV and summary only");
+    addReferenceOption(sub, *refPoints);
+    sub->add_option("--eps", *refEps, "eps of the candidate's vertices as a sampling, checked against the "
+                                      "independent lfs (--reference-points)")
+        ->check(epsRange())
+        ->capture_default_str();
     cmds.add(sub, [=, &g] {
         a->params.computeSampling = false;
         checkOutDir(a->outDir);
@@ -83,6 +91,10 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         if (!bvh) bvh = std::make_shared<PatchBvh>(*r->surface, r->params.startLevel, bar.callback(), &interruptToken());
         const ReconstructionError e =
             measureReconstructionError(*bvh, r->lfs.get(), cand, opts, bar.callback(), &interruptToken());
+        std::string refText;
+        EpsSamplingOptions so = epsSamplingOptions(r->params, D);
+        const nlohmann::json reference =
+            referenceCheckJson(*r, *refPoints, cand.points, *refEps, singularRadius(so, D), refText);
         bar.done();
 
         StagedOutputFolder staged = stageOutDir(a->outDir);
@@ -103,6 +115,7 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"vertex_eps", e.vertexEps},
                             {"vertex_eps_at", {e.vertexEpsAt[0], e.vertexEpsAt[1], e.vertexEpsAt[2]}},
                             {"histogram_png", plotted},
+                            {"independent_lfs", reference},
                             {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
         writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
@@ -115,6 +128,7 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
              << "  surface -> candidate: hausdorff " << e.surfaceToCandidate.hausdorff / D << ", rms "
              << e.surfaceToCandidate.rms / D << ", mean " << e.surfaceToCandidate.mean / D << "\n"
              << "  vertices as a sampling: eps = " << e.vertexEps << "\n"
+             << refText
              << "wrote " << a->outDir << "/{summary.json, distances.csv" << (plotted ? ", distances.png" : "") << "}\n";
         report(g, text.str(), j);
     });

@@ -1,4 +1,5 @@
 #include "PipelineOptions.h"
+#include "ReferenceOption.h"
 #include "SizeGuard.h"
 #include "medialoop/sampling/EpsSizeEstimate.h"
 #include "medialoop/sampling/EpsAnalysis.h"
@@ -112,6 +113,7 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto level = std::make_shared<int>(32);
     auto refLevel = std::make_shared<int>(16);
     auto uniform = std::make_shared<int>(0);
+    auto refPoints = std::make_shared<long>(kReferencePointsDefault);
     auto* sub = app.add_subcommand("analyze", "Check an eps-sampling on a finer tessellation; lfs convergence of the MA");
     addPipelineOptions(sub, *a, true);
     addCriterionOption(sub, *a);
@@ -124,6 +126,7 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("--uniform-level", *uniform,
                     "Check the vertices of the uniform tessellation at this level instead of the eps-sampling")
         ->check(CLI::NonNegativeNumber);
+    addReferenceOption(sub, *refPoints);
     cmds.add(sub, [=, &g] {
         checkOutDir(a->outDir);
         a->params.computeSampling = false;
@@ -173,6 +176,11 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                            " points): d(p,Q)/lfs(p) max " + std::to_string(an.maxRatio) + ", q50 " +
                            std::to_string(an.q50) + ", q99 " + std::to_string(an.q99) + "; violations of eps = " +
                            std::to_string(a->params.eps) + ": " + std::to_string(an.violations) + "\n";
+        {
+            std::vector<Vec3> samples;
+            for (const auto& smp : q->samples) samples.push_back(smp.p);
+            j["independent_lfs"] = referenceCheckJson(*r, *refPoints, samples, a->params.eps, q->singularRadius, text);
+        }
         if (*refLevel > 0 && *refLevel != a->params.level) {
             PipelineParams p = r->params;
             p.level = *refLevel;

@@ -47,3 +47,4 @@ endforeach()
 medialoop_add_test(test_sphere_emptiness LIBS CGAL::CGAL)
 # The medial axis transform's teaching aids (issue 14): covering balls, lfs side.
 medialoop_add_test(test_ball_selection LIBS CGAL::CGAL)
+medialoop_add_test(test_reference_lfs LIBS CGAL::CGAL)

@@ -6,6 +6,7 @@
 #include "medialoop/base/Errors.h"
 #include "medialoop/surface/PatchBvh.h"
 #include "base/CgalKernel.h"
+#include "medial/NearFootBound.h"
 
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
@@ -261,6 +262,47 @@ MedialSphere bisection(const SearchContext& c, SphereGrowthTrace* trace) {
     return m;
 }
 
+// Whether the near-foot bound must be computed: the second touch point is within the reach
+// (a focal sphere's is the foot point), the foot point is an EV (where the second derivatives
+// say nothing of its neighbours' curvature), or some start sample near the foot point, or the curvature at it, gives a
+// tangent ball within 20 % of the radius (R varies slowly between start samples, so a
+// smaller R between them shows there first). The start samples cost no evaluation.
+bool nearFocal(const SearchContext& c, const MedialSphere& m, double reach) {
+    if (m.touchPatch >= 0 && (m.touch - c.p).norm() < reach) return true;
+    const PatchInfo& info = c.surface.patch(c.foot.patch);
+    const double w[3] = {1 - c.foot.u - c.foot.v, c.foot.u, c.foot.v};
+    for (int i = 0; i < 3; ++i)
+        if (info.cornerExtraordinary[i] && w[i] == 1.0) return true;
+    const double near = 1.2 * m.radius;
+    if (c.rho < near) return true;
+    const PatchSampleGrid& g = c.bvh.grid();
+    const double look = 3 * reach, look2 = look * look;
+    for (const auto& [lb, k] : c.bvh.candidates(c.p, look)) {
+        if (lb > look) continue;
+        for (const Vec3& q : g.positions[k]) {
+            const Vec3 w = q - c.p;
+            const double n2 = w.squaredNorm(), h = c.d.dot(w);
+            if (n2 <= look2 && n2 > 0 && h > 0 && n2 < 2 * h * near) return true;
+        }
+    }
+    return false;
+}
+
+// The radius to a relative accuracy near focal points (medial/NearFootBound.h): a tangent
+// ball through any surface point contains the medial ball, so the smaller R(q) is a valid
+// radius, and the sphere is then limited by the curvature next to its foot point.
+void tightenNearFoot(const SearchContext& c, MedialSphere& m) {
+    if (m.status != SphereStatus::Converged && m.status != SphereStatus::Focal) return;
+    const double reach = nearFootReach(m.radius, c.tau);
+    if (!nearFocal(c, m, reach)) return;
+    const NearFootBound b = nearFootRadiusBound(c.surface, c.bvh, c.foot, c.d, reach);
+    if (!(b.radius < m.radius)) return;
+    m.radius = b.radius;
+    m.centre = c.p + m.radius * c.d;
+    setTouch(m, b.at);
+    m.status = SphereStatus::Focal;
+}
+
 }  // namespace
 
 SingularProximity singularProximity(const LimitSurface& surface, int patch, double u, double v) {
@@ -290,6 +332,7 @@ MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, 
     }
     MedialSphere m =
         options.search == RadiusSearch::Bisection ? bisection(c, trace) : shrinkingBall(c, neighbour, trace);
+    tightenNearFoot(c, m);
     // A focal sphere next to a singular EV is limited by the EV's unbounded curvature, not by a
     // regular point's: say so. At the EV itself every bounded sphere is (seed ch. 7.2.1).
     if (m.status != SphereStatus::Unbounded) {

@@ -1,0 +1,32 @@
+#pragma once
+// Internal: the medial radius near a focal point, to a relative accuracy.
+//
+// The shrinking ball accepts a ball when no surface point lies deeper than tau inside it. A
+// point q at distance s from the foot point P, whose own tangent ball R(q) = |q-P|^2 / (2 <d, q-P>)
+// is smaller than the radius r, lies only about s^2 (r - R) / (2 r R) inside: near the foot
+// point no absolute tau sees it, and near focal points (r close to a curvature radius nearby)
+// the radius comes out up to 15 % too large (issue 21: 0.0358 D where the empty ball is 0.0311 D,
+// from a point 4.3e-4 D away, 4e-7 D inside). Beyond the reach S = sqrt(2 r tau / eta) the
+// tau test bounds the relative error by eta; within it, R(q) is minimised directly over the
+// surface (seeded by the start samples within S and six points around the foot point, then
+// a compass descent from the best), which is well conditioned: R(q) is computed from positions, not from a depth.
+#include "medialoop/surface/PatchBvh.h"
+#include "medialoop/surface/Tessellation.h"
+
+namespace medialoop {
+
+struct NearFootBound {
+    double radius = 0;  // min R(q) over the surface within the reach (+inf if no q bounds it)
+    SurfaceHit at;      // the minimiser
+};
+
+// Relative accuracy of a medial radius: the default eta_r.
+constexpr double kRadiusRelativeAccuracy = 1e-3;
+
+double nearFootReach(double radius, double tau, double eta = kRadiusRelativeAccuracy);
+
+// Min over surface points q with MIN_SEPARATION < |q - P| <= REACH of R(q) along unit D.
+NearFootBound nearFootRadiusBound(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot,
+                                  const Vec3& d, double reach);
+
+}  // namespace medialoop
