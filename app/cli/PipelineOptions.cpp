@@ -34,6 +34,11 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
     sub->add_option("--search", a.search, "Radius search: shrinking (fast) or bisection (the seed's)")
         ->check(CLI::IsMember({"shrinking", "bisection"}))
         ->capture_default_str();
+    sub->add_option("--near-focal-accuracy", p.nearFocalAccuracy,
+                    "Relative accuracy of radii near focal points, from the surface next to the foot point "
+                    "(e.g. 1e-3; 0: off; not cached)")
+        ->check(CLI::Range(0.0, 0.5))
+        ->capture_default_str();
     addEvaluatorOption(sub, a.evaluator);
     addMethodOption(sub, a.method);
     sub->add_flag("--no-cache", a.noCache, "Recompute the medial axis even if cached");

@@ -22,7 +22,7 @@ LimitSurface::Options exactOptions() {
     return o;
 }
 
-// The run the tests below share: hand480 with the exact evaluator at LEVEL.
+// The run the tests below share: hand480 with the exact evaluator at LEVEL, near-focal radii to 1e-3.
 struct ExactRun {
     std::unique_ptr<LimitSurface> surface;
     std::unique_ptr<PatchBvh> bvh;
@@ -40,7 +40,9 @@ const ExactRun& exactRun(int level) {
     r.surface = std::make_unique<LimitSurface>(mesh, exactOptions());
     r.bvh = std::make_unique<PatchBvh>(*r.surface, 16);
     r.foot = tessellate(*r.surface, level);
-    r.spheres = computeMedialSpheres(*r.surface, *r.bvh, r.foot, {});
+    MedialSphereOptions o;
+    o.nearFocalAccuracy = 1e-3;
+    r.spheres = computeMedialSpheres(*r.surface, *r.bvh, r.foot, o);
     r.axis = buildMedialAxis(r.foot, r.spheres);
     r.lfs = std::make_unique<LfsOracle>(r.axis);
     return runs.emplace(level, std::move(r)).first->second;

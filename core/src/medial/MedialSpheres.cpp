@@ -79,11 +79,12 @@ struct SearchContext {
     double r0;       // initial upper bound (Eq. 3.11 or fallback)
     bool fallback;   // r0 is the D / 10D fallback
     ClosestPointOptions cp;
+    double nearFocalAccuracy;  // MedialSphereOptions::nearFocalAccuracy
 };
 
 SearchContext makeContext(const LimitSurface& s, const PatchBvh& bvh, const SurfaceSample& foot, int side,
                           const MedialSphereOptions& o) {
-    SearchContext c{s, bvh, foot, foot.geom.p, Vec3::Zero(), 0, s.diameter(), 0, 0, false, {}};
+    SearchContext c{s, bvh, foot, foot.geom.p, Vec3::Zero(), 0, s.diameter(), 0, 0, false, {}, o.nearFocalAccuracy};
     const Vec3 n = foot.geom.normal();
     c.d = side > 0 ? n : Vec3(-n);
     c.tau = tauMesh(c.D, o.tolExp);
@@ -292,8 +293,9 @@ bool nearFocal(const SearchContext& c, const MedialSphere& m, double reach) {
 // ball through any surface point contains the medial ball, so the smaller R(q) is a valid
 // radius, and the sphere is then limited by the curvature next to its foot point.
 void tightenNearFoot(const SearchContext& c, MedialSphere& m) {
+    if (!(c.nearFocalAccuracy > 0)) return;
     if (m.status != SphereStatus::Converged && m.status != SphereStatus::Focal) return;
-    const double reach = nearFootReach(m.radius, c.tau);
+    const double reach = nearFootReach(m.radius, c.tau, c.nearFocalAccuracy);
     if (!nearFocal(c, m, reach)) return;
     const NearFootBound b = nearFootRadiusBound(c.surface, c.bvh, c.foot, c.d, reach);
     if (!(b.radius < m.radius)) return;

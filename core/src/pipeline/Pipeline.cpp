@@ -50,6 +50,7 @@ MedialSphereOptions medialSphereOptions(const PipelineParams& params) {
     o.startLevel = params.startLevel;
     o.tolExp = params.tolExp;
     o.search = params.search;
+    o.nearFocalAccuracy = params.nearFocalAccuracy;
     return o;
 }
 
@@ -127,7 +128,8 @@ std::shared_ptr<const PipelineResult> runPipeline(
         }
         const bool sameAxis = sameFoot && prev->spheres &&
                               pp->startLevel == params.startLevel && pp->tolExp == params.tolExp &&
-                              pp->search == params.search && pp->method == params.method;
+                              pp->search == params.search && pp->method == params.method &&
+                              pp->nearFocalAccuracy == params.nearFocalAccuracy;
         if (sameSurface && prev->bvh && pp->startLevel == params.startLevel) res->bvh = prev->bvh;
         if (sameAxis) {
             res->spheres = prev->spheres;
@@ -140,7 +142,8 @@ std::shared_ptr<const PipelineResult> runPipeline(
                               int(params.method)};
             const std::string dir = params.cacheDir.empty() ? defaultCacheDir() : params.cacheDir;
             // The baselines take seconds where the smooth method takes minutes: never cached.
-            const bool cacheable = params.useCache && params.method == MedialMethod::Smooth;
+            // Nor the near-focal bound, which the cache key does not hold.
+            const bool cacheable = params.useCache && params.method == MedialMethod::Smooth && !(params.nearFocalAccuracy > 0);
             if (params.method != MedialMethod::Smooth) {
                 timed("medial spheres", [&] {
                     const double D = res->surface->diameter();

@@ -40,6 +40,11 @@ struct MedialSphereOptions {
     int startLevel = 16;     // l': Newton start values and tessellation pre-check
     int tolExp = 6;          // m: tau_mesh = D * 10^-m
     RadiusSearch search = RadiusSearch::ShrinkingBall;
+    // > 0: near focal points the radius is found to this relative accuracy eta_r by minimising
+    // the tangent-ball radius over the surface next to the foot point (medial/NearFootBound.h,
+    // issue 21; 1e-3 is the intended value). 0: off, the tau test alone (today's default, until
+    // the tests calibrated on it are re-measured).
+    double nearFocalAccuracy = 0;
 };
 
 // Sentinel for unbounded outer spheres: radius = factor * D, finite by construction.

@@ -47,6 +47,7 @@ struct PipelineParams {
     bool useCache = true;
     std::string cacheDir;     // empty: default cache folder
     RadiusSearch search = RadiusSearch::ShrinkingBall;
+    double nearFocalAccuracy = 0;  // MedialSphereOptions::nearFocalAccuracy (> 0: not cached)
     MedialMethod method = MedialMethod::Smooth;
     int displayLevel = 0;     // > 0: also a tessellation at this level and lfs at its vertices
     // Sub-triangles the eps-sampling may test (EpsSamplingOptions::maxSubTriangles): > 0 this
