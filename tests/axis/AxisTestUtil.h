@@ -32,9 +32,10 @@ struct AxisRun {
     std::unique_ptr<LfsOracle> lfs;
 };
 
-inline AxisRun runAxis(const TriMesh& mesh, int level, MedialSphereOptions o = {}) {
+inline AxisRun runAxis(const TriMesh& mesh, int level, MedialSphereOptions o = {},
+                       const LimitSurface::Options& surface = {}) {
     AxisRun r;
-    r.surface = std::make_unique<LimitSurface>(mesh);
+    r.surface = std::make_unique<LimitSurface>(mesh, surface);
     r.bvh = std::make_unique<PatchBvh>(*r.surface, o.startLevel);
     r.foot = tessellate(*r.surface, level);
     r.spheres = computeMedialSpheres(*r.surface, *r.bvh, r.foot, o);

@@ -23,29 +23,13 @@ LimitSurface::Options exactOptions() {
 }
 
 // The run the tests below share: hand480 with the exact evaluator at LEVEL, near-focal radii to 1e-3.
-struct ExactRun {
-    std::unique_ptr<LimitSurface> surface;
-    std::unique_ptr<PatchBvh> bvh;
-    Tessellation foot;
-    MedialSpheres spheres;
-    MedialAxis axis;
-    std::unique_ptr<LfsOracle> lfs;
-};
-const ExactRun& exactRun(int level) {
-    static std::map<int, ExactRun> runs;
+const axistest::AxisRun& exactRun(int level) {
+    static std::map<int, axistest::AxisRun> runs;
     auto it = runs.find(level);
     if (it != runs.end()) return it->second;
-    ExactRun r;
-    const TriMesh mesh = axistest::namedShape("hand480");
-    r.surface = std::make_unique<LimitSurface>(mesh, exactOptions());
-    r.bvh = std::make_unique<PatchBvh>(*r.surface, 16);
-    r.foot = tessellate(*r.surface, level);
     MedialSphereOptions o;
     o.nearFocalAccuracy = 1e-3;
-    r.spheres = computeMedialSpheres(*r.surface, *r.bvh, r.foot, o);
-    r.axis = buildMedialAxis(r.foot, r.spheres);
-    r.lfs = std::make_unique<LfsOracle>(r.axis);
-    return runs.emplace(level, std::move(r)).first->second;
+    return runs.emplace(level, axistest::runAxis(axistest::namedShape("hand480"), level, o, exactOptions())).first->second;
 }
 const ReferenceMedialAxis& handReference() {
     static const ReferenceMedialAxis ref = computeReferenceMedialAxis(axistest::namedShape("hand480"));
@@ -125,7 +109,7 @@ TEST(PointSetBalls, LargestTangentBallIsTheBruteForceMinimum) {
 // 1 % away from EVs (measured 0.47 %), within 10 % at the EV foot points themselves (measured
 // 8.3 %; the issue's 1e-3 is not reached there yet, see the note on issue 21).
 TEST(NearFocalSpheres, RadiusWithinOnePercentOfTheLargestEmptyBallAwayFromEvs) {
-    const ExactRun& r = exactRun(4);
+    const axistest::AxisRun& r = exactRun(4);
     const ReferenceMedialAxis& ref = handReference();
     int focal = 0;
     double worst = 0, worstAtEv = 0;
@@ -151,7 +135,7 @@ TEST(NearFocalSpheres, RadiusWithinOnePercentOfTheLargestEmptyBallAwayFromEvs) {
 // lfs from the level-8 soups against the reference at its 229k points: nowhere 10 % above.
 // (Before the near-foot bound: 2,896 points above 1.1, max 1.23.)
 TEST(ReferenceCheck, LfsAtLevelEightNowhereTenPercentAboveTheReference) {
-    const ExactRun& r = exactRun(8);
+    const axistest::AxisRun& r = exactRun(8);
     const ReferenceCheck c = checkAgainstReference(handReference(), {}, 1.0, 1e-3 * r.surface->diameter(), r.lfs.get());
     EXPECT_GT(c.points, 200000);
     EXPECT_EQ(c.lfsOverTenPercent, 0) << "max " << c.lfsRatioMax;
