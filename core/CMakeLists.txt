@@ -41,7 +41,7 @@ medialoop_layer(medial
           src/medial/PointBaselines.cpp src/medial/PowerShape.cpp src/medial/SoupDistance.cpp
           src/medial/SliceDiscs.cpp src/medial/RadiusSensitivity.cpp src/medial/ConvergenceStudy.cpp
           src/medial/TorusStudy.cpp src/medial/ShrinkingCircle2d.cpp src/medial/SphereEmptiness.cpp
-          src/medial/BallSelection.cpp src/medial/ReferenceMedialAxis.cpp src/medial/NearFootBound.cpp
+          src/medial/BallSelection.cpp src/medial/ReferenceMedialAxis.cpp src/medial/NearFootBound.cpp src/medial/LfsRefinement.cpp
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
 
 medialoop_layer(sampling

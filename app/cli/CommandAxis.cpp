@@ -76,6 +76,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                           e.denseLevel, e.densePoints, e.worstPenetration, e.penetrating, e.spheresChecked, e.tolerance);
             emptinessText = buf;
         }
+        j["lfs_error"] = lfsErrorJson(*r);
         writeTextFile(out("summary.json"), j.dump(2) + "\n");
         publishOutDir(staged);
         const auto& ms = j["medial_axis"];

@@ -149,6 +149,7 @@ void registerRates(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"from_cache", r->axisFromCache},
                             {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
+        j["lfs_error"] = lfsErrorJson(*r);
         writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
         publishOutDir(staged);
         report(g, text + "wrote " + a->outDir + "/{rates.csv, rates.json, rates_mesh.obj, summary.json}\n", j);

@@ -230,6 +230,7 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         w.header = "medialoop remesh: restricted Delaunay, facet size " + std::to_string(m.sizeScale) + " lfs";
         writeObj(staged.path("remesh.obj"), mesh, w);
         if (uniform) writeObj(staged.path("uniform_mesh.obj"), uniform->mesh());
+        j["lfs_error"] = lfsErrorJson(*r);
         writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
         publishOutDir(staged);
         std::string list;

@@ -102,6 +102,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             text += "uniform tessellation for comparison: level " + std::to_string(level) + ", " +
                     std::to_string(t.triangles.size()) + " triangles (uniform_mesh.obj)\n";
         }
+        j["lfs_error"] = lfsErrorJson(*r);
         writeTextFile(out("summary.json"), j.dump(2) + "\n");
         publishOutDir(staged);
         report(g, text + "wrote " + a->outDir + "/{eps_mesh.obj, eps_points.csv, eps_depth.csv, summary.json}\n", j);
@@ -206,6 +207,7 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             csv << an.points[i].x() << ',' << an.points[i].y() << ',' << an.points[i].z() << ',' << an.distance[i]
                 << ',' << an.lfs[i] << ',' << an.ratio[i] << '\n';
         writeTextFile(out("analysis.csv"), csv.str());
+        j["lfs_error"] = lfsErrorJson(*r);
         writeTextFile(out("summary.json"), j.dump(2) + "\n");
         publishOutDir(staged);
         report(g, text + "wrote " + a->outDir + "/{analysis.csv, summary.json}\n", j);

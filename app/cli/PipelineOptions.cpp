@@ -34,6 +34,11 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
     sub->add_option("--search", a.search, "Radius search: shrinking (fast) or bisection (the seed's)")
         ->check(CLI::IsMember({"shrinking", "bisection"}))
         ->capture_default_str();
+    sub->add_option("--lfs-error-target", p.lfsErrorTarget,
+                    "Estimate the relative lfs error eta (l vs l/2), refine the foot points where it exceeds this "
+                    "target, and test eps against lfs / (1 + eta) (e.g. 0.02; needs an even level; 0: off)")
+        ->check(CLI::Range(0.0, 0.99))
+        ->capture_default_str();
     sub->add_option("--near-focal-accuracy", p.nearFocalAccuracy,
                     "Relative accuracy of radii near focal points, from the surface next to the foot point "
                     "(e.g. 1e-3; 0: off; not cached)")
@@ -141,7 +146,28 @@ nlohmann::json paramsJson(const PipelineParams& p) {
             {"tol_exp", p.tolExp},  {"eps", p.eps}, {"delta_over_D", p.delta},       {"approx_level_smooth", p.approxLevelSmooth},
             {"criterion", toString(p.criterion)},
             {"search", p.search == RadiusSearch::Bisection ? "bisection" : "shrinking"},
-            {"evaluator", LimitSurface::toString(p.evaluator)}, {"method", toString(p.method)}};
+            {"evaluator", LimitSurface::toString(p.evaluator)}, {"method", toString(p.method)},
+            {"near_focal_accuracy", p.nearFocalAccuracy}, {"lfs_error_target", p.lfsErrorTarget}};
+}
+
+nlohmann::json lfsErrorJson(const PipelineResult& r) {
+    if (!r.lfsRefinement) return nullptr;
+    const LfsRefinement& e = *r.lfsRefinement;
+    long refined = 0;
+    int finest = r.params.level;
+    for (int l : e.patchLevel) refined += l > r.params.level, finest = std::max(finest, l);
+    return {{"eta", e.eta},
+            {"eta_uniform", e.etaBefore},
+            {"margin", "lfs = distance to the soups / (1 + eta): every eps-test uses it"},
+            {"estimate", "|lfs(l/2) - lfs(l)| / (3 lfs(l)) at the foot points between the coarser ones, max per patch "
+                         "(Richardson, second order); refined patches from their two finest levels; corner "
+                         "sub-patches of singular EVs left out"},
+            {"target", r.params.lfsErrorTarget},
+            {"rounds", e.rounds},
+            {"patches_refined", refined},
+            {"finest_level", finest},
+            {"added_foot_points", e.addedFootPoints},
+            {"points_estimated", e.pointsEstimated}};
 }
 
 nlohmann::json timingsJson(const PipelineResult& r) {

@@ -46,6 +46,9 @@ void prepareOutDir(const std::string& dir);
 
 nlohmann::json paramsJson(const PipelineParams& p);
 nlohmann::json timingsJson(const PipelineResult& r);
+// The stated lfs error (PipelineParams::lfsErrorTarget): eta, how it was estimated, what was
+// refined; null when not estimated.
+nlohmann::json lfsErrorJson(const PipelineResult& r);
 nlohmann::json sphereStatsJson(const PipelineResult& r);
 double peakMemoryMiB();
 

@@ -5,6 +5,7 @@
 #include "TestUtil.h"
 #include "medialoop/medial/ReferenceMedialAxis.h"
 #include "medialoop/mesh/LoopLimitPoints.h"
+#include "medialoop/pipeline/Pipeline.h"
 #include "medialoop/sampling/ReferenceCheck.h"
 
 #include <gtest/gtest.h>
@@ -151,4 +152,62 @@ TEST(ReferenceCheck, CountsViolationsByTheDefinition) {
     const ReferenceCheck all = checkAgainstReference(ref, ref.surface.points, 0.01, 0.0);
     EXPECT_EQ(all.violations, 0);
     EXPECT_EQ(all.ratioMax, 0.0);
+}
+
+namespace {
+std::shared_ptr<const PipelineResult> bunnySampling(double target) {
+    PipelineParams p;
+    p.meshPath = mltest::asset("bunny440.off");
+    p.eps = 0.5;
+    p.useCache = false;
+    p.lfsErrorTarget = target;
+    auto r = runPipeline(p, nullptr, {}, nullptr);
+    EXPECT_TRUE(r->error.empty()) << r->error;
+    return r;
+}
+}  // namespace
+
+// Issue 21, cause 2: bunny440's thin ears are under-resolved at l = 4 (lfs up to 1.42 lfs_ref)
+// and the tight eps = 0.5 sampling, proven against that lfs, misses the true condition at 4
+// reference points. The error estimate sees it (eta over 0.1 on the uniform soups), the
+// refinement brings it down, and the sampling proven against lfs / (1 + eta) has none.
+TEST(LfsRefinement, ThinFeaturesGetAnHonestLfsAndAnEpsSampleAgainstTheReference) {
+    const auto plain = bunnySampling(0);
+    const auto refined = bunnySampling(0.02);
+    ASSERT_TRUE(plain->eps && refined->eps && refined->lfsRefinement);
+    const ReferenceMedialAxis ref = computeReferenceMedialAxis(plain->mesh->mesh);
+    auto points = [](const EpsSampling& e) {
+        std::vector<Vec3> q;
+        for (const auto& s : e.samples) q.push_back(s.p);
+        return q;
+    };
+    const ReferenceCheck before = checkAgainstReference(ref, points(*plain->eps), 0.5, plain->eps->singularRadius, plain->lfs.get());
+    const ReferenceCheck after = checkAgainstReference(ref, points(*refined->eps), 0.5, refined->eps->singularRadius, refined->lfs.get());
+    const LfsRefinement& e = *refined->lfsRefinement;
+    EXPECT_GT(before.violations, 0);  // the failure this fixes (measured 4)
+    EXPECT_GT(e.etaBefore, 0.1);      // measured 0.43
+    EXPECT_LT(e.eta, 0.5 * e.etaBefore);
+    EXPECT_EQ(after.violations, 0) << "max d/lfs_ref " << after.ratioMax;
+    EXPECT_LT(after.lfsOverTenPercent, before.lfsOverTenPercent / 3);  // measured 4,075 -> 673
+    EXPECT_NEAR(refined->lfs->margin(), 1 + e.eta, 1e-15);
+    // Cost follows the thin parts: a minority of the patches is refined.
+    long refinedPatches = 0;
+    for (int l : e.patchLevel) refinedPatches += l > 4;
+    EXPECT_GT(refinedPatches, 0);
+    EXPECT_LT(refinedPatches, long(e.patchLevel.size()) / 2);
+    // More triangles, within the issue's 25 %.
+    EXPECT_LT(double(refined->eps->triangles.size()), 1.25 * double(plain->eps->triangles.size()));
+}
+
+TEST(LfsRefinement, OddLevelsAndBadTargetsAreOneLineErrors) {
+    PipelineParams p;
+    p.meshPath = mltest::asset("eight400.off");
+    p.useCache = false;
+    p.computeSampling = false;
+    p.level = 3;
+    p.lfsErrorTarget = 0.02;
+    EXPECT_NE(runPipeline(p, nullptr, {}, nullptr)->error.find("even foot-point level"), std::string::npos);
+    p.level = 4;
+    p.lfsErrorTarget = 1.5;
+    EXPECT_NE(runPipeline(p, nullptr, {}, nullptr)->error.find("lfs error target"), std::string::npos);
 }

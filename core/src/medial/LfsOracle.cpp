@@ -42,15 +42,17 @@ struct SoupTree {
 
 struct LfsOracle::Impl {
     SoupTree inner, outer;
-    explicit Impl(const MedialAxis& a) : inner(a.inner), outer(a.outer) {}
+    double margin;
+    Impl(const MedialAxis& a, double m) : inner(a.inner), outer(a.outer), margin(m) {}
 };
 
-LfsOracle::LfsOracle(const MedialAxis& axis) : impl_(std::make_unique<Impl>(axis)) {}
+LfsOracle::LfsOracle(const MedialAxis& axis, double margin) : impl_(std::make_unique<Impl>(axis, margin)) {}
+double LfsOracle::margin() const { return impl_->margin; }
 LfsOracle::~LfsOracle() = default;
 
 double LfsOracle::lfs(const Vec3& q) const {
     const auto p = toPoint(q);
-    return std::sqrt(std::min(impl_->inner.distance2(p), impl_->outer.distance2(p)));
+    return std::sqrt(std::min(impl_->inner.distance2(p), impl_->outer.distance2(p))) / impl_->margin;
 }
 
 std::vector<double> LfsOracle::lfs(const std::vector<Vec3>& qs) const {
@@ -63,7 +65,7 @@ double LfsOracle::lfs(const Vec3& q, LfsSide& side) const {
     const auto p = toPoint(q);
     const double inner = impl_->inner.distance2(p), outer = impl_->outer.distance2(p);
     side = inner <= outer ? LfsSide::Inner : LfsSide::Outer;
-    return std::sqrt(std::min(inner, outer));
+    return std::sqrt(std::min(inner, outer)) / impl_->margin;
 }
 
 std::vector<double> LfsOracle::lfs(const std::vector<Vec3>& qs, std::vector<LfsSide>& side) const {

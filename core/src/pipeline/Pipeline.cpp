@@ -26,6 +26,12 @@ void checkParams(const PipelineParams& p) {
     checkRange(kTolExp, p.tolExp);
     checkEps(p.eps);
     checkRange(kApproxLevel, p.approxLevelSmooth);
+    if (!(p.lfsErrorTarget >= 0 && p.lfsErrorTarget < 1))
+        throw InputError("the lfs error target must be in [0, 1), got " + formatNumber(p.lfsErrorTarget));
+    if (p.lfsErrorTarget > 0 && (p.level < 2 || p.level % 2 != 0))
+        throw InputError("the lfs error estimate needs an even foot-point level l >= 2, got " + std::to_string(p.level));
+    if (p.lfsErrorTarget > 0 && p.method != MedialMethod::Smooth)
+        throw InputError("the lfs error estimate works with --method smooth only");
 }
 
 }  // namespace
@@ -129,12 +135,14 @@ std::shared_ptr<const PipelineResult> runPipeline(
         const bool sameAxis = sameFoot && prev->spheres &&
                               pp->startLevel == params.startLevel && pp->tolExp == params.tolExp &&
                               pp->search == params.search && pp->method == params.method &&
-                              pp->nearFocalAccuracy == params.nearFocalAccuracy;
+                              pp->nearFocalAccuracy == params.nearFocalAccuracy &&
+                              pp->lfsErrorTarget == params.lfsErrorTarget;
         if (sameSurface && prev->bvh && pp->startLevel == params.startLevel) res->bvh = prev->bvh;
         if (sameAxis) {
             res->spheres = prev->spheres;
             res->axis = prev->axis;
             res->lfs = prev->lfs;
+            res->lfsRefinement = prev->lfsRefinement;
             res->axisFromCache = prev->axisFromCache;
         } else {
             MedialAxisKey key{hashMesh(res->mesh->mesh), params.level, params.startLevel, params.tolExp,
@@ -175,7 +183,21 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 });
             else
                 timed("ma soups", [&] { res->axis = std::make_shared<MedialAxis>(buildMedialAxis(*res->foot, *res->spheres)); });
-            timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis); });
+            if (params.lfsErrorTarget > 0) {
+                if (!res->bvh)
+                    timed("patch bvh", [&] { res->bvh = std::make_shared<PatchBvh>(*res->surface, params.startLevel, progress, cancel); });
+                timed("lfs refinement", [&] {
+                    auto axis = std::make_shared<MedialAxis>(*res->axis);
+                    LfsRefinementOptions o;
+                    o.target = params.lfsErrorTarget;
+                    o.spheres = medialSphereOptions(params);
+                    res->lfsRefinement = std::make_shared<const LfsRefinement>(
+                        refineLfs(*res->surface, *res->bvh, *res->foot, *res->spheres, *axis, o, progress, cancel));
+                    res->axis = std::move(axis);
+                });
+            }
+            const double margin = res->lfsRefinement ? 1 + res->lfsRefinement->eta : 1.0;
+            timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis, margin); });
         }
         if (res->display) {
             if (prev && prev->displayLfs && prev->display == res->display && prev->lfs == res->lfs) {

@@ -12,10 +12,14 @@ namespace medialoop {
 // Which soup sets lfs(q): the nearer one (ties go to the inner soup).
 enum class LfsSide : std::int8_t { Inner = -1, Outer = 1 };
 
-// lfs(q) ~ min distance to the inner and outer soups; thread-safe const queries.
+// lfs(q) ~ min distance to the inner and outer soups, divided by MARGIN (1 + eta, the stated
+// relative error of the soups' lfs, medial/LfsRefinement.h): a sampling proven against it holds
+// against any lfs within that error. Still a distance scaled by a constant, so (1/MARGIN)-
+// Lipschitz, which is all the certificates assume. Thread-safe const queries.
 class LfsOracle {
 public:
-    explicit LfsOracle(const MedialAxis& axis);
+    explicit LfsOracle(const MedialAxis& axis, double margin = 1);
+    double margin() const;
     ~LfsOracle();
     LfsOracle(const LfsOracle&) = delete;
     LfsOracle& operator=(const LfsOracle&) = delete;

@@ -3,6 +3,7 @@
 // eps-samples -> triangulation) with per-stage progress, cancellation and reuse of every
 // stage whose inputs did not change. PipelineWorker.h runs it in a background thread.
 #include "medialoop/medial/LfsOracle.h"
+#include "medialoop/medial/LfsRefinement.h"
 #include "medialoop/mesh/MeshValidation.h"
 #include "medialoop/sampling/EpsSampling.h"
 #include "medialoop/sampling/TessellationRates.h"
@@ -48,6 +49,10 @@ struct PipelineParams {
     std::string cacheDir;     // empty: default cache folder
     RadiusSearch search = RadiusSearch::ShrinkingBall;
     double nearFocalAccuracy = 0;  // MedialSphereOptions::nearFocalAccuracy (> 0: not cached)
+    // > 0: estimate the soups' relative lfs error eta, refine the foot points of the patches
+    // above this target (medial/LfsRefinement.h), and measure lfs as distance / (1 + eta).
+    // Needs an even level. 0: off.
+    double lfsErrorTarget = 0;
     MedialMethod method = MedialMethod::Smooth;
     int displayLevel = 0;     // > 0: also a tessellation at this level and lfs at its vertices
     // Sub-triangles the eps-sampling may test (EpsSamplingOptions::maxSubTriangles): > 0 this
@@ -69,6 +74,7 @@ struct PipelineResult {
     std::shared_ptr<const MedialSpheres> spheres;
     std::shared_ptr<const MedialAxis> axis;
     std::shared_ptr<const LfsOracle> lfs;
+    std::shared_ptr<const LfsRefinement> lfsRefinement;  // PipelineParams::lfsErrorTarget > 0
     std::shared_ptr<const EpsSampling> eps;
     std::shared_ptr<const TessellationRates> rates;  // PipelineParams::computeRates
     // For viewers (PipelineParams::displayLevel): computed here so that no UI thread waits.
