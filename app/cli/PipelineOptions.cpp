@@ -36,12 +36,12 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
         ->capture_default_str();
     sub->add_option("--lfs-error-target", p.lfsErrorTarget,
                     "Estimate the relative lfs error eta (l vs l/2), refine the foot points where it exceeds this "
-                    "target, and test eps against lfs / (1 + eta) (e.g. 0.02; needs an even level; 0: off)")
+                    "target, and test eps against lfs / (1 + eta) (not at l = 1; 0: off)")
         ->check(CLI::Range(0.0, 0.99))
         ->capture_default_str();
     sub->add_option("--near-focal-accuracy", p.nearFocalAccuracy,
                     "Relative accuracy of radii near focal points, from the surface next to the foot point "
-                    "(e.g. 1e-3; 0: off; not cached)")
+                    "(0: off, the tau test alone)")
         ->check(CLI::Range(0.0, 0.5))
         ->capture_default_str();
     addEvaluatorOption(sub, a.evaluator);
@@ -151,7 +151,13 @@ nlohmann::json paramsJson(const PipelineParams& p) {
 }
 
 nlohmann::json lfsErrorJson(const PipelineResult& r) {
-    if (!r.lfsRefinement) return nullptr;
+    if (!r.lfsRefinement) {
+        if (!(r.params.lfsErrorTarget > 0)) return nullptr;
+        return {{"eta", nullptr},
+                {"target", r.params.lfsErrorTarget},
+                {"why_not_estimated", r.params.level < 2 ? "l = 1 has no coarser level inside it: lfs carries no margin"
+                                                         : "a baseline method: lfs carries no margin"}};
+    }
     const LfsRefinement& e = *r.lfsRefinement;
     long refined = 0;
     int finest = r.params.level;
@@ -159,7 +165,7 @@ nlohmann::json lfsErrorJson(const PipelineResult& r) {
     return {{"eta", e.eta},
             {"eta_uniform", e.etaBefore},
             {"margin", "lfs = distance to the soups / (1 + eta): every eps-test uses it"},
-            {"estimate", "|lfs(l/2) - lfs(l)| / (3 lfs(l)) at the foot points between the coarser ones, max per patch "
+            {"estimate", "|lfs(l/P) - lfs(l)| / ((P^2 - 1) lfs(l)), P the smallest prime factor of l, at the foot points between the coarser ones, max per patch "
                          "(Richardson, second order); refined patches from their two finest levels; corner "
                          "sub-patches of singular EVs left out"},
             {"target", r.params.lfsErrorTarget},

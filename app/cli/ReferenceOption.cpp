@@ -3,11 +3,28 @@
 
 #include "medialoop/base/AtomicFile.h"
 
+#include "medialoop/base/Errors.h"
+#include "medialoop/base/Parameters.h"
+
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <optional>
+#include <thread>
 #include <cstdlib>
 #include <sstream>
 
 namespace medialoop::cli {
+namespace {
+double referenceSeconds() {
+    if (const char* s = std::getenv("MEDIALOOP_REFERENCE_SECONDS"); s && *s) {
+        char* end = nullptr;
+        const double v = std::strtod(s, &end);
+        if (end != s && v > 0 && v < 1e7) return v;
+    }
+    return 120;
+}
+}  // namespace
 
 void addReferenceOption(CLI::App* sub, long& points) {
     sub->add_option("--reference-points", points,
@@ -20,9 +37,37 @@ void addReferenceOption(CLI::App* sub, long& points) {
 nlohmann::json referenceCheckJson(const PipelineResult& r, long points, const std::vector<Vec3>& samples, double eps,
                                   double delta, std::string& text) {
     if (points <= 0) return nullptr;
+    // A diagnostic with a time budget: near-spherical shapes make every nearest-point query at
+    // a ball centre visit all points (quadratic), which must not hold the command for hours.
+    CancelToken budget;
+    std::atomic<bool> finished{false};
+    std::thread watchdog([&] {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(referenceSeconds());
+        while (!finished.load()) {
+            if (interruptToken().cancelled() || std::chrono::steady_clock::now() > deadline) budget.cancel();
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+    });
+    struct Join {
+        std::atomic<bool>& f;
+        std::thread& t;
+        ~Join() { f.store(true), t.join(); }
+    } join{finished, watchdog};
     ProgressBar bar(false);
-    const ReferenceMedialAxis ref = computeReferenceMedialAxis(r.mesh->mesh, points, bar.callback(), &interruptToken());
-    const ReferenceCheck c = checkAgainstReference(ref, samples, eps, delta, r.lfs.get(), &interruptToken());
+    std::optional<ReferenceMedialAxis> built;
+    std::optional<ReferenceCheck> checked;
+    try {
+        built.emplace(computeReferenceMedialAxis(r.mesh->mesh, points, bar.callback(), &budget));
+        checked.emplace(checkAgainstReference(*built, samples, eps, delta, r.lfs.get(), &budget));
+    } catch (const Cancelled&) {
+        if (interruptToken().cancelled()) throw;
+        const std::string why = "took more than " + formatNumber(referenceSeconds()) +
+                                " s ($MEDIALOOP_REFERENCE_SECONDS); --reference-points 0 skips it";
+        text += "independent lfs: skipped, " + why + "\n";
+        return {{"skipped", why}};
+    }
+    const ReferenceMedialAxis& ref = *built;
+    const ReferenceCheck& c = *checked;
     const double D = r.surface->diameter();
     char line[400];
     std::snprintf(line, sizeof line,

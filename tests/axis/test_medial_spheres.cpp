@@ -1,6 +1,7 @@
 // Medial spheres checked against the definition (empty, tangent twice or focal), against
 // analytic shapes, and for invariance, determinism and agreement of the two radius searches.
 #include "AxisTestUtil.h"
+#include "medialoop/medial/ReferenceMedialAxis.h"
 #include "medialoop/mesh/ControlMeshOps.h"
 #include "medialoop/mesh/ShapeGenerators.h"
 
@@ -133,6 +134,7 @@ TEST(MedialSpheres, SphereLikeSurface) {
     // inner ball empty touches most of the surface: a coarse start-value grid keeps it cheap.
     MedialSphereOptions o;
     o.startLevel = 4;
+    o.nearFocalAccuracy = 1e-3;  // without it the EV radii come out 0.80, above the empty ball
     const TriMesh ico = makeIcosphere(4);
     const AxisRun run = runAxis(ico, 1, o);
     std::vector<int> valence(ico.points.size(), 0);
@@ -161,8 +163,17 @@ TEST(MedialSpheres, SphereLikeSurface) {
     EXPECT_LT(maxOff, 0.15);
     EXPECT_GE(minR, 0.85);
     EXPECT_LE(maxR, 1.0);
-    EXPECT_LT(maxOffEv, 0.2);
-    EXPECT_GE(minREv, 0.8);
+    // 1 / 1.3 = 0.77: the near-focal bound finds them there (0.789; 0.80 before it, too large).
+    EXPECT_LT(maxOffEv, 0.23);
+    EXPECT_GE(minREv, 0.76);
+    // And no larger than the largest ball empty of 163k exact limit points (independent code).
+    const PointSetBalls limit(loopLimitPoints(ico, 100000).points);
+    for (std::size_t i = 0; i < ico.points.size(); ++i) {
+        if (valence[i] == 6) continue;
+        const MedialSphere& m = run.spheres.inner[i];
+        const Vec3 p = run.foot.vertices[i].geom.p, d = -run.foot.vertices[i].geom.normal();
+        EXPECT_LT(m.radius, 1.002 * limit.largestTangentBall(p, d, 2.0)) << "EV " << i;
+    }
     EXPECT_TRUE(run.axis.outer.triangles.empty());
     // Unbounded spheres never reach the lfs; the inner soup lies within the cloud's radius of
     // the centre and holds each foot point's own medial point, which brackets lfs.

@@ -133,14 +133,24 @@ TEST(NearFocalSpheres, RadiusWithinOnePercentOfTheLargestEmptyBallAwayFromEvs) {
     EXPECT_LT(worstAtEv, 0.1);
 }
 
-// lfs from the level-8 soups against the reference at its 229k points: nowhere 10 % above.
+// lfs from the level-8 soups (the pipeline's: graded toward singular EVs, exact evaluator, no
+// margin) against the reference at its 229k points: nowhere 10 % above.
 // (Before the near-foot bound: 2,896 points above 1.1, max 1.23.)
 TEST(ReferenceCheck, LfsAtLevelEightNowhereTenPercentAboveTheReference) {
-    const axistest::AxisRun& r = exactRun(8);
-    const ReferenceCheck c = checkAgainstReference(handReference(), {}, 1.0, 1e-3 * r.surface->diameter(), r.lfs.get());
+    PipelineParams p;
+    p.meshPath = mltest::asset("hand480.off");
+    p.level = 8;
+    p.evaluator = LimitSurface::Evaluator::Exact;
+    p.nearFocalAccuracy = 1e-3;
+    p.lfsErrorTarget = 0;
+    p.computeSampling = false;
+    p.useCache = false;
+    const auto r = runPipeline(p, nullptr, {}, nullptr);
+    ASSERT_TRUE(r->error.empty()) << r->error;
+    const ReferenceCheck c = checkAgainstReference(handReference(), {}, 1.0, 1e-3 * r->surface->diameter(), r->lfs.get());
     EXPECT_GT(c.points, 200000);
-    EXPECT_EQ(c.lfsOverTenPercent, 0) << "max " << c.lfsRatioMax;
-    EXPECT_LT(c.lfsRatioQ99, 1.05);
+    EXPECT_EQ(c.lfsOverTenPercent, 0) << "max " << c.lfsRatioMax;  // measured max 1.074
+    EXPECT_LT(c.lfsRatioQ99, 1.05);                                 // measured 1.009
 }
 
 // The check itself: a sample set that covers nothing is all violations; the reference's own
@@ -161,6 +171,7 @@ std::shared_ptr<const PipelineResult> bunnySampling(double target) {
     p.eps = 0.5;
     p.useCache = false;
     p.lfsErrorTarget = target;
+    p.nearFocalAccuracy = 1e-3;
     auto r = runPipeline(p, nullptr, {}, nullptr);
     EXPECT_TRUE(r->error.empty()) << r->error;
     return r;
@@ -199,14 +210,22 @@ TEST(LfsRefinement, ThinFeaturesGetAnHonestLfsAndAnEpsSampleAgainstTheReference)
     EXPECT_LT(double(refined->eps->triangles.size()), 1.25 * double(plain->eps->triangles.size()));
 }
 
-TEST(LfsRefinement, OddLevelsAndBadTargetsAreOneLineErrors) {
+TEST(LfsRefinement, OddLevelsUseTheirPrimeFactorAndBadTargetsAreOneLineErrors) {
     PipelineParams p;
     p.meshPath = mltest::asset("eight400.off");
     p.useCache = false;
     p.computeSampling = false;
-    p.level = 3;
     p.lfsErrorTarget = 0.02;
-    EXPECT_NE(runPipeline(p, nullptr, {}, nullptr)->error.find("even foot-point level"), std::string::npos);
+    p.level = 3;  // the level-1 vertices (control vertices) inside it: P = 3
+    auto r = runPipeline(p, nullptr, {}, nullptr);
+    ASSERT_TRUE(r->error.empty()) << r->error;
+    ASSERT_TRUE(r->lfsRefinement);
+    EXPECT_GT(r->lfsRefinement->pointsEstimated, 0);
+    EXPECT_GT(r->lfsRefinement->etaBefore, r->lfsRefinement->eta);
+    p.level = 1;  // nothing coarser: no estimate, no margin
+    r = runPipeline(p, nullptr, {}, nullptr);
+    EXPECT_FALSE(r->lfsRefinement);
+    EXPECT_EQ(r->lfs->margin(), 1.0);
     p.level = 4;
     p.lfsErrorTarget = 1.5;
     EXPECT_NE(runPipeline(p, nullptr, {}, nullptr)->error.find("lfs error target"), std::string::npos);

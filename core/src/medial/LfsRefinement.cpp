@@ -28,8 +28,15 @@ bool nearSingularCorner(const PatchInfo& info, const Vec2& uv, int level) {
     return false;
 }
 
-double relativeEstimate(double coarse, double fine) {
-    return fine > 0 ? std::abs(coarse - fine) / (3 * fine) : 0.0;
+// Richardson for a second-order error and spacings h and P h: err(h) ~ |lfs_Ph - lfs_h| / (P^2 - 1).
+double relativeEstimate(double coarse, double fine, int ratio) {
+    return fine > 0 ? std::abs(coarse - fine) / ((ratio * ratio - 1) * fine) : 0.0;
+}
+
+int smallestPrimeFactor(int n) {
+    for (int p = 2; p * p <= n; ++p)
+        if (n % p == 0) return p;
+    return n;
 }
 
 // One patch's foot points, spheres and soup triangles at a finer level.
@@ -55,16 +62,18 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
                         const MedialSpheres& spheres, MedialAxis& axis, const LfsRefinementOptions& options,
                         const ProgressCallback& progress, const CancelToken* cancel) {
     const int level = foot.level, K = surface.numPatches();
-    if (level < 2 || level % 2 != 0)
-        throw InputError("the lfs error estimate needs an even foot-point level l >= 2, got " + std::to_string(level));
+    if (level < 2) throw InputError("the lfs error estimate needs a foot-point level l >= 2, got " + std::to_string(level));
+    // The coarser soup over the level-l/P vertices, P the smallest prime factor of l (2 for even
+    // l; 3 -> 1, the control vertices, for l = 3): they are level-l vertices, so it costs no sphere.
+    const int ratio = smallestPrimeFactor(level);
     LfsRefinement out;
     out.patchLevel.assign(std::size_t(K), level);
     out.patchEta.assign(std::size_t(K), 0.0);
 
-    // Round 0: the soups over every other foot point (the level-l/2 domain inside the level-l one).
+    // Round 0: the soups over the level-l/P foot points.
     std::vector<Vec2> coarseUV;
     std::vector<Tri> coarseLocal;
-    tessellateDomain(level / 2, coarseUV, coarseLocal);
+    tessellateDomain(level / ratio, coarseUV, coarseLocal);
     MedialAxis coarse;
     coarse.inner.points = axis.inner.points;
     coarse.outer.points = axis.outer.points;
@@ -89,9 +98,10 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
             const auto& uv = foot.patchUV[std::size_t(k)];
             for (std::size_t i = 0; i < uv.size(); ++i) {
                 const auto [a, b] = gridIndex(uv[i], level);
-                if ((a % 2 == 0 && b % 2 == 0) || nearSingularCorner(surface.patch(k), uv[i], level)) continue;
+                if ((a % ratio == 0 && b % ratio == 0) || nearSingularCorner(surface.patch(k), uv[i], level)) continue;
                 const Vec3& x = foot.vertices[std::size_t(foot.patchVertexIds[std::size_t(k)][i])].geom.p;
-                out.patchEta[std::size_t(k)] = std::max(out.patchEta[std::size_t(k)], relativeEstimate(half.lfs(x), fine.lfs(x)));
+                out.patchEta[std::size_t(k)] =
+                    std::max(out.patchEta[std::size_t(k)], relativeEstimate(half.lfs(x), fine.lfs(x), ratio));
                 ++counts[std::size_t(k)];
             }
         });
@@ -139,7 +149,7 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
                 const auto [a, b] = gridIndex(uv[i], L);
                 if ((a % 2 == 0 && b % 2 == 0) || nearSingularCorner(surface.patch(k), uv[i], level)) continue;
                 const Vec3& x = parts[f].samples[i].geom.p;
-                eta = std::max(eta, relativeEstimate(before.lfs(x), after.lfs(x)));
+                eta = std::max(eta, relativeEstimate(before.lfs(x), after.lfs(x), 2));
             }
             out.patchEta[std::size_t(k)] = eta;
             out.patchLevel[std::size_t(k)] = L;

@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // 03: spheres at singular extraordinary vertices carry SphereStatus::Singular.
-constexpr char kMagic[8] = {'M', 'L', 'A', 'X', 'I', 'S', '0', '3'};
+constexpr char kMagic[8] = {'M', 'L', 'A', 'X', 'I', 'S', '0', '4'};
 
 struct Fnv1a {
     std::uint64_t h = 1469598103934665603ull;
@@ -73,6 +73,7 @@ std::uint64_t MedialAxisKey::hash() const {
     const std::int32_t v[8] = {level, startLevel, tolExp, approxLevelSmooth, std::int32_t(search),
                                std::int32_t(evaluator), singularRings, method};
     f.add(v, sizeof v);
+    f.add(&nearFocalAccuracy, sizeof nearFocalAccuracy);
     return f.h;
 }
 

@@ -268,12 +268,17 @@ MedialSphere bisection(const SearchContext& c, SphereGrowthTrace* trace) {
 // say nothing of its neighbours' curvature), or some start sample near the foot point, or the curvature at it, gives a
 // tangent ball within 20 % of the radius (R varies slowly between start samples, so a
 // smaller R between them shows there first). The start samples cost no evaluation.
-bool nearFocal(const SearchContext& c, const MedialSphere& m, double reach) {
-    if (m.touchPatch >= 0 && (m.touch - c.p).norm() < reach) return true;
+bool atExtraordinaryVertex(const SearchContext& c) {
     const PatchInfo& info = c.surface.patch(c.foot.patch);
     const double w[3] = {1 - c.foot.u - c.foot.v, c.foot.u, c.foot.v};
     for (int i = 0; i < 3; ++i)
         if (info.cornerExtraordinary[i] && w[i] == 1.0) return true;
+    return false;
+}
+
+bool nearFocal(const SearchContext& c, const MedialSphere& m, double reach) {
+    if (m.touchPatch >= 0 && (m.touch - c.p).norm() < reach) return true;
+    if (atExtraordinaryVertex(c)) return true;
     const double near = 1.2 * m.radius;
     if (c.rho < near) return true;
     const PatchSampleGrid& g = c.bvh.grid();
@@ -291,18 +296,22 @@ bool nearFocal(const SearchContext& c, const MedialSphere& m, double reach) {
 
 // The radius to a relative accuracy near focal points (medial/NearFootBound.h): a tangent
 // ball through any surface point contains the medial ball, so the smaller R(q) is a valid
-// radius, and the sphere is then limited by the curvature next to its foot point.
+// radius; at an interior minimum of R the ball touches the surface at q, a second touch point
+// next to the foot point (status converged, with that touch point).
 void tightenNearFoot(const SearchContext& c, MedialSphere& m) {
     if (!(c.nearFocalAccuracy > 0)) return;
     if (m.status != SphereStatus::Converged && m.status != SphereStatus::Focal) return;
+    // At a singular EV the radius tends to 0 and is certified to tau only (Singular).
+    if (singularProximity(c.surface, c.foot.patch, c.foot.u, c.foot.v).atSingular) return;
     const double reach = nearFootReach(m.radius, c.tau, c.nearFocalAccuracy);
     if (!nearFocal(c, m, reach)) return;
-    const NearFootBound b = nearFootRadiusBound(c.surface, c.bvh, c.foot, c.d, reach);
+    const NearFootBound b = nearFootRadiusBound(c.surface, c.bvh, c.foot, c.d, reach, atExtraordinaryVertex(c));
     if (!(b.radius < m.radius)) return;
     m.radius = b.radius;
     m.centre = c.p + m.radius * c.d;
     setTouch(m, b.at);
-    m.status = SphereStatus::Focal;
+    // B(c, R(q)) is empty (to eta) and touches the surface again at q, away from the foot point.
+    m.status = SphereStatus::Converged;
 }
 
 }  // namespace

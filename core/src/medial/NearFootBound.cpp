@@ -25,7 +25,7 @@ bool inDomain(double u, double v) { return u >= 0 && v >= 0 && u + v <= 1; }
 double nearFootReach(double radius, double tau, double eta) { return std::sqrt(2 * radius * tau / eta); }
 
 NearFootBound nearFootRadiusBound(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot,
-                                  const Vec3& d, double reach) {
+                                  const Vec3& d, double reach, bool atVertex) {
     const Vec3& p = foot.geom.p;
     NearFootBound best;
     best.radius = std::numeric_limits<double>::infinity();
@@ -51,6 +51,18 @@ NearFootBound nearFootRadiusBound(const LimitSurface& surface, const PatchBvh& b
     auto seedAround = [&](int k, double u0, double v0, const SurfacePoint& at) {
         const double su = at.du.norm(), sv = at.dv.norm();
         if (!(su > 0 && sv > 0)) return;
+        if (atVertex) {
+            // At an EV R has no smooth minimum (its limit depends on the direction, and the
+            // smallest is at the EV itself): a fixed pattern of rings and directions instead of
+            // a descent, so that the bound does not depend on round-off.
+            for (const double f : {0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.9})
+                for (int j = 0; j < 12; ++j) {
+                    const double t = j * 3.14159265358979323846 / 6;
+                    const double u = u0 + f * reach * std::cos(t) / su, v = v0 + f * reach * std::sin(t) / sv;
+                    if (inDomain(u, v)) consider(k, u, v, surface.evaluate(k, u, v).p, 0.0);
+                }
+            return;
+        }
         for (const double f : {0.3, 0.6, 0.9}) {
             const double hu = f * reach / su, hv = f * reach / sv;
             for (const auto& [a, b] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}, {1.0, -1.0}, {-1.0, 1.0}}) {
@@ -70,18 +82,26 @@ NearFootBound nearFootRadiusBound(const LimitSurface& surface, const PatchBvh& b
             const SurfacePoint at = surface.evaluate(k, c.x(), c.y());
             if ((at.p - p).norm() < 1e-9 * reach + 1e-12) seedAround(k, c.x(), c.y(), at);
         }
-    if (best.at.patch < 0) return best;
+    if (best.at.patch < 0 || atVertex) return best;
     // Compass descent of R from the best seed on its patch (R is smooth away from P).
     const int k = best.at.patch;
     double h = bestStep;
     for (int it = 0; it < kCompassHalvings; ++it, h *= 0.5) {
-        for (int tries = 0; tries < 4; ++tries) {
+        // Until no neighbour improves at this step (capped): a converged descent ends at the
+        // same local minimum whatever the round-off, so that the radius stays continuous.
+        for (int tries = 0; tries < 64; ++tries) {
             const double u = best.at.u, v = best.at.v, r = best.radius;
             for (const auto& [du, dv] : {std::pair{h, 0.0}, {-h, 0.0}, {0.0, h}, {0.0, -h}})
                 if (inDomain(u + du, v + dv)) consider(k, u + du, v + dv, surface.evaluate(k, u + du, v + dv).p, h);
             if (!(best.radius < r)) break;
         }
     }
+    // A minimum on the rim of the reach is a point the tau test bounds already (to eta), one on
+    // the inner rim (the excluded 1e-2 reach) a curvature that grows without bound; where the
+    // descent stops on either depends on round-off: only an interior minimum counts, so that
+    // the radius stays a continuous function of the surface.
+    const double at = (best.at.p - p).norm();
+    if (at > 0.8 * reach || at < 2e-2 * reach) best.radius = std::numeric_limits<double>::infinity();
     return best;
 }
 

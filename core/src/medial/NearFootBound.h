@@ -25,8 +25,10 @@ constexpr double kRadiusRelativeAccuracy = 1e-3;
 
 double nearFootReach(double radius, double tau, double eta = kRadiusRelativeAccuracy);
 
-// Min over surface points q with MIN_SEPARATION < |q - P| <= REACH of R(q) along unit D.
+// Min of R(q) along unit D over surface points q with reach / 100 < |q - FOOT| <= REACH,
+// where it is an interior local minimum (+inf otherwise). AT_VERTEX: the foot point is an EV
+// (a fixed sampling pattern over its patches instead of the descent).
 NearFootBound nearFootRadiusBound(const LimitSurface& surface, const PatchBvh& bvh, const SurfaceSample& foot,
-                                  const Vec3& d, double reach);
+                                  const Vec3& d, double reach, bool atVertex);
 
 }  // namespace medialoop

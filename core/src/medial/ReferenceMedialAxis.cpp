@@ -77,6 +77,7 @@ ReferenceMedialAxis computeReferenceMedialAxis(const TriMesh& control, long minP
     const double D = ref.diameter;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            stage.checkCancelled();  // per point: near-spherical shapes make one take milliseconds
             const Vec3& nrm = ref.surface.normals[i];
             ref.innerRadius[i] = ref.limitPoints->largestTangentBall(pts[i], -nrm, D);
             ref.outerRadius[i] = ref.limitPoints->largestTangentBall(pts[i], nrm, 100 * D);

@@ -28,13 +28,15 @@ void checkParams(const PipelineParams& p) {
     checkRange(kApproxLevel, p.approxLevelSmooth);
     if (!(p.lfsErrorTarget >= 0 && p.lfsErrorTarget < 1))
         throw InputError("the lfs error target must be in [0, 1), got " + formatNumber(p.lfsErrorTarget));
-    if (p.lfsErrorTarget > 0 && (p.level < 2 || p.level % 2 != 0))
-        throw InputError("the lfs error estimate needs an even foot-point level l >= 2, got " + std::to_string(p.level));
-    if (p.lfsErrorTarget > 0 && p.method != MedialMethod::Smooth)
-        throw InputError("the lfs error estimate works with --method smooth only");
+    if (!(p.nearFocalAccuracy >= 0 && p.nearFocalAccuracy < 1))
+        throw InputError("the near-focal accuracy must be in [0, 1), got " + formatNumber(p.nearFocalAccuracy));
 }
 
 }  // namespace
+
+bool lfsErrorEstimated(const PipelineParams& p) {
+    return p.lfsErrorTarget > 0 && p.level >= 2 && p.method == MedialMethod::Smooth;
+}
 
 const char* toString(MedialMethod m) {
     switch (m) {
@@ -147,11 +149,10 @@ std::shared_ptr<const PipelineResult> runPipeline(
         } else {
             MedialAxisKey key{hashMesh(res->mesh->mesh), params.level, params.startLevel, params.tolExp,
                               params.approxLevelSmooth, params.search, params.evaluator, params.singularRings,
-                              int(params.method)};
+                              int(params.method), params.nearFocalAccuracy};
             const std::string dir = params.cacheDir.empty() ? defaultCacheDir() : params.cacheDir;
             // The baselines take seconds where the smooth method takes minutes: never cached.
-            // Nor the near-focal bound, which the cache key does not hold.
-            const bool cacheable = params.useCache && params.method == MedialMethod::Smooth && !(params.nearFocalAccuracy > 0);
+            const bool cacheable = params.useCache && params.method == MedialMethod::Smooth;
             if (params.method != MedialMethod::Smooth) {
                 timed("medial spheres", [&] {
                     const double D = res->surface->diameter();
@@ -183,7 +184,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 });
             else
                 timed("ma soups", [&] { res->axis = std::make_shared<MedialAxis>(buildMedialAxis(*res->foot, *res->spheres)); });
-            if (params.lfsErrorTarget > 0) {
+            if (lfsErrorEstimated(params)) {
                 if (!res->bvh)
                     timed("patch bvh", [&] { res->bvh = std::make_shared<PatchBvh>(*res->surface, params.startLevel, progress, cancel); });
                 timed("lfs refinement", [&] {

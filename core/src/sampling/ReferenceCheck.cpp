@@ -32,6 +32,7 @@ ReferenceCheck checkAgainstReference(const ReferenceMedialAxis& ref, const std::
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
         if (cancel && cancel->cancelled()) return;
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            if (cancel && cancel->cancelled()) return;
             if (excluded[i]) continue;
             if (!samples.empty()) ratio[i] = q.nearestDistance(pts[i]) / ref.lfs[i];
             if (computed) lfsRatio[i] = computed->lfs(pts[i]) / ref.lfs[i];

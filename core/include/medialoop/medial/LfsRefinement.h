@@ -32,7 +32,8 @@ struct LfsRefinement {
 };
 
 // Estimates eta on FOOT's soups in AXIS and refines them in place (FOOT: a uniform tessellation
-// at an even level l >= 2, optionally graded, with SPHERES its spheres). Points in the corner
+// at a level l >= 2, optionally graded, with SPHERES its spheres; for odd l the coarser level
+// is l/P, P its smallest prime factor, and the estimate divides by P^2 - 1). Points in the corner
 // sub-patches of singular EVs (parameter weight above 1 - 2/l) are left out: there lfs -> 0 and
 // the eps-sampling guarantees nothing within delta anyway. Deterministic; parallel over patches.
 LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const Tessellation& foot,

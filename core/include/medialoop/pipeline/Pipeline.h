@@ -48,10 +48,11 @@ struct PipelineParams {
     bool useCache = true;
     std::string cacheDir;     // empty: default cache folder
     RadiusSearch search = RadiusSearch::ShrinkingBall;
-    double nearFocalAccuracy = 0;  // MedialSphereOptions::nearFocalAccuracy (> 0: not cached)
+    double nearFocalAccuracy = 0;  // MedialSphereOptions::nearFocalAccuracy (0: off; 1e-3 recommended)
     // > 0: estimate the soups' relative lfs error eta, refine the foot points of the patches
     // above this target (medial/LfsRefinement.h), and measure lfs as distance / (1 + eta).
-    // Needs an even level. 0: off.
+    // Not at l = 1 (no coarser level inside it) nor for the baselines. 0: off (default for now;
+    // 0.02 recommended, with nearFocalAccuracy 1e-3).
     double lfsErrorTarget = 0;
     MedialMethod method = MedialMethod::Smooth;
     int displayLevel = 0;     // > 0: also a tessellation at this level and lfs at its vertices
@@ -91,6 +92,9 @@ struct PipelineResult {
     bool epsLimitReached = false;  // the eps-sampling hit params.epsSubTriangleLimit (error says so)
     bool finished = false;    // all requested stages done (or failed)
 };
+
+// Whether runPipeline estimates (and refines to) PARAMS.lfsErrorTarget.
+bool lfsErrorEstimated(const PipelineParams& params);
 
 // Runs the pipeline synchronously, reusing the stages of PREVIOUS whose inputs match.
 // Each completed stage is published through ON_STAGE (may be empty).
