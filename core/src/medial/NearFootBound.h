@@ -8,8 +8,9 @@
 // the radius comes out up to 15 % too large (issue 21: 0.0358 D where the empty ball is 0.0311 D,
 // from a point 4.3e-4 D away, 4e-7 D inside). Beyond the reach S = sqrt(2 r tau / eta) the
 // tau test bounds the relative error by eta; within it, R(q) is minimised directly over the
-// surface (seeded by the start samples within S and six points around the foot point, then
-// a compass descent from the best), which is well conditioned: R(q) is computed from positions, not from a depth.
+// surface (seeded by the start samples within S and three rings of points around the foot
+// point in every patch at it, then a converged compass descent from the best; at an EV a fixed
+// pattern of rings), which is well conditioned: R(q) comes from positions, not from a depth.
 #include "medialoop/surface/PatchBvh.h"
 #include "medialoop/surface/Tessellation.h"
 
