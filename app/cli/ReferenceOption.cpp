@@ -22,7 +22,7 @@ double referenceSeconds() {
         const double v = std::strtod(s, &end);
         if (end != s && v > 0 && v < 1e7) return v;
     }
-    return 120;
+    return 600;
 }
 }  // namespace
 
