@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -39,21 +40,24 @@ int smallestPrimeFactor(int n) {
     return n;
 }
 
-// One patch's foot points, spheres and soup triangles at a finer level.
-struct PatchRefinement {
-    std::vector<SurfaceSample> samples;
-    std::vector<MedialSphere> inner, outer;
+// A foot triangle in its patch's (u, v), the unit the refinement splits: global vertex ids
+// (one sphere per side and id) and their coordinates in the triangle's patch.
+struct DomainTriangle {
+    int patch;
+    Tri ids;
+    std::array<Vec2, 3> uv;
 };
 
-void appendSoup(MedialSoup& soup, const std::vector<MedialSphere>& spheres, const std::vector<Tri>& local) {
-    const int base = int(soup.points.size());
-    for (const MedialSphere& m : spheres) soup.points.push_back(m.centre), soup.radii.push_back(m.radius);
-    for (const Tri& t : local) {
-        if (spheres[t[0]].status == SphereStatus::Unbounded || spheres[t[1]].status == SphereStatus::Unbounded ||
-            spheres[t[2]].status == SphereStatus::Unbounded)
-            continue;
-        soup.triangles.push_back({base + t[0], base + t[1], base + t[2]});
-    }
+// The foot points added by one round: the midpoints of the flagged triangles' edges, one per
+// edge (a patch-boundary edge's midpoint is the same surface point from either side).
+struct RoundPoints {
+    std::vector<SurfaceSample> samples;
+    std::vector<int> neighbour;  // an endpoint of the split edge: the sphere search starts from it
+};
+
+bool boundedTriangle(const std::vector<MedialSphere>& s, const Tri& t) {
+    return s[std::size_t(t[0])].status != SphereStatus::Unbounded && s[std::size_t(t[1])].status != SphereStatus::Unbounded &&
+           s[std::size_t(t[2])].status != SphereStatus::Unbounded;
 }
 
 }  // namespace
@@ -77,84 +81,140 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
     MedialAxis coarse;
     coarse.inner.points = axis.inner.points;
     coarse.outer.points = axis.outer.points;
+    std::vector<char> estimatedAt(foot.vertices.size(), 0);  // between the coarser points, off the EV corners
     for (int k = 0; k < K; ++k) {
         std::map<std::pair<long, long>, int> fineIndex;
         const auto& uv = foot.patchUV[std::size_t(k)];
-        for (std::size_t i = 0; i < uv.size(); ++i) fineIndex[gridIndex(uv[i], level)] = foot.patchVertexIds[std::size_t(k)][i];
+        const auto& ids = foot.patchVertexIds[std::size_t(k)];
+        for (std::size_t i = 0; i < uv.size(); ++i) {
+            const auto [a, b] = gridIndex(uv[i], level);
+            fineIndex[{a, b}] = ids[i];
+            if (!(a % ratio == 0 && b % ratio == 0) && !nearSingularCorner(surface.patch(k), uv[i], level))
+                estimatedAt[std::size_t(ids[i])] = 1;
+        }
         std::vector<int> global(coarseUV.size());
         for (std::size_t i = 0; i < coarseUV.size(); ++i) global[i] = fineIndex.at(gridIndex(coarseUV[i], level));
         for (const Tri& t : coarseLocal) {
             const Tri g{global[std::size_t(t[0])], global[std::size_t(t[1])], global[std::size_t(t[2])]};
-            for (auto [side, soup] : {std::pair{&spheres.inner, &coarse.inner}, {&spheres.outer, &coarse.outer}})
-                if ((*side)[g[0]].status != SphereStatus::Unbounded && (*side)[g[1]].status != SphereStatus::Unbounded &&
-                    (*side)[g[2]].status != SphereStatus::Unbounded)
-                    soup->triangles.push_back(g);
+            if (boundedTriangle(spheres.inner, g)) coarse.inner.triangles.push_back(g);
+            if (boundedTriangle(spheres.outer, g)) coarse.outer.triangles.push_back(g);
         }
     }
+    // Per foot point (and later per added point): its latest estimate, -1 where none is taken.
+    std::vector<double> eta(foot.vertices.size(), -1.0);
+    std::vector<int> pointPatch(foot.vertices.size());
+    std::vector<Vec3> position(foot.vertices.size());
+    for (std::size_t i = 0; i < foot.vertices.size(); ++i)
+        pointPatch[i] = foot.vertices[i].patch, position[i] = foot.vertices[i].geom.p;
     {
         const LfsOracle fine(axis), half(coarse);
-        std::vector<long> counts(std::size_t(K), 0);
-        tbb::parallel_for(0, K, [&](int k) {
-            const auto& uv = foot.patchUV[std::size_t(k)];
-            for (std::size_t i = 0; i < uv.size(); ++i) {
-                const auto [a, b] = gridIndex(uv[i], level);
-                if ((a % ratio == 0 && b % ratio == 0) || nearSingularCorner(surface.patch(k), uv[i], level)) continue;
-                const Vec3& x = foot.vertices[std::size_t(foot.patchVertexIds[std::size_t(k)][i])].geom.p;
-                out.patchEta[std::size_t(k)] =
-                    std::max(out.patchEta[std::size_t(k)], relativeEstimate(half.lfs(x), fine.lfs(x), ratio));
-                ++counts[std::size_t(k)];
-            }
+        tbb::parallel_for(std::size_t(0), foot.vertices.size(), [&](std::size_t i) {
+            if (estimatedAt[i]) eta[i] = relativeEstimate(half.lfs(position[i]), fine.lfs(position[i]), ratio);
         });
-        for (long c : counts) out.pointsEstimated += c;
+        for (char c : estimatedAt) out.pointsEstimated += c;
     }
+    for (std::size_t i = 0; i < eta.size(); ++i)
+        out.patchEta[std::size_t(pointPatch[i])] = std::max(out.patchEta[std::size_t(pointPatch[i])], eta[i]);
     out.etaBefore = *std::max_element(out.patchEta.begin(), out.patchEta.end());
 
-    // Rounds: the patches above the target at the next level, estimated from their two finest.
-    for (int round = 1; round <= options.maxRounds; ++round) {
-        std::vector<int> flagged;
+    // The foot triangles in their patches' (u, v).
+    std::vector<DomainTriangle> current;
+    {
+        std::vector<std::map<int, Vec2>> uvOf{std::size_t(K)};
         for (int k = 0; k < K; ++k)
-            if (out.patchEta[std::size_t(k)] > options.target) flagged.push_back(k);
+            for (std::size_t i = 0; i < foot.patchUV[std::size_t(k)].size(); ++i)
+                uvOf[std::size_t(k)][foot.patchVertexIds[std::size_t(k)][i]] = foot.patchUV[std::size_t(k)][i];
+        for (std::size_t t = 0; t < foot.triangles.size(); ++t) {
+            const int k = foot.trianglePatch[t];
+            const Tri& ids = foot.triangles[t];
+            current.push_back({k, ids, {uvOf[std::size_t(k)].at(ids[0]), uvOf[std::size_t(k)].at(ids[1]), uvOf[std::size_t(k)].at(ids[2])}});
+        }
+    }
+    std::vector<MedialSphere> inner = spheres.inner, outer = spheres.outer;
+
+    // Rounds: every triangle with a point above the target is split 1-to-4 at its edge
+    // midpoints (all triangles at such a point: its whole neighbourhood), the children's
+    // spheres and soup triangles added, and the estimate taken again at the children's points
+    // from the soups before and after (ratio 2). Cost follows the points above the target.
+    for (int round = 1; round <= options.maxRounds; ++round) {
+        std::vector<const DomainTriangle*> flagged;
+        for (const DomainTriangle& t : current)
+            if (eta[std::size_t(t.ids[0])] > options.target || eta[std::size_t(t.ids[1])] > options.target ||
+                eta[std::size_t(t.ids[2])] > options.target)
+                flagged.push_back(&t);
         if (flagged.empty()) break;
         out.rounds = round;
-        const int L = level << round;
-        std::vector<Vec2> uv;
-        std::vector<Tri> local;
-        tessellateDomain(L, uv, local);
-        std::vector<PatchRefinement> parts(flagged.size());
-        StageProgress stage("lfs refinement (round " + std::to_string(round) + ")", long(flagged.size()), progress, cancel);
-        tbb::parallel_for(std::size_t(0), flagged.size(), [&](std::size_t f) {
-            stage.checkCancelled();
-            const int k = flagged[f];
-            PatchRefinement& part = parts[f];
-            for (const Vec2& p : uv) part.samples.push_back({k, p.x(), p.y(), surface.evaluate(k, p.x(), p.y())});
-            for (std::size_t i = 0; i < uv.size(); ++i) {
-                // Each from its predecessor (Bfr's coordinate order walks the domain in rings).
-                part.inner.push_back(growMedialSphere(surface, bvh, part.samples[i], -1, options.spheres, i ? &part.inner[i - 1] : nullptr));
-                part.outer.push_back(growMedialSphere(surface, bvh, part.samples[i], +1, options.spheres, i ? &part.outer[i - 1] : nullptr));
+        // New points in the order the flagged triangles name their edges: deterministic.
+        RoundPoints added;
+        std::map<std::pair<int, int>, int> midpointOf;
+        std::vector<DomainTriangle> children;
+        const int first = int(inner.size());
+        for (const DomainTriangle* t : flagged) {
+            int mid[3];
+            for (int e = 0; e < 3; ++e) {
+                const int a = t->ids[std::size_t(e)], b = t->ids[std::size_t((e + 1) % 3)];
+                const auto key = std::minmax(a, b);
+                auto [it, isNew] = midpointOf.emplace(std::pair{key.first, key.second}, first + int(added.samples.size()));
+                if (isNew) {
+                    const Vec2 m = 0.5 * (t->uv[std::size_t(e)] + t->uv[std::size_t((e + 1) % 3)]);
+                    added.samples.push_back({t->patch, m.x(), m.y(), surface.evaluate(t->patch, m.x(), m.y())});
+                    added.neighbour.push_back(key.first);
+                }
+                mid[e] = it->second;
             }
+            const Vec2 m0 = 0.5 * (t->uv[0] + t->uv[1]), m1 = 0.5 * (t->uv[1] + t->uv[2]), m2 = 0.5 * (t->uv[2] + t->uv[0]);
+            children.push_back({t->patch, {t->ids[0], mid[0], mid[2]}, {t->uv[0], m0, m2}});
+            children.push_back({t->patch, {mid[0], t->ids[1], mid[1]}, {m0, t->uv[1], m1}});
+            children.push_back({t->patch, {mid[2], mid[1], t->ids[2]}, {m2, m1, t->uv[2]}});
+            children.push_back({t->patch, {mid[0], mid[1], mid[2]}, {m0, m1, m2}});
+        }
+        const std::size_t n = added.samples.size();
+        inner.resize(inner.size() + n), outer.resize(outer.size() + n);
+        StageProgress stage("lfs refinement (round " + std::to_string(round) + ")", long(n), progress, cancel);
+        tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+            stage.checkCancelled();
+            const SurfaceSample& s = added.samples[i];
+            const std::size_t id = std::size_t(first) + i, from = std::size_t(added.neighbour[i]);
+            inner[id] = growMedialSphere(surface, bvh, s, -1, options.spheres, &inner[from]);
+            outer[id] = growMedialSphere(surface, bvh, s, +1, options.spheres, &outer[from]);
             stage.step();
         });
         stage.finish();
+        out.addedFootPoints += long(n);
         const LfsOracle before(axis);
-        for (const PatchRefinement& part : parts) {
-            appendSoup(axis.inner, part.inner, local);
-            appendSoup(axis.outer, part.outer, local);
-            out.addedFootPoints += long(part.samples.size());
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t id = std::size_t(first) + i;
+            axis.inner.points.push_back(inner[id].centre), axis.inner.radii.push_back(inner[id].radius);
+            axis.outer.points.push_back(outer[id].centre), axis.outer.radii.push_back(outer[id].radius);
+            position.push_back(added.samples[i].geom.p);
+            pointPatch.push_back(added.samples[i].patch);
+            const SurfaceSample& s = added.samples[i];
+            estimatedAt.push_back(!nearSingularCorner(surface.patch(s.patch), {s.u, s.v}, level));
+        }
+        for (const DomainTriangle& t : children) {
+            if (boundedTriangle(inner, t.ids)) axis.inner.triangles.push_back(t.ids);
+            if (boundedTriangle(outer, t.ids)) axis.outer.triangles.push_back(t.ids);
         }
         const LfsOracle after(axis);
-        tbb::parallel_for(std::size_t(0), flagged.size(), [&](std::size_t f) {
-            const int k = flagged[f];
-            double eta = 0;
-            for (std::size_t i = 0; i < uv.size(); ++i) {
-                const auto [a, b] = gridIndex(uv[i], L);
-                if ((a % 2 == 0 && b % 2 == 0) || nearSingularCorner(surface.patch(k), uv[i], level)) continue;
-                const Vec3& x = parts[f].samples[i].geom.p;
-                eta = std::max(eta, relativeEstimate(before.lfs(x), after.lfs(x), 2));
-            }
-            out.patchEta[std::size_t(k)] = eta;
-            out.patchLevel[std::size_t(k)] = L;
+        // The children's points, old and new, estimated from the soups before and after.
+        eta.resize(position.size(), -1.0);
+        std::vector<int> touched;
+        for (const DomainTriangle& t : children)
+            for (int id : t.ids) touched.push_back(id);
+        std::sort(touched.begin(), touched.end());
+        touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+        tbb::parallel_for(std::size_t(0), touched.size(), [&](std::size_t j) {
+            const std::size_t id = std::size_t(touched[j]);
+            if (estimatedAt[id]) eta[id] = relativeEstimate(before.lfs(position[id]), after.lfs(position[id]), 2);
         });
+        for (int id : touched) out.pointsEstimated += estimatedAt[std::size_t(id)];
+        for (const DomainTriangle* t : flagged)
+            out.patchLevel[std::size_t(t->patch)] = std::max(out.patchLevel[std::size_t(t->patch)], level << round);
+        current = std::move(children);
     }
+    std::fill(out.patchEta.begin(), out.patchEta.end(), 0.0);
+    for (std::size_t i = 0; i < eta.size(); ++i)
+        out.patchEta[std::size_t(pointPatch[i])] = std::max(out.patchEta[std::size_t(pointPatch[i])], eta[i]);
     out.eta = *std::max_element(out.patchEta.begin(), out.patchEta.end());
     return out;
 }

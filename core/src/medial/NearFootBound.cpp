@@ -59,7 +59,7 @@ NearFootBound nearFootRadiusBound(const LimitSurface& surface, const PatchBvh& b
                 for (int j = 0; j < 12; ++j) {
                     const double t = j * 3.14159265358979323846 / 6;
                     const double u = u0 + f * reach * std::cos(t) / su, v = v0 + f * reach * std::sin(t) / sv;
-                    if (inDomain(u, v)) consider(k, u, v, surface.evaluate(k, u, v).p, 0.0);
+                    if (inDomain(u, v)) consider(k, u, v, surface.position(k, u, v), 0.0);
                 }
             return;
         }
@@ -67,7 +67,7 @@ NearFootBound nearFootRadiusBound(const LimitSurface& surface, const PatchBvh& b
             const double hu = f * reach / su, hv = f * reach / sv;
             for (const auto& [a, b] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}, {1.0, -1.0}, {-1.0, 1.0}}) {
                 const double u = u0 + a * hu, v = v0 + b * hv;
-                if (inDomain(u, v)) consider(k, u, v, surface.evaluate(k, u, v).p, 0.15 * std::min(hu, hv) / f);
+                if (inDomain(u, v)) consider(k, u, v, surface.position(k, u, v), 0.15 * std::min(hu, hv) / f);
             }
         }
     };
@@ -92,7 +92,7 @@ NearFootBound nearFootRadiusBound(const LimitSurface& surface, const PatchBvh& b
         for (int tries = 0; tries < 64; ++tries) {
             const double u = best.at.u, v = best.at.v, r = best.radius;
             for (const auto& [du, dv] : {std::pair{h, 0.0}, {-h, 0.0}, {0.0, h}, {0.0, -h}})
-                if (inDomain(u + du, v + dv)) consider(k, u + du, v + dv, surface.evaluate(k, u + du, v + dv).p, h);
+                if (inDomain(u + du, v + dv)) consider(k, u + du, v + dv, surface.position(k, u + du, v + dv), h);
             if (!(best.radius < r)) break;
         }
     }

@@ -7,24 +7,26 @@
 // tessellation's vertices are level-l ones, so its soup costs no sphere),
 //   eta(x) = |lfs_2h(x) - lfs_h(x)| / (3 lfs_h(x))
 // estimates the relative error of lfs_h (Richardson; measured ratios of successive errors on
-// a thin ridge: +20 %, +6 %, 0 % at l = 4, 8, 16). Patches whose estimate exceeds the target
-// get their own foot points at 2l (then 4l, ...), whose spheres and soup triangles are added to
-// the soups (a union: the distance can only drop towards the finer soup's), and are estimated
-// again from the two finest levels. Cost follows the small-lfs regions, not a uniform level.
+// a thin ridge: +20 %, +6 %, 0 % at l = 4, 8, 16). Every foot triangle at a point whose
+// estimate exceeds the target is split 1-to-4 at its edge midpoints (new foot points, spheres
+// grown from an endpoint's); the children's soup triangles are added to the soups (a union:
+// the distance can only drop towards the finer soup's) and their points estimated again from
+// the soups before and after (ratio 2); then the children above the target, and so on. Cost
+// follows the points above the target, not a patch or a uniform level.
 #include "medialoop/medial/MedialAxis.h"
 
 namespace medialoop {
 
 struct LfsRefinementOptions {
     double target = 0.02;   // eta to reach on every patch
-    int maxRounds = 2;      // each doubles the level of the patches still above the target
+    int maxRounds = 2;      // each splits the triangles still at a point above the target
     MedialSphereOptions spheres;
 };
 
 struct LfsRefinement {
-    double eta = 0;                       // largest estimate over the patches, after refinement
+    double eta = 0;                       // largest latest estimate over the points, after refinement
     double etaBefore = 0;                 // the same over the uniform soups
-    std::vector<int> patchLevel;          // per patch: the foot level its soup triangles reach
+    std::vector<int> patchLevel;          // per patch: the finest foot level its soup triangles reach
     std::vector<double> patchEta;         // per patch: its final estimate
     long addedFootPoints = 0;
     int rounds = 0;
