@@ -62,6 +62,14 @@ std::vector<int> feet(const Tessellation& foot) {
     return out;
 }
 
+// The near-foot bound's ball touches the surface at its point, next to the foot point (within
+// the ball's radius of it: a second touch point, not a far one).
+void expectNearFootTouch(const SphereGrowthTrace& t, const MedialSphere& m, double D) {
+    EXPECT_NEAR((t.nearFootPoint - m.centre).norm(), m.radius, 1e-9 * D);
+    EXPECT_LT((t.nearFootPoint - t.foot).norm(), m.radius);
+    EXPECT_GT((t.nearFootPoint - t.foot).norm(), 0.0);
+}
+
 class SphereGrowthTrace_ : public ::testing::TestWithParam<RadiusSearch> {};
 
 TEST_P(SphereGrowthTrace_, TracedSphereIsTheUntracedOne) {
@@ -88,7 +96,7 @@ TEST_P(SphereGrowthTrace_, StepsShrinkOntoAnEmptyBall) {
     const double D = f.surface->diameter();
     MedialSphereOptions o;
     o.search = GetParam();
-    int bounded = 0, shrinks = 0;
+    int bounded = 0, shrinks = 0, nearFoot = 0;
     for (int i : feet(f.foot))
         for (int side : {-1, 1}) {
             SCOPED_TRACE("foot " + std::to_string(i) + " side " + std::to_string(side));
@@ -121,7 +129,14 @@ TEST_P(SphereGrowthTrace_, StepsShrinkOntoAnEmptyBall) {
                 if (m.status != SphereStatus::IterationCap) {
                     EXPECT_FALSE(t.steps.back().hit);
                     EXPECT_EQ(int(t.steps.size()), m.iterations + 1);
-                    if (m.status != SphereStatus::Unbounded) {
+                    if (t.nearFootBound) {
+                        // The near-foot bound replaced the last ball by a smaller tangent ball
+                        // through a surface point next to the foot point, which it touches.
+                        ++nearFoot;
+                        EXPECT_TRUE(sameBits(t.nearFootRadius, m.radius));
+                        EXPECT_LT(m.radius, t.steps.back().radius);
+                        expectNearFootTouch(t, m, D);
+                    } else if (m.status != SphereStatus::Unbounded) {
                         EXPECT_TRUE(sameBits(t.steps.back().radius, m.radius));
                         EXPECT_TRUE(sameBits(t.steps.back().centre, m.centre));
                     }
@@ -136,7 +151,12 @@ TEST_P(SphereGrowthTrace_, StepsShrinkOntoAnEmptyBall) {
                     EXPECT_EQ(s.hit ? s.lower : s.upper, s.hit ? lower : upper) << "step " << k;
                     lower = s.lower, upper = s.upper;
                 }
-                if (m.status != SphereStatus::Unbounded) {
+                if (t.nearFootBound) {
+                    ++nearFoot;
+                    EXPECT_TRUE(sameBits(t.nearFootRadius, m.radius));
+                    EXPECT_LT(m.radius, t.steps.back().lower);
+                    expectNearFootTouch(t, m, D);
+                } else if (m.status != SphereStatus::Unbounded) {
                     EXPECT_TRUE(sameBits(m.radius, t.steps.back().lower));
                 }
             }
@@ -150,8 +170,8 @@ TEST_P(SphereGrowthTrace_, StepsShrinkOntoAnEmptyBall) {
                 EXPECT_NEAR((m.touch - m.centre).norm(), m.radius, 4 * t.tau + 1e-9 * D);
             }
         }
-    std::printf("%s: %d bounded spheres, %d rejected balls\n",
-                o.search == RadiusSearch::ShrinkingBall ? "shrinking ball" : "bisection", bounded, shrinks);
+    std::printf("%s: %d bounded spheres, %d rejected balls, %d decided by the near-foot bound\n",
+                o.search == RadiusSearch::ShrinkingBall ? "shrinking ball" : "bisection", bounded, shrinks, nearFoot);
     EXPECT_GT(bounded, 10);
     EXPECT_GT(shrinks, 10) << "the traces must show the search at work";
 }

@@ -34,16 +34,7 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
     sub->add_option("--search", a.search, "Radius search: shrinking (fast) or bisection (the seed's)")
         ->check(CLI::IsMember({"shrinking", "bisection"}))
         ->capture_default_str();
-    sub->add_option("--lfs-error-target", p.lfsErrorTarget,
-                    "Estimate the relative lfs error eta (l vs l/2), refine the foot points where it exceeds this "
-                    "target, and test eps against lfs / (1 + eta) (not at l = 1; 0: off)")
-        ->check(CLI::Range(0.0, 0.99))
-        ->capture_default_str();
-    sub->add_option("--near-focal-accuracy", p.nearFocalAccuracy,
-                    "Relative accuracy of radii near focal points, from the surface next to the foot point "
-                    "(0: off, the tau test alone)")
-        ->check(CLI::Range(0.0, 0.5))
-        ->capture_default_str();
+    addLfsAccuracyOptions(sub, p.lfsErrorTarget, p.nearFocalAccuracy);
     addEvaluatorOption(sub, a.evaluator);
     addMethodOption(sub, a.method);
     sub->add_flag("--no-cache", a.noCache, "Recompute the medial axis even if cached");

@@ -34,6 +34,19 @@ void addEvaluatorOption(CLI::App* sub, std::string& evaluator) {
         ->capture_default_str();
 }
 
+void addLfsAccuracyOptions(CLI::App* sub, double& lfsErrorTarget, double& nearFocalAccuracy) {
+    sub->add_option("--lfs-error-target", lfsErrorTarget,
+                    "Estimate the relative lfs error eta (l vs l/2), refine the foot points where it exceeds this "
+                    "target, and test eps against lfs / (1 + eta) (not at l = 1; 0: off)")
+        ->check(CLI::Range(0.0, 0.99))
+        ->capture_default_str();
+    sub->add_option("--near-focal-accuracy", nearFocalAccuracy,
+                    "Relative accuracy of radii near focal points, from the surface next to the foot point "
+                    "(0: off, the tau test alone)")
+        ->check(CLI::Range(0.0, 0.5))
+        ->capture_default_str();
+}
+
 void addCriterionOption(CLI::App* sub, std::string& criterion) {
     sub->add_option("--criterion", criterion,
                     "When a sub-patch is eps-sampled: tight (sup of d(p, corners) - eps lfs(p) < 0, certified; "

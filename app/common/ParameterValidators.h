@@ -22,4 +22,8 @@ void addCriterionOption(CLI::App* sub, std::string& criterion);
 // are found (pipeline/Pipeline.h's MedialMethod; medial/PointBaselines.h, medial/PowerShape.h).
 void addMethodOption(CLI::App* sub, std::string& method);
 
+// --lfs-error-target and --near-focal-accuracy: how far the computed lfs may exceed the true
+// one (medial/LfsRefinement.h, medial/NearFootBound.h; issue 21). Both on by default.
+void addLfsAccuracyOptions(CLI::App* sub, double& lfsErrorTarget, double& nearFocalAccuracy);
+
 }  // namespace medialoop::cli

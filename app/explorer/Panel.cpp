@@ -35,6 +35,30 @@ bool intParameter(const char* label, int& value, const IntRange& range, int hi =
     return value != before;
 }
 
+// The two knobs that bound how far the computed lfs may exceed the true one (issue 21),
+// clamped to the ranges the pipeline accepts: a typed value cannot reach it out of range.
+void lfsAccuracyControls(PipelineParams& p) {
+    float target = float(p.lfsErrorTarget);
+    if (ImGui::SliderFloat("lfs error target", &target, 0.0f, 0.2f, target > 0 ? "%.3f" : "off",
+                           ImGuiSliderFlags_AlwaysClamp))
+        p.lfsErrorTarget = target;
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("refine the foot points where the estimated relative lfs error eta exceeds this, and "
+                          "test eps against lfs / (1 + eta) (0: off, lfs of the uniform soups)");
+    // The usual choices, and a value given on the command line as a fifth.
+    double accuracies[] = {0.0, 1e-2, 1e-3, 1e-4, p.nearFocalAccuracy};
+    char custom[32];
+    std::snprintf(custom, sizeof custom, "%g", p.nearFocalAccuracy);
+    const char* names[] = {"off (tau test)", "1e-2", "1e-3", "1e-4", custom};
+    int a = 4;
+    for (int i = 3; i >= 0; --i)
+        if (p.nearFocalAccuracy == accuracies[i]) a = i;
+    if (ImGui::Combo("near-focal accuracy", &a, names, a == 4 ? 5 : 4)) p.nearFocalAccuracy = accuracies[a];
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("relative accuracy of the radii near focal points, from the surface next to the foot "
+                          "point (off: the tau test alone, radii up to 15 %% too large there)");
+}
+
 }  // namespace
 
 // Run B: which parameter it changes (one here; --compare-with takes several), and the split
@@ -129,6 +153,7 @@ void Explorer::drawPanel(int w, int h) {
         if (ImGui::Combo("evaluator", &evaluator, evaluators, 2))
             p.evaluator = evaluator == 1 ? LimitSurface::Evaluator::Exact : LimitSurface::Evaluator::Bfr;
         intParameter("approx level", p.approxLevelSmooth, kApproxLevel);
+        lfsAccuracyControls(p);
         int method = 0;
         const char* methods[std::size(kMedialMethods)];
         for (std::size_t i = 0; i < std::size(kMedialMethods); ++i) {

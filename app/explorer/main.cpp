@@ -278,6 +278,7 @@ int main(int argc, char** argv) {
     medialoop::cli::addEvaluatorOption(&cli, evaluator);
     medialoop::cli::addCriterionOption(&cli, criterion);
     medialoop::cli::addMethodOption(&cli, method);
+    medialoop::cli::addLfsAccuracyOptions(&cli, opt.params.lfsErrorTarget, opt.params.nearFocalAccuracy);
     cli.add_option("--display-level", opt.displayLevel, "Tessellation level of the displayed surface")
         ->capture_default_str();
     cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")

@@ -40,8 +40,10 @@ TEST(Pipeline, StagesReportProgressInOrder) {
     auto r = runPipeline(params("eight400.off", 2), nullptr, progress, nullptr);
     ASSERT_TRUE(r->error.empty()) << r->error;
     ASSERT_TRUE(r->finished && r->spheres && r->axis && r->lfs && r->eps);
-    const std::vector<std::string> expected = {"limit surface", "tessellation", "start values",
-                                               "medial spheres", "eps sampling", "triangulation"};
+    // eight400 at l = 2 has points above the lfs error target after one round of refinement.
+    const std::vector<std::string> expected = {"limit surface", "tessellation", "start values", "medial spheres",
+                                               "lfs refinement (round 1)", "lfs refinement (round 2)",
+                                               "eps sampling", "triangulation"};
     EXPECT_EQ(stages, expected);
     EXPECT_TRUE(monotone);
     EXPECT_EQ(r->foot->vertices.size(), r->spheres->inner.size());

@@ -126,7 +126,8 @@ TEST(SampleCli, TriangleBudgetIsMetFromBelow) {
 TEST(SampleCli, BudgetBelowEpsOneIsAOneLineError) {
     TempDir t;
     // With the seed's criterion hand480 needs ~28,000 triangles at eps = 1: 3500 cannot be met
-    // with eps in (0, 1]. (The tight criterion needs ~3200 there, so 3500 is met: below.)
+    // with eps in (0, 1]. (The tight criterion, proven against lfs / (1 + eta), needs ~3,700
+    // there, so 3800 is met: below.)
     const fs::path err = t.path / "err.txt";
     EXPECT_EQ(runQuiet("sample " + kHand + " -l 3 --criterion seed --triangles 3500" + t.cache() + " -o " + t.str("o"), err), 2);
     const std::vector<std::string> e = lines(slurp(err));
@@ -136,12 +137,13 @@ TEST(SampleCli, BudgetBelowEpsOneIsAOneLineError) {
     EXPECT_NE(e[0].find("3500"), std::string::npos) << e[0];
     EXPECT_NE(e[0].find("eps = 1"), std::string::npos) << e[0];
     EXPECT_FALSE(fs::exists(t.path / "o" / "summary.json"));
-    // The default (tight) criterion meets the seed's headline budget on the default mesh.
-    ASSERT_EQ(runQuiet("sample " + kHand + " -l 3 --triangles 3500" + t.cache() + " -o " + t.str("tight")), 0);
+    // The default (tight) criterion comes within 9 % of the seed's headline budget on the
+    // default mesh, with the lfs error margin (without it: 3,478 triangles).
+    ASSERT_EQ(runQuiet("sample " + kHand + " -l 3 --triangles 3800" + t.cache() + " -o " + t.str("tight")), 0);
     const nlohmann::json j = readJson(t.path / "tight" / "summary.json");
     EXPECT_EQ(j.at("parameters").at("criterion").get<std::string>(), "tight");
     EXPECT_EQ(j.at("sampling").at("criterion").get<std::string>(), "tight");
-    EXPECT_LE(j.at("sampling").at("triangles").get<long>(), 3500);
+    EXPECT_LE(j.at("sampling").at("triangles").get<long>(), 3800);
 }
 
 TEST(AnalyzeCli, WritesAnalysisWithoutViolationsAndLfsRmse) {

@@ -336,7 +336,7 @@ TEST_F(ExplorerScreenshots, LfsColourMap) {
 }
 
 TEST_F(ExplorerScreenshots, EpsSamplingDepth) {
-    const Image img = render("eps-depth", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers eps --eps 0.25");
+    const Image img = render("eps-depth", "--mesh cuboid.obj --camera cam-cuboid-close.json --layers eps --eps 0.3");
     compare("eps-depth", img, [](const Image& im) {
         EXPECT_GT(1.0 - backgroundFraction(im), 0.15);
         EXPECT_GE(hueBins(im, 0.003, 0.3f), 2) << "depth colours";

@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // 03: spheres at singular extraordinary vertices carry SphereStatus::Singular.
-constexpr char kMagic[8] = {'M', 'L', 'A', 'X', 'I', 'S', '0', '4'};
+constexpr char kMagic[8] = {'M', 'L', 'A', 'X', 'I', 'S', '0', '5'};
 
 struct Fnv1a {
     std::uint64_t h = 1469598103934665603ull;

@@ -298,7 +298,7 @@ bool nearFocal(const SearchContext& c, const MedialSphere& m, double reach) {
 // ball through any surface point contains the medial ball, so the smaller R(q) is a valid
 // radius; at an interior minimum of R the ball touches the surface at q, a second touch point
 // next to the foot point (status converged, with that touch point).
-void tightenNearFoot(const SearchContext& c, MedialSphere& m) {
+void tightenNearFoot(const SearchContext& c, MedialSphere& m, SphereGrowthTrace* trace) {
     if (!(c.nearFocalAccuracy > 0)) return;
     if (m.status != SphereStatus::Converged && m.status != SphereStatus::Focal) return;
     // At a singular EV the radius tends to 0 and is certified to tau only (Singular).
@@ -310,6 +310,7 @@ void tightenNearFoot(const SearchContext& c, MedialSphere& m) {
     m.radius = b.radius;
     m.centre = c.p + m.radius * c.d;
     setTouch(m, b.at);
+    if (trace) trace->nearFootBound = true, trace->nearFootRadius = m.radius, trace->nearFootPoint = b.at.p;
     // B(c, R(q)) is empty (to eta) and touches the surface again at q, away from the foot point.
     m.status = SphereStatus::Converged;
 }
@@ -343,7 +344,7 @@ MedialSphere growMedialSphere(const LimitSurface& surface, const PatchBvh& bvh, 
     }
     MedialSphere m =
         options.search == RadiusSearch::Bisection ? bisection(c, trace) : shrinkingBall(c, neighbour, trace);
-    tightenNearFoot(c, m);
+    tightenNearFoot(c, m, trace);
     // A focal sphere next to a singular EV is limited by the EV's unbounded curvature, not by a
     // regular point's: say so. At the EV itself every bounded sphere is (seed ch. 7.2.1).
     if (m.status != SphereStatus::Unbounded) {

@@ -15,7 +15,7 @@ struct MedialAxisKey {
     LimitSurface::Evaluator evaluator = LimitSurface::Evaluator::Bfr;
     int singularRings = 0;  // foot points graded toward singular EVs (SingularGrading.h)
     int method = 0;         // pipeline's MedialMethod (only the smooth one, 0, is cached today)
-    double nearFocalAccuracy = 0;  // MedialSphereOptions::nearFocalAccuracy
+    double nearFocalAccuracy = 1e-3;  // MedialSphereOptions::nearFocalAccuracy
     std::uint64_t hash() const;
 };
 

@@ -42,10 +42,8 @@ struct MedialSphereOptions {
     RadiusSearch search = RadiusSearch::ShrinkingBall;
     // > 0: near focal points the radius is found to this relative accuracy eta_r by minimising
     // the tangent-ball radius over the surface next to the foot point (medial/NearFootBound.h,
-    // issue 21; 1e-3 recommended). 0: off, the tau test alone (a radius up to 15 % too large
-    // near focal points), still the default until the tests and screenshots calibrated on it
-    // are re-measured.
-    double nearFocalAccuracy = 0;
+    // issue 21). 0: off, the tau test alone (a radius up to 15 % too large near focal points).
+    double nearFocalAccuracy = 1e-3;
 };
 
 // Sentinel for unbounded outer spheres: radius = factor * D, finite by construction.

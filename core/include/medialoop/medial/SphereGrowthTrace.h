@@ -43,6 +43,12 @@ struct SphereGrowthTrace {
     double initialRadius = 0;            // the first ball's radius (shrinking) or bracket top (bisection)
     GrowthStart start = GrowthStart::PatchHull;
     std::vector<SphereGrowthStep> steps;  // in the order tested
+    // Near a focal point (MedialSphereOptions::nearFocalAccuracy): the search's last ball
+    // contained a surface point next to the foot point by less than tau, and the tangent ball
+    // through it (radius nearFootRadius, touching at nearFootPoint) became the result.
+    bool nearFootBound = false;
+    double nearFootRadius = 0;
+    Vec3 nearFootPoint = Vec3::Zero();
     // The sphere found: growMedialSphere's return value (final touch points: the foot point
     // and result.touch).
     MedialSphere result;

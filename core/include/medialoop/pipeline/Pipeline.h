@@ -48,12 +48,12 @@ struct PipelineParams {
     bool useCache = true;
     std::string cacheDir;     // empty: default cache folder
     RadiusSearch search = RadiusSearch::ShrinkingBall;
-    double nearFocalAccuracy = 0;  // MedialSphereOptions::nearFocalAccuracy (0: off; 1e-3 recommended)
-    // > 0: estimate the soups' relative lfs error eta, refine the foot points of the patches
+    double nearFocalAccuracy = 1e-3;  // MedialSphereOptions::nearFocalAccuracy (0: off)
+    // > 0: estimate the soups' relative lfs error eta, refine the foot points where it is
     // above this target (medial/LfsRefinement.h), and measure lfs as distance / (1 + eta).
-    // Not at l = 1 (no coarser level inside it) nor for the baselines. 0: off (default for now;
-    // 0.02 recommended, with nearFocalAccuracy 1e-3).
-    double lfsErrorTarget = 0;
+    // Not at l = 1 (no coarser level inside it) nor for the baselines. 0: off, lfs is the
+    // distance to the uniform soups (up to 1.4x the true lfs at thin features, issue 21).
+    double lfsErrorTarget = 0.02;
     MedialMethod method = MedialMethod::Smooth;
     int displayLevel = 0;     // > 0: also a tessellation at this level and lfs at its vertices
     // Sub-triangles the eps-sampling may test (EpsSamplingOptions::maxSubTriangles): > 0 this
