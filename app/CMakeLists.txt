@@ -1,7 +1,7 @@
 # Pieces both programs share (option validators over core's parameter ranges).
-add_library(medialoop_app_common STATIC common/ParameterValidators.cpp)
+add_library(medialoop_app_common STATIC common/ParameterValidators.cpp common/UntrustedJson.cpp)
 target_include_directories(medialoop_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(medialoop_app_common PUBLIC medialoop_core CLI11::CLI11)
+target_link_libraries(medialoop_app_common PUBLIC medialoop_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(medialoop_app_common PRIVATE ${MEDIALOOP_WARNINGS})
 
 add_subdirectory(cli)

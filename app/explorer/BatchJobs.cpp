@@ -1,9 +1,11 @@
 #include "BatchJobs.h"
+#include "UntrustedJson.h"
 
 #include "medialoop/base/Errors.h"
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,24 +49,24 @@ int intField(const json& e, const char* key, int lo, int hi) {
     const json& v = e.at(key);
     if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
         throw BadField(std::string("field '") + key + "' must be an integer in [" + std::to_string(lo) + ", " +
-                       std::to_string(hi) + "], got " + v.dump());
+                       std::to_string(hi) + "], got " + medialoop::cli::brief(v));
     return v.get<int>();
 }
 
 double numberField(const json& e, const char* key) {
     const json& v = e.at(key);
-    if (!v.is_number()) throw BadField(std::string("field '") + key + "' must be a number, got " + v.dump());
+    if (!v.is_number()) throw BadField(std::string("field '") + key + "' must be a number, got " + medialoop::cli::brief(v));
     return v.get<double>();
 }
 
 bool boolField(const json& e, const char* key) {
     const json& v = e.at(key);
-    if (!v.is_boolean()) throw BadField(std::string("field '") + key + "' must be true or false, got " + v.dump());
+    if (!v.is_boolean()) throw BadField(std::string("field '") + key + "' must be true or false, got " + medialoop::cli::brief(v));
     return v.get<bool>();
 }
 
 std::string stringField(const json& v, const char* key) {
-    if (!v.is_string()) throw BadField(std::string("field '") + key + "' must be a string, got " + v.dump());
+    if (!v.is_string()) throw BadField(std::string("field '") + key + "' must be a string, got " + medialoop::cli::brief(v));
     return v.get<std::string>();
 }
 
@@ -89,11 +91,18 @@ void readJob(const json& e, const std::string& baseDir, BatchJob& job) {
             throw BadField("field 'size' must be \"WIDTHxHEIGHT\" between 16 and 8192, got '" + s + "'");
         job.sizeGiven = true;
     }
-    if (e.contains("yaw_deg")) job.yawDeg = float(numberField(e, "yaw_deg"));
-    if (e.contains("pitch_deg")) job.pitchDeg = float(numberField(e, "pitch_deg"));
+    // Beyond these ranges a float camera renders a blank image.
+    auto angle = [&](const char* key) {
+        const double a = numberField(e, key);
+        if (!(std::abs(a) <= 1e6)) throw BadField(std::string("field '") + key + "' must be within +-1e6 degrees");
+        return float(a);
+    };
+    if (e.contains("yaw_deg")) job.yawDeg = angle("yaw_deg");
+    if (e.contains("pitch_deg")) job.pitchDeg = angle("pitch_deg");
     if (e.contains("zoom")) {
-        job.zoom = float(numberField(e, "zoom"));
-        if (!(job.zoom > 0)) throw BadField("field 'zoom' must be positive");
+        const double z = numberField(e, "zoom");
+        if (!(z >= 1e-6 && z <= 1e6)) throw BadField("field 'zoom' must be in [1e-6, 1e6]");
+        job.zoom = float(z);
     }
     if (e.contains("turntable")) job.turntable = intField(e, "turntable", 0, 3600);
     if (e.contains("msaa")) job.msaa = intField(e, "msaa", 0, 64);
@@ -104,7 +113,7 @@ void readJob(const json& e, const std::string& baseDir, BatchJob& job) {
         if (!o.is_object()) throw BadField("field 'opacity' must be an object {\"layer\": F}");
         for (auto it = o.begin(); it != o.end(); ++it) {
             if (!it->is_number() || !(it->get<double>() > 0 && it->get<double>() <= 1))
-                throw BadField("opacity of '" + it.key() + "' must be a number in (0, 1], got " + it->dump());
+                throw BadField("opacity of '" + it.key() + "' must be a number in (0, 1], got " + medialoop::cli::brief(*it));
             job.opacity.emplace_back(it.key(), it->get<float>());
         }
     }
@@ -131,12 +140,7 @@ void readJob(const json& e, const std::string& baseDir, BatchJob& job) {
 }  // namespace
 
 BatchFile parseBatchJobs(const std::string& text, const std::string& baseDir) {
-    json root;
-    try {
-        root = json::parse(text);
-    } catch (const std::exception& e) {
-        throw medialoop::InputError(std::string("jobs file is not JSON: ") + e.what());
-    }
+    const json root = medialoop::cli::parseUntrustedJson(text, "jobs file");
     if (!root.is_object() || !root.contains("jobs") || !root.at("jobs").is_array())
         throw medialoop::InputError("jobs file needs an object with a \"jobs\" array");
     BatchFile file;
@@ -159,7 +163,7 @@ BatchFile parseBatchJobs(const std::string& text, const std::string& baseDir) {
         bad.entry = entry;
         bad.name = "job " + std::to_string(entry);
         if (!raw.is_object()) {
-            bad.error = "a job must be an object, got " + raw.dump();
+            bad.error = "a job must be an object, got " + medialoop::cli::brief(raw);
             file.jobs.push_back(bad);
             continue;
         }
@@ -187,7 +191,7 @@ BatchFile parseBatchJobs(const std::string& text, const std::string& baseDir) {
                         if (cam.is_string()) job.cameraFile = resolve(baseDir, cam.get<std::string>());
                         else if (cam.is_object()) job.cameraJson = cam.dump();
                         else if (!cam.is_null())
-                            throw BadField("field 'camera' must be a file name or a camera object, got " + cam.dump());
+                            throw BadField("field 'camera' must be a file name or a camera object, got " + medialoop::cli::brief(cam));
                         // The name: the entry's, else the mesh's; a suffix per listed alternative.
                         std::string name = e.contains("name") ? stringField(e.at("name"), "name") : stem(job.mesh);
                         if (meshes.size() > 1 && e.contains("name")) name += "-" + stem(job.mesh);

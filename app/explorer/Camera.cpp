@@ -1,4 +1,5 @@
 #include "Camera.h"
+#include "UntrustedJson.h"
 
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshIO.h"
@@ -104,7 +105,7 @@ std::string Camera::toJson() const {
 }
 
 void Camera::fromJson(const std::string& text) {
-    const nlohmann::json j = nlohmann::json::parse(text);
+    const nlohmann::json j = medialoop::cli::parseUntrustedJson(text, "camera");
     const auto& t = j.at("target");
     target = glm::vec3(t.at(0).get<float>(), t.at(1).get<float>(), t.at(2).get<float>());
     distance = j.at("distance").get<float>();
@@ -115,6 +116,14 @@ void Camera::fromJson(const std::string& text) {
     if (j.contains("up")) up = parseUp(j.at("up").get<std::string>());
     if (!(distance > 0) || !(fovDeg > 1 && fovDeg < 179) || !(sceneRadius > 0))
         throw std::runtime_error("distance, fov_deg and scene_radius must be positive");
+    // A float view of a scene of any size: beyond these the image is blank (a 1e39 target is
+    // inf, a 1e-44 distance denormal), so such a camera is refused, not rendered.
+    const float far = 1e6f * sceneRadius, near = 1e-6f * sceneRadius;
+    if (!std::isfinite(target.x) || !std::isfinite(target.y) || !std::isfinite(target.z) ||
+        std::max({std::abs(target.x), std::abs(target.y), std::abs(target.z)}) > far || !(distance <= far) ||
+        !(distance >= near) || !(std::abs(yaw) <= 1e6f) || !(std::abs(pitch) <= 1e6f) || !(sceneRadius < 1e30f))
+        throw std::runtime_error("camera out of range: target within 1e6 scene radii, distance in [1e-6, 1e6] scene "
+                                 "radii, |yaw|, |pitch| <= 1e6 degrees");
     homeTarget = target;
     homeDistance = distance;
     homeYaw = yaw;

@@ -45,7 +45,10 @@ TEST(EvaluateCli, ReportsBothDirectionsTheVertexEpsAndAHistogram) {
 TEST(EvaluateCli, NonTriangleOrMissingCandidateIsAOneLineErrorAndWritesNothing) {
     TempDir tmp;
     const std::string mesh = shellQuote(asset("hand480.off"));
-    for (const std::string& cand : {testData("bad/quad_faces.off"), testData("bad/garbage.off"), tmp.str("missing.obj")}) {
+    // Issue 22: one triangle at +-1e300 (its area overflows; it crashed in CGAL's area sampler).
+    writeText(tmp.path / "huge.obj", "v 1e300 0 0\nv 0 1e300 0\nv -1e300 -1e300 1e300\nf 1 2 3\n");
+    for (const std::string& cand : {testData("bad/quad_faces.off"), testData("bad/garbage.off"), tmp.str("missing.obj"),
+                                    tmp.str("huge.obj")}) {
         SCOPED_TRACE(cand);
         const CliResult r = runCli("evaluate " + mesh + " --level 2" + tmp.cache() + " --candidate " + shellQuote(cand) +
                                    " -o " + shellQuote(tmp.str("out")));

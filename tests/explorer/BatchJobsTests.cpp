@@ -82,4 +82,28 @@ TEST(BatchJobs, AFileThatIsNoJobListThrows) {
     EXPECT_THROW(parseBatchJobs("{\"jobs\": [], \"extra\": 1}", "/"), medialoop::InputError);
 }
 
+// Issue 22: 200,000 nested arrays (400 KB) overflowed the stack in nlohmann's dump() while
+// the error message was built; a camera object nested as deep inside a job too.
+TEST(BatchJobs, DeeplyNestedJsonIsOneErrorNotAStackOverflow) {
+    const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+    try {
+        parseBatchJobs(deep, "/");
+        ADD_FAILURE() << "accepted";
+    } catch (const medialoop::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("nests deeper than"), std::string::npos) << e.what();
+    }
+    const std::string inCamera = "{\"jobs\": [{\"name\": \"a\", \"camera\": {\"target\": " + deep + "}}]}";
+    EXPECT_THROW(parseBatchJobs(inCamera, "/"), medialoop::InputError);
+    // Not deep, but long: the message quotes at most 60 characters of the value.
+    const BatchFile f = parseBatchJobs("{\"jobs\": [{\"name\": \"b\", \"eps\": \"" + std::string(100000, 'x') + "\"}]}", "/");
+    ASSERT_EQ(f.jobs.size(), 1u);
+    EXPECT_LT(f.jobs[0].error.size(), 200u) << f.jobs[0].error.substr(0, 300);
+    // Zoom and angles out of a float camera's range are refused, not rendered blank.
+    for (const char* bad : {"\"zoom\": 1e-30", "\"zoom\": 1e39", "\"yaw_deg\": 1e39"}) {
+        const BatchFile g = parseBatchJobs(std::string("{\"jobs\": [{\"name\": \"c\", ") + bad + "}]}", "/");
+        ASSERT_EQ(g.jobs.size(), 1u);
+        EXPECT_FALSE(g.jobs[0].error.empty()) << bad;
+    }
+}
+
 }  // namespace

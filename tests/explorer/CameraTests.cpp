@@ -52,3 +52,18 @@ TEST(CameraUpAxis, SurvivesTheJsonRoundTripAndRejectsBadAxes) {
     EXPECT_THROW(Camera::parseUp("w"), medialoop::InputError);
     EXPECT_ANY_THROW(c.fromJson(R"({"target": [0, 0, 0], "distance": 3, "yaw": 0.5, "pitch": 0.2, "up": "q"})"));
 }
+
+// Issue 22: cameras that render a blank image with exit 0 are refused.
+TEST(CameraJson, OutOfRangeViewsAreRefused) {
+    Camera c;
+    for (const char* bad : {R"({"target": [1e39, 0, 0], "distance": 3, "yaw": 0.5, "pitch": 0.2})",
+                            R"({"target": [0, 0, 0], "distance": 1e39, "yaw": 0.5, "pitch": 0.2})",
+                            R"({"target": [0, 0, 0], "distance": 1e-44, "yaw": 0.5, "pitch": 0.2})",
+                            R"({"target": [0, 0, 0], "distance": 3, "yaw": 1e39, "pitch": 0.2})"}) {
+        SCOPED_TRACE(bad);
+        EXPECT_ANY_THROW(c.fromJson(bad));
+    }
+    EXPECT_NO_THROW(c.fromJson(R"({"target": [0.5, 0, 0], "distance": 3, "yaw": 0.5, "pitch": 0.2})"));
+    const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+    EXPECT_THROW(c.fromJson(deep), medialoop::InputError);
+}

@@ -17,6 +17,11 @@ inline std::string asset(const std::string& name) { return std::string(MEDIALOOP
 inline std::string cgalMesh(const std::string& name) { return std::string(MEDIALOOP_CGAL_DATA_DIR) + "/" + name; }
 inline std::string testData(const std::string& rel) { return std::string(MEDIALOOP_TEST_DATA_DIR) + "/" + rel; }
 
+inline void writeText(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+}
+
 inline std::string slurp(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     std::stringstream ss;

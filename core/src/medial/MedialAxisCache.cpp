@@ -2,6 +2,7 @@
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -13,7 +14,8 @@ namespace medialoop {
 namespace fs = std::filesystem;
 namespace {
 
-// 03: spheres at singular extraordinary vertices carry SphereStatus::Singular.
+// 03: spheres at singular extraordinary vertices carry SphereStatus::Singular. 05: radii near
+// focal points to a relative accuracy (NearFootBound), on by default.
 constexpr char kMagic[8] = {'M', 'L', 'A', 'X', 'I', 'S', '0', '5'};
 
 struct Fnv1a {
@@ -92,11 +94,16 @@ std::string cacheEntryPath(const std::string& dir, const MedialAxisKey& key) {
 
 std::optional<MedialSpheres> loadCachedSpheres(const std::string& dir, const MedialAxisKey& key,
                                                std::size_t expectedFootPoints) {
-    std::ifstream in(cacheEntryPath(dir, key), std::ios::binary);
-    if (!in) return std::nullopt;
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // Only a regular file: opening a FIFO put there would block for ever, a device never end.
+    const std::string path = cacheEntryPath(dir, key);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return std::nullopt;
     const std::size_t header = sizeof kMagic + 8 + 8 + 8;
     const std::size_t payload = 2 * expectedFootPoints * kRecordBytes;
+    if (fs::file_size(path, ec) != header + payload + 8 || ec) return std::nullopt;  // before reading it all
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (bytes.size() != header + payload + 8) return std::nullopt;
     if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) return std::nullopt;
     std::uint64_t storedKey, n, checksum;
@@ -121,6 +128,27 @@ std::optional<MedialSpheres> loadCachedSpheres(const std::string& dir, const Med
         for (const MedialSphere& m : *side)
             if (int(m.status) >= kSphereStatusCount) return std::nullopt;
     return s;
+}
+
+bool plausibleSpheres(const MedialSpheres& spheres, const Tessellation& foot, const LimitSurface& surface) {
+    const std::size_t n = foot.vertices.size();
+    if (spheres.inner.size() != n || spheres.outer.size() != n) return false;
+    const double D = surface.diameter(), rMax = kUnboundedRadiusFactor * D * (1 + 1e-9);
+    if (!(spheres.tauMesh > 0 && spheres.tauMesh < D)) return false;
+    auto inUnit = [](double t) { return t >= -1e-9 && t <= 1 + 1e-9; };
+    for (const auto* side : {&spheres.inner, &spheres.outer})
+        for (std::size_t i = 0; i < n; ++i) {
+            const MedialSphere& m = (*side)[i];
+            if (int(m.status) >= kSphereStatusCount) return false;
+            if (!(m.radius >= 0 && m.radius <= rMax) || !m.centre.allFinite() || !m.touch.allFinite()) return false;
+            // The foot point is on its sphere (the sphere is tangent there).
+            const double off = std::abs((m.centre - foot.vertices[i].geom.p).norm() - m.radius);
+            if (!(off <= 1e-6 * D + 1e-9 * m.radius)) return false;
+            if (m.touchPatch < -1 || m.touchPatch >= surface.numPatches()) return false;
+            if (m.touchPatch >= 0 && !(inUnit(m.touchU) && inUnit(m.touchV) && m.touchU + m.touchV <= 1 + 1e-9))
+                return false;
+        }
+    return true;
 }
 
 void storeCachedSpheres(const std::string& dir, const MedialAxisKey& key, const MedialSpheres& s) {

@@ -164,7 +164,8 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 });
             }
             if (cacheable && !res->spheres) {
-                if (auto cached = loadCachedSpheres(dir, key, res->foot->vertices.size())) {
+                auto cached = loadCachedSpheres(dir, key, res->foot->vertices.size());
+                if (cached && plausibleSpheres(*cached, *res->foot, *res->surface)) {
                     res->spheres = std::make_shared<MedialSpheres>(std::move(*cached));
                     res->axisFromCache = true;
                 }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace medialoop {
 namespace {
@@ -62,6 +63,21 @@ ReconstructionError measureReconstructionError(const PatchBvh& bvh, const LfsOra
         if (!p.allFinite()) throw InputError("candidate mesh has a non-finite vertex coordinate");
     if (options.candidateSamples == 0) throw InputError("number of candidate samples must be positive");
     const LimitSurface& surface = bvh.surface();
+    // A candidate far beyond the surface's scale has no meaningful distance to it, and its
+    // areas overflow (coordinates of 1e300 sent CGAL's area sampler into endless recursion).
+    {
+        const Vec3 anchor = surface.position(0, 1.0 / 3, 1.0 / 3);
+        const double D = surface.diameter();
+        for (std::size_t i = 0; i < candidate.points.size(); ++i) {
+            const double d = (candidate.points[i] - anchor).stableNorm();
+            if (!(d <= 1e6 * D)) {
+                char msg[160];
+                std::snprintf(msg, sizeof msg, "candidate vertex %zu lies %.3g D from the limit surface (more than 1e6 D)",
+                              i + 1, d / D);
+                throw InputError(msg);
+            }
+        }
+    }
 
     std::vector<Triangle> triangles;
     triangles.reserve(candidate.faces.size());

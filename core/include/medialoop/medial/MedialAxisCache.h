@@ -2,6 +2,7 @@
 // On-disk cache of medial spheres, keyed by the control mesh's content and every parameter
 // that changes them. Entries carry a checksum: a stale, truncated or corrupt file is a miss.
 #include "medialoop/medial/MedialSpheres.h"
+#include "medialoop/surface/Tessellation.h"
 
 #include <optional>
 #include <string>
@@ -29,6 +30,13 @@ std::string cacheEntryPath(const std::string& dir, const MedialAxisKey& key);
 // Nullopt on a miss (absent, wrong size, wrong key, bad checksum).
 std::optional<MedialSpheres> loadCachedSpheres(const std::string& dir, const MedialAxisKey& key,
                                                std::size_t expectedFootPoints);
+// Whether SPHERES can be medial spheres of FOOT on SURFACE: finite values, radii within
+// [0, kUnboundedRadiusFactor D], each foot point on its sphere, touch points in their patches.
+// A cache entry is a file anyone who can write the cache folder may change, with a checksum
+// recomputed: a checksum proves no more than that the file is whole (NaN centres reached GMP
+// inside a CGAL query as SIGFPE). An implausible entry is a miss.
+bool plausibleSpheres(const MedialSpheres& spheres, const Tessellation& foot, const LimitSurface& surface);
+
 void storeCachedSpheres(const std::string& dir, const MedialAxisKey& key, const MedialSpheres& spheres);
 
 }  // namespace medialoop
