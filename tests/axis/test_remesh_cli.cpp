@@ -60,3 +60,47 @@ TEST(RemeshCli, BadParametersFailWithOneLineAndWriteNothing) {
     }
     EXPECT_FALSE(fs::exists(t.path / "o"));
 }
+
+// Issue 22: remesh of a valid mesh scaled by 1e25 or 1e-12 stuck at "Delaunay refinement
+// (round 1) 0%" and ignored SIGTERM (the unscaled one remeshes in seconds); at 1e-29 it ran
+// into its query limit blaming lfs. Mesh_3 now works in units of D: the same mesh at any
+// scale, the same triangles up to round-off.
+TEST(RemeshCli, ScaleInvariantFrom1eMinus29To1e25) {
+    TempDir t;
+    auto scaledCopy = [&](double s) {
+        // The OFF's vertex lines scaled (the file is "OFF", "V F 0", V vertex lines, faces).
+        std::istringstream in(slurp(kEight));
+        std::ostringstream out;
+        std::string magic;
+        long v = 0, f = 0, e = 0;
+        in >> magic >> v >> f >> e;
+        out.precision(17);
+        out << "OFF\n" << v << " " << f << " 0\n";
+        for (long i = 0; i < v; ++i) {
+            double x, y, z;
+            in >> x >> y >> z;
+            out << x * s << " " << y * s << " " << z * s << "\n";
+        }
+        out << in.rdbuf();
+        std::ostringstream name;
+        name << "scaled" << s << ".off";
+        const std::string path = t.str(name.str());
+        writeText(path, out.str());
+        return path;
+    };
+    auto triangles = [&](const std::string& mesh, const std::string& name) {
+        const std::string cmd = "timeout -s KILL 300 " + shellQuote(MEDIALOOP_CLI) + " -q remesh " + shellQuote(mesh) +
+                                " -l 2 --eps 1 --analysis-level 4" + t.cache() + " -o " + shellQuote(t.str(name)) +
+                                " > /dev/null 2>&1 < /dev/null";
+        EXPECT_EQ(std::system(cmd.c_str()), 0) << name;
+        return nlohmann::json::parse(slurp(t.path / name / "summary.json")).at("remesh").at("triangles").get<long>();
+    };
+    const long reference = triangles(kEight, "unscaled");
+    for (double s : {1e25, 1e-12, 1e-29}) {
+        SCOPED_TRACE(s);
+        std::ostringstream name;
+        name << "s" << s;
+        const long n = triangles(scaledCopy(s), name.str());
+        EXPECT_NEAR(double(n), double(reference), 0.03 * double(reference));
+    }
+}

@@ -106,6 +106,19 @@ struct RefinementGuard {
     }
 };
 
+// Mesh_3 works in a frame of unit size: the control mesh's bounding-box centre at the origin,
+// lengths in units of D. Its initial-point search and error bounds are not scale-invariant
+// (a mesh scaled by 1e25 or 1e-12 never left "round 1 0%"); the surface is.
+struct UnitFrame {
+    Vec3 centre;
+    double D;
+    Point3 toUnit(const Vec3& x) const {
+        const Vec3 u = (x - centre) / D;
+        return Point3(u.x(), u.y(), u.z());
+    }
+    Vec3 toWorld(const Point3& p) const { return centre + D * toVec(p); }
+};
+
 struct LfsSizeField {
     using FT = K::FT;
     using Point_3 = Point3;
@@ -115,16 +128,18 @@ struct LfsSizeField {
     const SizeRefinements* refinements;
     double scale, minSize, maxSize, floorSize, delta, fraction;
     RefinementGuard* guard;
-    double size(const Point_3& p) const {
-        const Vec3 x = toVec(p);
+    const UnitFrame* frame;
+    // In world units, at a world point.
+    double size(const Vec3& x) const {
         double lower = floorSize;
         for (const Vec3& e : *singular)
             if ((x - e).norm() < 0.5 * delta) lower = minSize;
-        return std::clamp(scale * refinements->at(p) * lfs->lfs(x), lower, maxSize);
+        return std::clamp(scale * refinements->at(cgal::toPoint(x)) * lfs->lfs(x), lower, maxSize);
     }
+    // Mesh_3's query, in the unit frame.
     FT operator()(const Point_3& p, const int, const Index&) const {
         guard->tick();
-        return fraction * size(p);
+        return fraction * size(frame->toWorld(p)) / frame->D;
     }
 };
 
@@ -199,7 +214,8 @@ double defaultRemeshSizeScale(const RemeshOptions& o) {
 
 RemeshTooLarge::RemeshTooLarge(long sizeQueries)
     : InputError("remesh: the Delaunay refinement stopped at its limit of " + std::to_string(sizeQueries) +
-                 " size queries: lfs comes near 0 on part of the surface") {}
+                 " size queries (about " + std::to_string(sizeQueries / kSizeQueriesPerTriangle) +
+                 " triangles): the sizes asked for (size scale x lfs) need more; raise eps or --size-scale, or --force") {}
 
 Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const RemeshOptions& o,
                           const ProgressCallback& progress, const CancelToken* cancel) {
@@ -226,12 +242,19 @@ Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const Remes
     out.vertices.singularRadius = delta;
 
     // The polyhedral domain: a fine uniform tessellation (closed, outward), the same every round.
-    const Tessellation fine = tessellate(s, domainLevel);
+    const Tessellation fine = tessellate(s, domainLevel, {}, cancel);
     out.domainLevel = domainLevel;
+    UnitFrame frame{Vec3::Zero(), D};
+    {
+        const TriMesh& control = s.controlMesh();
+        Vec3 lo = control.points.front(), hi = lo;
+        for (const Vec3& p : control.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+        frame.centre = 0.5 * (lo + hi);
+    }
     SurfaceMesh domainMesh;
     {
         std::vector<SurfaceMesh::Vertex_index> vi;
-        for (const auto& v : fine.vertices) vi.push_back(domainMesh.add_vertex(Point3(v.geom.p.x(), v.geom.p.y(), v.geom.p.z())));
+        for (const auto& v : fine.vertices) vi.push_back(domainMesh.add_vertex(frame.toUnit(v.geom.p)));
         for (const Tri& t : fine.triangles) domainMesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
     }
     Domain domain(domainMesh);
@@ -246,9 +269,9 @@ Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const Remes
         StageProgress stage("remesh: Delaunay refinement (round " + std::to_string(round) + ")", 2, progress, cancel);
         RefinementGuard guard{cancel, 0, o.maxTriangles > 0 ? kSizeQueriesPerTriangle * o.maxTriangles : 0};
         const LfsSizeField size{&lfs,    &singular, &refinements, out.sizeScale, minSize,
-                                maxSize, floorSize, delta,        1.0,           &guard};
+                                maxSize, floorSize, delta,        1.0,           &guard, &frame};
         const LfsSizeField distance{&lfs,    &singular, &refinements, out.sizeScale,       minSize,
-                                    maxSize, floorSize, delta,        o.distanceFraction, &guard};
+                                    maxSize, floorSize, delta,        o.distanceFraction, &guard, &frame};
         namespace params = CGAL::parameters;
         const Criteria criteria(params::facet_angle = o.facetAngle, params::facet_size = size,
                                 params::facet_distance = distance,
@@ -257,6 +280,10 @@ Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const Remes
                                                   params::manifold());
         SurfaceMesh sm;
         CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, sm);
+        for (auto v : sm.vertices()) {
+            const Vec3 x = frame.toWorld(sm.point(v));
+            sm.point(v) = Point3(x.x(), x.y(), x.z());
+        }
         stage.step();
         if (sm.number_of_faces() == 0) throw InputError("remesh: Delaunay refinement produced no facets");
         finishRemesh(bvh, sm, D, o.tolExp, out);
@@ -286,7 +313,7 @@ Remesh remeshLimitSurface(const PatchBvh& bvh, const LfsOracle& lfs, const Remes
             bool covered = false;
             for (std::size_t i = 0; i < centres.size() && !covered; ++i)
                 covered = (centres[i] - f.p).norm() < 0.5 * radii[i];
-            if (!covered) centres.push_back(f.p), radii.push_back(2 * size.size(cgal::toPoint(f.p)));
+            if (!covered) centres.push_back(f.p), radii.push_back(2 * size.size(f.p));
         }
         refinements.addLayer(centres, radii, o.refineFactor);
     }
