@@ -47,10 +47,10 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
                         "where lfs -> 0 and the eps-condition is left unproven (0: 1000 tau_mesh)")
             ->check(CLI::Range(0.0, 1.0))
             ->capture_default_str();
-        sub->add_flag("--force", a.force,
-                      "Run even if the estimated size is above the limit (" + std::to_string(long(kEpsTriangleLimit)) +
-                          " triangles, about two minutes)");
     }
+    sub->add_flag("--force", a.force,
+                  "Run even if the estimated size is above the limit (" + std::to_string(long(kEpsTriangleLimit)) +
+                      " triangles or foot points, minutes each)");
 }
 
 void addCriterionOption(CLI::App* sub, PipelineArgs& a) { addCriterionOption(sub, a.criterion); }
@@ -69,6 +69,7 @@ std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const Glo
     a.params.method = parseMedialMethod(a.method);
     a.params.criterion = parseEpsCriterion(a.criterion);
     if (a.force) a.params.epsSubTriangleLimit = 0;
+    a.params.maxFootPoints = a.force ? 0 : long(kEpsTriangleLimit);
     ProgressBar bar(!g.quiet);
     const bool first = previous == nullptr;
     const auto earlierTimings = first ? std::vector<std::pair<std::string, double>>{} : previous->timings;
@@ -76,6 +77,7 @@ std::shared_ptr<const PipelineResult> runWithProgress(PipelineArgs& a, const Glo
     if (r->cancelled) throw Interrupted();
     bar.done();
     if (r->epsLimitReached) throw InputError("--eps " + formatNumber(a.params.eps) + ": " + r->error + lfsNearZeroHint(a));
+    if (r->sizeLimitReached) throw InputError(r->error + "; use --force to run anyway");
     if (!r->error.empty()) throw InputError(r->error);
     if (!first) {  // the summary's timings cover both runs
         auto all = std::make_shared<PipelineResult>(*r);

@@ -10,6 +10,7 @@
 #include "Screenshot.h"
 
 #include "medialoop/base/Errors.h"
+#include "medialoop/sampling/EpsSizeEstimate.h"
 
 #include <CLI/CLI.hpp>
 #define GLFW_INCLUDE_NONE
@@ -350,6 +351,9 @@ int main(int argc, char** argv) {
     cli.add_option("--frames", frames, "Window: exit after this many frames (0: run until closed)");
     cli.add_option("--shader-dir", opt.shaderDir, "GLSL folder")->capture_default_str();
     cli.add_option("--assets-dir", opt.assetsDir, "Folder listed in the panel's asset list")->capture_default_str();
+    // The panel's level goes to 32: on a large control mesh that is tens of millions of foot
+    // points; the run says so instead of starting.
+    opt.params.maxFootPoints = long(medialoop::kEpsTriangleLimit);
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -126,6 +126,20 @@ TEST(AxisCli, ImpossibleParametersAreErrors) {
     EXPECT_EQ(runQuiet("axis /nonexistent.off -o " + (t.path / "x").string()), 2);
 }
 
+// Issue 22: `axis --level 128` started on 3.3 M foot points (most of an hour, GiBs) with no
+// word; now it is refused at once with the estimate, as --eps is, unless --force.
+TEST(AxisCli, AFootLevelAboveTheSizeLimitIsRefusedWithItsEstimate) {
+    TempDir t;
+    const CliResult r = runCli("axis " + kMesh + " --level 128" + t.cache() + " -o " + shellQuote(t.str("x")));
+    EXPECT_EQ(r.exitCode, 2);
+    const auto e = lines(r.err);
+    ASSERT_EQ(e.size(), 1u) << r.err;
+    EXPECT_NE(e[0].find("--level 128 would need ~"), std::string::npos) << e[0];
+    EXPECT_NE(e[0].find("foot points"), std::string::npos) << e[0];
+    EXPECT_NE(e[0].find("--force"), std::string::npos) << e[0];
+    EXPECT_FALSE(fs::exists(t.path / "x"));
+}
+
 // --spheres N: more than the bounded spheres of a side writes all of them; a side without
 // any (the outside of a convex surface: every outer sphere is unbounded) gets no file rather
 // than an empty one; N beyond the stated maximum is an error before any computation.

@@ -11,6 +11,7 @@
 #include "medialoop/medial/PowerShape.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 
@@ -121,6 +122,18 @@ std::shared_ptr<const PipelineResult> runPipeline(
             else res->display = std::make_shared<Tessellation>(tessellate(*res->surface, params.displayLevel, {}, cancel));
             if (prev && prev->display == res->display && prev->displayCurvature) res->displayCurvature = prev->displayCurvature;
             else res->displayCurvature = std::make_shared<const std::vector<SurfaceCurvature>>(tessellationCurvature(*res->display));
+        }
+        if (params.maxFootPoints > 0) {
+            const TriMesh& m = res->mesh->mesh;
+            const double l = params.level, V = double(m.points.size()), F = double(m.faces.size()), E = 1.5 * F;
+            const double count = V + E * (l - 1) + F * (l - 1) * (l - 2) / 2;
+            if (count > double(params.maxFootPoints)) {
+                char msg[200];
+                std::snprintf(msg, sizeof msg, "--level %d would need ~%.2g foot points on %ld faces (limit %.2g)",
+                              params.level, count, long(F), double(params.maxFootPoints));
+                res->sizeLimitReached = true;
+                throw InputError(msg);
+            }
         }
         const bool sameFoot = sameSurface && prev->foot && pp->level == params.level &&
                               pp->singularRings == params.singularRings;

@@ -56,6 +56,10 @@ struct PipelineParams {
     double lfsErrorTarget = 0.02;
     MedialMethod method = MedialMethod::Smooth;
     int displayLevel = 0;     // > 0: also a tessellation at this level and lfs at its vertices
+    // > 0: refuse, before tessellating, a level l whose foot points (V + E(l-1) + F(l-1)(l-2)/2)
+    // would be more than this (error and sizeLimitReached; axis --level 128 on a 400-face mesh
+    // is 3.3 M foot points, most of an hour). 0: no limit.
+    long maxFootPoints = 0;
     // Sub-triangles the eps-sampling may test (EpsSamplingOptions::maxSubTriangles): > 0 this
     // many, 0 no limit, kEpsLimitFromEstimate the budget of its size estimate (EpsSizeEstimate.h).
     long epsSubTriangleLimit = kEpsLimitFromEstimate;
@@ -90,6 +94,7 @@ struct PipelineResult {
     std::string error;        // set when a stage failed (e.g. the mesh's validation message)
     bool cancelled = false;   // stopped by its CancelToken (error then says so too)
     bool epsLimitReached = false;  // the eps-sampling hit params.epsSubTriangleLimit (error says so)
+    bool sizeLimitReached = false; // the foot level is above params.maxFootPoints (error says so)
     bool finished = false;    // all requested stages done (or failed)
 };
 
