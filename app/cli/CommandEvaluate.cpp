@@ -6,6 +6,7 @@
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshIO.h"
+#include "medialoop/mesh/MeshValidation.h"
 #include "medialoop/sampling/ReconstructionError.h"
 
 #include <filesystem>
@@ -81,6 +82,7 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         a->params.computeSampling = false;
         checkOutDir(a->outDir);
         const TriMesh cand = readCandidate(*candidate);  // before the pipeline: a bad file fails at once
+        checkCandidateNear(cand, loadControlMesh(a->params.meshPath).mesh);
         auto r = runWithProgress(*a, g);
         const double D = r->surface->diameter();
         ReconstructionErrorOptions opts = *o;

@@ -128,7 +128,8 @@ TEST(RemeshLimit, StopsTheRefinementAndLeavesALargerOneAlone) {
         remeshLimitSurface(*run.bvh, *run.lfs, o);
         ADD_FAILURE() << "a tenth of the mesh's size did not stop it";
     } catch (const RemeshTooLarge& e) {
-        EXPECT_NE(std::string(e.what()).find("lfs comes near 0"), std::string::npos) << e.what();
+        // The message names what ran out (the sizes asked for), not a cause it cannot know.
+        EXPECT_NE(std::string(e.what()).find("the sizes asked for"), std::string::npos) << e.what();
     }
 }
 

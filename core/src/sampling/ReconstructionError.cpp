@@ -55,6 +55,23 @@ DistanceStats summarise(std::vector<double> d) {
 
 }  // namespace
 
+void checkCandidateNear(const TriMesh& candidate, const TriMesh& control) {
+    if (control.points.empty()) return;
+    Vec3 lo = control.points.front(), hi = lo;
+    for (const Vec3& p : control.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const Vec3 centre = 0.5 * (lo + hi);
+    const double D = (hi - lo).norm();
+    for (std::size_t i = 0; i < candidate.points.size(); ++i) {
+        const double d = (candidate.points[i] - centre).stableNorm();
+        if (!(d <= 1e6 * D)) {
+            char msg[160];
+            std::snprintf(msg, sizeof msg, "candidate vertex %zu lies %.3g D from the control mesh (more than 1e6 D)", i + 1,
+                          d / D);
+            throw InputError(msg);
+        }
+    }
+}
+
 ReconstructionError measureReconstructionError(const PatchBvh& bvh, const LfsOracle* lfs, const TriMesh& candidate,
                                                const ReconstructionErrorOptions& options,
                                                const ProgressCallback& progress, const CancelToken* cancel) {
@@ -63,21 +80,7 @@ ReconstructionError measureReconstructionError(const PatchBvh& bvh, const LfsOra
         if (!p.allFinite()) throw InputError("candidate mesh has a non-finite vertex coordinate");
     if (options.candidateSamples == 0) throw InputError("number of candidate samples must be positive");
     const LimitSurface& surface = bvh.surface();
-    // A candidate far beyond the surface's scale has no meaningful distance to it, and its
-    // areas overflow (coordinates of 1e300 sent CGAL's area sampler into endless recursion).
-    {
-        const Vec3 anchor = surface.position(0, 1.0 / 3, 1.0 / 3);
-        const double D = surface.diameter();
-        for (std::size_t i = 0; i < candidate.points.size(); ++i) {
-            const double d = (candidate.points[i] - anchor).stableNorm();
-            if (!(d <= 1e6 * D)) {
-                char msg[160];
-                std::snprintf(msg, sizeof msg, "candidate vertex %zu lies %.3g D from the limit surface (more than 1e6 D)",
-                              i + 1, d / D);
-                throw InputError(msg);
-            }
-        }
-    }
+    checkCandidateNear(candidate, surface.controlMesh());
 
     std::vector<Triangle> triangles;
     triangles.reserve(candidate.faces.size());

@@ -33,6 +33,11 @@ struct ReconstructionError {
 
 // CANDIDATE: any triangle mesh with finite coordinates (need not be closed). LFS may be null
 // (no vertex eps then).
+// Throws InputError when a vertex of CANDIDATE lies more than 1e6 D (D: CONTROL's bounding-box
+// diagonal) from CONTROL's bounding-box centre: no meaningful distance to the surface, and areas
+// that overflow (coordinates of 1e300 sent CGAL's area sampler into endless recursion).
+void checkCandidateNear(const TriMesh& candidate, const TriMesh& control);
+
 ReconstructionError measureReconstructionError(const PatchBvh& bvh, const LfsOracle* lfs, const TriMesh& candidate,
                                                const ReconstructionErrorOptions& options,
                                                const ProgressCallback& progress = {},
