@@ -1,11 +1,24 @@
 #include "CliCommon.h"
+#include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshIO.h"
 #include "medialoop/mesh/ShapeGenerators.h"
+
+#include <cmath>
 
 namespace medialoop::cli {
 
 namespace {
 void writeGenerated(const GlobalOptions& g, const std::string& what, const TriMesh& m, const std::string& out) {
+    // Sizes of inf, NaN or near the largest double make coordinates (or the diagonal) that are
+    // not finite: refused before anything is written.
+    Vec3 lo = m.points.front(), hi = lo;
+    for (const Vec3& p : m.points) {
+        if (!p.allFinite()) throw InputError(what + ": a coordinate is not finite (check the sizes given)");
+        lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    }
+    if (!std::isfinite((hi - lo).norm()) || !((hi - lo).norm() > 0))
+        throw InputError(what + ": its bounding-box diagonal is " + formatNumber((hi - lo).norm()) +
+                         ": give sizes between 1e-150 and 1e150");
     writeMesh(out, m);
     MeshStatistics s = computeStatistics(m);
     nlohmann::json j = statisticsJson(s);

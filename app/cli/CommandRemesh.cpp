@@ -64,10 +64,10 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         ->check(CLI::Range(0, 32))
         ->capture_default_str();
     sub->add_option("--facet-angle", *angle, "Lower bound of the facets' angles in degrees, (0, 30]")
-        ->check(CLI::Range(1.0, 30.0))
+        ->check(finiteRange(1.0, 30.0))
         ->capture_default_str();
     sub->add_option("--size-scale", *scale, "Facet size = SCALE lfs (0: 0.8 eps, or 0.9 eps / (1 + eps) with --no-certify)")
-        ->check(CLI::Range(0.0, 10.0))
+        ->check(finiteRange(0.0, 10.0))
         ->excludes(sub->get_option("--triangles"));
     sub->add_option("--rounds", *rounds, "Meshing rounds: each refines where the eps certificate failed")
         ->check(CLI::Range(1, 20))

@@ -45,7 +45,7 @@ void addPipelineOptions(CLI::App* sub, PipelineArgs& a, bool withEps) {
         sub->add_option("--delta", p.delta,
                         "Radius, in units of D, of the disks around singular extraordinary vertices (valence 3, >= 7) "
                         "where lfs -> 0 and the eps-condition is left unproven (0: 1000 tau_mesh)")
-            ->check(CLI::Range(0.0, 1.0))
+            ->check(finiteRange(0.0, 1.0))
             ->capture_default_str();
     }
     sub->add_flag("--force", a.force,

@@ -1,5 +1,6 @@
 #include "ParameterValidators.h"
 
+#include <cstdio>
 #include <string>
 
 namespace medialoop::cli {
@@ -14,6 +15,23 @@ CLI::Validator rangeOf(const IntRange& r) {
             return {};
         },
         "INT in [" + std::to_string(r.lo) + ", " + std::to_string(r.hi) + "]");
+}
+
+CLI::Validator finiteRange(double lo, double hi) {
+    auto text = [](double v) {
+        char s[32];
+        std::snprintf(s, sizeof s, "%g", v);
+        return std::string(s);
+    };
+    const std::string range = "[" + text(lo) + ", " + text(hi) + "]";
+    return CLI::Validator(
+        [lo, hi, range](std::string& in) -> std::string {
+            double x = 0;
+            if (!CLI::detail::lexical_cast(in, x) || !(x >= lo && x <= hi))
+                return "must be a number in " + range + ", got " + (in.size() > 40 ? in.substr(0, 37) + "..." : in);
+            return {};
+        },
+        "FLOAT in " + range);
 }
 
 CLI::Validator epsRange() {
@@ -38,12 +56,12 @@ void addLfsAccuracyOptions(CLI::App* sub, double& lfsErrorTarget, double& nearFo
     sub->add_option("--lfs-error-target", lfsErrorTarget,
                     "Estimate the relative lfs error eta (l vs l/2), refine the foot points where it exceeds this "
                     "target, and test eps against lfs / (1 + eta) (not at l = 1; 0: off)")
-        ->check(CLI::Range(0.0, 0.99))
+        ->check(finiteRange(0.0, 0.99))
         ->capture_default_str();
     sub->add_option("--near-focal-accuracy", nearFocalAccuracy,
                     "Relative accuracy of radii near focal points, from the surface next to the foot point "
                     "(0: off, the tau test alone)")
-        ->check(CLI::Range(0.0, 0.5))
+        ->check(finiteRange(0.0, 0.5))
         ->capture_default_str();
 }
 

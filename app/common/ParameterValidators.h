@@ -9,6 +9,8 @@ namespace medialoop::cli {
 
 CLI::Validator rangeOf(const IntRange& r);
 CLI::Validator epsRange();
+// A real number in [LO, HI]; unlike CLI::Range it refuses NaN (which compares false both ways).
+CLI::Validator finiteRange(double lo, double hi);
 
 // --evaluator bfr|exact: Bfr (OpenSubdiv, Gregory end caps near extraordinary vertices, depth
 // --approx-level) or the exact Loop limit surface.

@@ -303,3 +303,21 @@ TEST(AxisCli, ProgressLinesGoToStderrAndLeaveTheJsonAlone) {
     ASSERT_EQ(quiet.exitCode, 0) << quiet.err;
     EXPECT_EQ(quiet.err.find('%'), std::string::npos) << quiet.err;
 }
+
+// Issue 22: `generate torus --R inf` wrote "inf -nan" coordinates with exit 0 (and --R 1e308
+// a mesh whose diagonal is inf); CLI::Range let --delta nan through (NaN compares false both
+// ways). Each is one line and exit 2, with nothing written.
+TEST(AxisCli, NonFiniteSizesAndNanOptionsAreOneLineErrors) {
+    TempDir t;
+    for (const std::string& args : {std::string("generate torus --R inf -o ") + shellQuote(t.str("a.obj")),
+                                    std::string("generate torus --R 1e308 --r 1e307 -o ") + shellQuote(t.str("b.obj")),
+                                    std::string("generate cuboid --sx nan -o ") + shellQuote(t.str("c.obj")),
+                                    "sample " + kMesh + " --delta nan" + t.cache() + " -o " + shellQuote(t.str("d")),
+                                    "axis " + kMesh + " --lfs-error-target nan" + t.cache() + " -o " + shellQuote(t.str("e"))}) {
+        SCOPED_TRACE(args);
+        const CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 2);
+        EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+    }
+    for (const char* f : {"a.obj", "b.obj", "c.obj", "d", "e"}) EXPECT_FALSE(fs::exists(t.path / f)) << f;
+}
