@@ -22,8 +22,8 @@ endforeach()
 medialoop_fuzz_target(fuzz_cache LIBS medialoop_medial)
 # Camera.cpp from the explorer, compiled here as it is (it needs no GL).
 medialoop_fuzz_target(fuzz_camera
-  SOURCES ${PROJECT_SOURCE_DIR}/app/explorer/Camera.cpp
+  SOURCES ${PROJECT_SOURCE_DIR}/app/explorer/Camera.cpp ${PROJECT_SOURCE_DIR}/app/common/UntrustedJson.cpp
   LIBS medialoop_mesh nlohmann_json::nlohmann_json)
-target_include_directories(fuzz_camera PRIVATE ${PROJECT_SOURCE_DIR}/app/explorer)
+target_include_directories(fuzz_camera PRIVATE ${PROJECT_SOURCE_DIR}/app/explorer ${PROJECT_SOURCE_DIR}/app/common)
 target_include_directories(fuzz_camera SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
 target_compile_definitions(fuzz_camera PRIVATE GLM_FORCE_RADIANS)
