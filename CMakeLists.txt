@@ -49,14 +49,10 @@ option(MEDIALOOP_BUILD_TESTS "Build the GoogleTest suite" ON)
 # Warnings apply to our targets only; third-party headers are included as SYSTEM.
 set(MEDIALOOP_WARNINGS -Wall -Wextra)
 
-# Debian's OpenSubdivConfig.cmake names a static library the package does not ship, so
-# the shared library is located directly.
-find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/bfr/surface.h REQUIRED)
-find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
-add_library(OpenSubdiv::osdCPU UNKNOWN IMPORTED)
-set_target_properties(OpenSubdiv::osdCPU PROPERTIES
-  IMPORTED_LOCATION ${OPENSUBDIV_CPU_LIBRARY}
-  INTERFACE_INCLUDE_DIRECTORIES ${OPENSUBDIV_INCLUDE_DIR})
+# OpenSubdiv through cmake/FindMedialoopOpenSubdiv.cmake (Debian's OpenSubdivConfig.cmake names
+# a static library the package does not ship); the installed package uses the same module.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(MedialoopOpenSubdiv REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
@@ -72,8 +68,12 @@ if(MEDIALOOP_FUZZ)
   return()
 endif()
 add_subdirectory(app)
+# The Python module (python/, pybind11): MEDIALOOP_PYTHON, on when pybind11 is found.
+add_subdirectory(python)
 
 if(MEDIALOOP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The installed package and the Python module, tested from outside the build (issue 24).
+  add_subdirectory(examples)
 endif()

@@ -1,13 +1,18 @@
 # core/ in layers, each a static library that links only the layers below it
 # (core/README.md):  base -> mesh -> surface -> medial -> sampling -> {pipeline, io}.
 # tests/layers checks that no file includes a layer above its own.
+include(GNUInstallDirs)
 function(medialoop_layer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(medialoop_${name} STATIC ${ARG_SOURCES})
   # Public headers as "medialoop/<layer>/X.h"; internal headers as "<layer>/X.h".
   target_include_directories(medialoop_${name}
-    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  # Installed and exported as medialoop::<layer>; position-independent so that shared objects
+  # (the Python module, a consumer's plugin) can link the static libraries.
+  set_target_properties(medialoop_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  add_library(medialoop::${name} ALIAS medialoop_${name})
   target_link_libraries(medialoop_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
   target_compile_options(medialoop_${name} PRIVATE ${MEDIALOOP_WARNINGS})
 endfunction()
@@ -62,3 +67,25 @@ medialoop_layer(io
 # What the apps and tests link: every layer.
 add_library(medialoop_core INTERFACE)
 target_link_libraries(medialoop_core INTERFACE medialoop_pipeline medialoop_io)
+set_target_properties(medialoop_core PROPERTIES EXPORT_NAME core)
+add_library(medialoop::core ALIAS medialoop_core)
+
+# The installed C++ package (issue 24): headers, static libraries and
+# lib/cmake/medialoop/medialoopConfig.cmake, so that a consumer's find_package(medialoop) +
+# target_link_libraries(app PRIVATE medialoop::core) builds against the prefix alone.
+include(CMakePackageConfigHelpers)
+set(MEDIALOOP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/medialoop)
+install(TARGETS medialoop_base medialoop_mesh medialoop_surface medialoop_medial medialoop_sampling
+                medialoop_pipeline medialoop_io medialoop_core
+        EXPORT medialoopTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/medialoop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT Development)
+install(EXPORT medialoopTargets NAMESPACE medialoop:: DESTINATION ${MEDIALOOP_CMAKE_DIR} COMPONENT Development)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/medialoopConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/medialoopConfig.cmake INSTALL_DESTINATION ${MEDIALOOP_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/medialoopConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/medialoopConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/medialoopConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/FindMedialoopOpenSubdiv.cmake
+        DESTINATION ${MEDIALOOP_CMAKE_DIR} COMPONENT Development)

@@ -14,6 +14,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcgal-demo xvfb xdotool x11-apps imagemagick
   parallel  # docs/BATCH.md: batch runs over a folder of meshes
+  pybind11-dev python3-pybind11 python3-numpy python3-pytest  # the Python module (python/) and its tests
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer (libclang_rt.fuzzer) and clang's sanitizers
 )
 missing=()

@@ -37,3 +37,5 @@ medialoop_add_test(test_eps_recursion_trace LIBS CGAL::CGAL)
 add_subdirectory(axis)
 add_subdirectory(explorer)
 add_subdirectory(layers)
+# The Python module's pytest suite (python/, issue 24).
+add_subdirectory(python)
