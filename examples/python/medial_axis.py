@@ -53,7 +53,7 @@ def shaded(verts, faces, values, cmap, norm, light=np.array([0.4, -0.6, 0.7])):
     lit = 0.35 + 0.65 * np.abs(n @ (light / np.linalg.norm(light)))
     rgba = cmap(norm(values[faces].mean(axis=1)))
     rgba[:, :3] *= lit[:, None]
-    return Poly3DCollection(tri, facecolors=rgba, edgecolors="none")
+    return Poly3DCollection(tri, facecolors=rgba, edgecolors=rgba, linewidths=0.2)
 
 
 def frame(axes, verts, title):
@@ -62,18 +62,20 @@ def frame(axes, verts, title):
     axes.set_xlim(c[0] - r, c[0] + r)
     axes.set_ylim(c[1] - r, c[1] + r)
     axes.set_zlim(c[2] - r, c[2] + r)
-    axes.set_box_aspect((1, 1, 1))
+    axes.set_box_aspect((1, 1, 1), zoom=1.4)
     axes.view_init(elev=20, azim=-60)
     axes.set_axis_off()
     axes.set_title(title)
 
 
-fig = plt.figure(figsize=(12, 6), dpi=110)
+fig = plt.figure(figsize=(12, 6), dpi=100)
 left = fig.add_subplot(1, 2, 1, projection="3d")
-lnorm = colors.LogNorm(vmin=max(np.percentile(lfs, 1), 1e-6 * D), vmax=lfs.max())
+# Log scale: lfs spans decades (it tends to 0 at singular extraordinary vertices).
+lnorm = colors.LogNorm(vmin=max(np.percentile(lfs, 2), 1e-6 * D), vmax=np.percentile(lfs, 99.5))
 left.add_collection3d(shaded(V, F, lfs, cm.viridis, lnorm))
 frame(left, V, f"lfs on the limit surface of {m.source.split('/')[-1]}")
-fig.colorbar(cm.ScalarMappable(norm=lnorm, cmap=cm.viridis), ax=left, shrink=0.6, label="lfs")
+fig.colorbar(cm.ScalarMappable(norm=lnorm, cmap=cm.viridis), ax=left, shrink=0.6, label="lfs",
+             ticks=np.geomspace(lnorm.vmin, lnorm.vmax, 5), format="%.3f")
 
 right = fig.add_subplot(1, 2, 2, projection="3d")
 rnorm = colors.Normalize(vmin=radius[MF].min(), vmax=radius[MF].max())
@@ -84,3 +86,5 @@ fig.colorbar(cm.ScalarMappable(norm=rnorm, cmap=cm.plasma), ax=right, shrink=0.6
 fig.tight_layout()
 fig.savefig(png_path)
 print("wrote", png_path)
+# A drawing, not an empty canvas: both panels carry hundreds of coloured triangles.
+assert len(left.collections[0].get_facecolor()) == len(F) and len(right.collections[0].get_facecolor()) == len(MF)
