@@ -157,3 +157,60 @@ def test_bad_parameters(medialoop, tmp_path):
         medialoop.medial_axis(m, level=1).lfs(np.zeros((3, 2)))
     with pytest.raises(ValueError):
         medialoop.medial_axis(m, threads=-1)
+
+
+def test_ctrl_c_stops_a_running_stage(medialoop):
+    """A real SIGINT, without a progress callback: the stage stops within a progress step."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    code = (
+        "import signal, sys, time\n"
+        "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
+        "import medialoop\n"
+        "m = medialoop.load_mesh(sys.argv[1])\n"
+        "print('ready', flush=True)\n"
+        "t = time.time()\n"
+        "try:\n"
+        "    medialoop.medial_axis(m, level=16)\n"
+        "    print('finished', flush=True)\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted after %.1f s' % (time.time() - t), flush=True)\n"
+        "print(medialoop.medial_axis(m, level=1).feet.shape[0])\n"
+    )
+    p = subprocess.Popen([sys.executable, "-c", code, asset("knot640")], stdout=subprocess.PIPE, text=True,
+                         env=dict(os.environ))
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(2)  # well inside the 30 s the whole axis takes
+    t = time.time()
+    p.send_signal(signal.SIGINT)
+    out = p.communicate(timeout=60)[0]
+    assert "interrupted after" in out, out
+    assert time.time() - t < 10
+    # Afterwards the same mesh computes again (its prepared surface survived).
+    assert out.strip().splitlines()[-1] == str(medialoop.load_mesh(asset("knot640")).statistics["vertices"])
+
+
+def test_the_gil_is_released_while_computing(medialoop):
+    import threading
+    import time
+    m = medialoop.load_mesh(asset("eight400"))
+    medialoop.LimitSurface(m)  # warm up
+    ticks, done = [], threading.Event()
+
+    def tick():
+        while not done.is_set():
+            ticks.append(time.time())
+            time.sleep(0.005)
+
+    th = threading.Thread(target=tick)
+    th.start()
+    t = time.time()
+    medialoop.medial_axis(m, level=3)
+    elapsed = time.time() - t
+    done.set()
+    th.join()
+    # Another Python thread ran all along (at most one tick per 5 ms).
+    assert elapsed > 0.2 and len([x for x in ticks if x <= t + elapsed]) > elapsed / 0.005 / 4
