@@ -134,7 +134,7 @@ the foot tessellation's triangles over the bounded spheres' centres.
         .def_property_readonly("soup_radii", [](const PyMedialSide& s) { return viewDoubles(soupOf(s).radii, s.result); },
                                "(n,) float64 radius at each soup vertex (ma_<side>.ma).")
         .def_property_readonly("summary", &sideSummary, "dict: spheres, status counts, triangles, triangles_left_out_unbounded.")
-        .def("__len__", [](const PyMedialSide& s) { return spheresOf(s).size(); })
+        .def("__len__", [](const PyMedialSide& s) { return spheresOf(s).size(); }, "Number of spheres (foot points).")
         .def("__repr__", [](const PyMedialSide& s) {
             return std::string("<medialoop.MedialSide ") + (s.side < 0 ? "inner" : "outer") + ": " +
                    std::to_string(spheresOf(s).size()) + " spheres, " + std::to_string(soupOf(s).triangles.size()) +

@@ -237,8 +237,10 @@ extraordinary vertices.
                                "dict: summary.json's 'sampling' entry (eps, criterion, samples, triangles, max_depth, ...).")
         .def_property_readonly("axis", [](const PyEpsSample& s) { return PyMedialAxis{s.mesh, s.result}; },
                                "The MedialAxis whose lfs the sampling used.")
-        .def_property_readonly("parameters", [](const PyEpsSample& s) { return paramsDict(s.result->params); })
-        .def_property_readonly("timings", [](const PyEpsSample& s) { return timingsDict(*s.result); })
+        .def_property_readonly("parameters", [](const PyEpsSample& s) { return paramsDict(s.result->params); },
+                               "dict of the parameters (summary.json's 'parameters').")
+        .def_property_readonly("timings", [](const PyEpsSample& s) { return timingsDict(*s.result); },
+                               "dict stage -> seconds of the stages this call computed.")
         .def("__repr__", [](const PyEpsSample& s) {
             return "<medialoop.EpsSample eps=" + formatNumber(samplingOf(s).eps) + ": " +
                    std::to_string(samplingOf(s).samples.size()) + " samples, " +
