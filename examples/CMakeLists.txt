@@ -18,5 +18,5 @@ if(MEDIALOOP_PYTHON)
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/medial_axis.py
                    ${PROJECT_SOURCE_DIR}/assets/hand480.off ${CMAKE_CURRENT_BINARY_DIR}/medial_axis.png)
   set_tests_properties(python_example PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MPLBACKEND=Agg" LABELS python)
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1" LABELS python)
 endif()

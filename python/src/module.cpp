@@ -27,7 +27,7 @@ the callback stops the running stage and is re-raised. threads=N limits the work
     import medialoop
     m = medialoop.load_mesh("assets/hand480.off")
     ax = medialoop.medial_axis(m, level=4)
-    print(ax.inner.radii.max(), ax.lfs(m.vertices).min())
+    print(ax.inner.radii.max(), ax.lfs(ax.feet).min())
 )doc";
     m.attr("__version__") = MEDIALOOP_VERSION;
 

@@ -8,6 +8,6 @@ foreach(area mesh surface axis sampling)
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp_${area}
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${area}.py)
   set_tests_properties(python_${area} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MEDIALOOP_CLI=$<TARGET_FILE:medialoop>;MEDIALOOP_ASSETS=${PROJECT_SOURCE_DIR}/assets;OMP_NUM_THREADS=1"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MEDIALOOP_CLI=$<TARGET_FILE:medialoop>;MEDIALOOP_ASSETS=${PROJECT_SOURCE_DIR}/assets;PYTHONDONTWRITEBYTECODE=1"
     LABELS python)
 endforeach()

@@ -214,3 +214,13 @@ def test_the_gil_is_released_while_computing(medialoop):
     th.join()
     # Another Python thread ran all along (at most one tick per 5 ms).
     assert elapsed > 0.2 and len([x for x in ticks if x <= t + elapsed]) > elapsed / 0.005 / 4
+
+
+def test_a_mesh_from_arrays_gives_the_same_axis(medialoop):
+    f = medialoop.load_mesh(asset("eight400"))
+    a = medialoop.ControlMesh(f.vertices, f.faces)
+    x, y = medialoop.medial_axis(f, level=2), medialoop.medial_axis(a, level=2)
+    for side in ["inner", "outer"]:
+        assert np.array_equal(getattr(x, side).centres, getattr(y, side).centres)
+        assert np.array_equal(getattr(x, side).soup[1], getattr(y, side).soup[1])
+    assert np.array_equal(x.lfs(x.feet), y.lfs(x.feet))
