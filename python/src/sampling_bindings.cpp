@@ -7,6 +7,7 @@
 #include "medialoop/base/Parameters.h"
 #include "medialoop/sampling/EpsSizeEstimate.h"
 #include "medialoop/sampling/LfsRemesh.h"
+#include "medialoop/sampling/TriangleBudget.h"
 #include "medialoop/surface/PatchBvh.h"
 
 #include <cmath>
@@ -17,7 +18,9 @@ namespace {
 struct PyEpsSample {
     std::shared_ptr<ControlMesh> mesh;
     std::shared_ptr<const PipelineResult> result;
-    double estimate = 0;
+    std::shared_ptr<const EpsSampling> sampling;  // result->eps, or the triangle budget's fit
+    double estimate = 0;                          // 0 with a triangle budget
+    std::vector<std::pair<double, long>> probes;  // the budget's (eps, triangles) tried
 };
 
 struct PyRemesh {
@@ -69,26 +72,46 @@ double checkedEstimate(const PipelineResult& r, const PipelineParams& p, bool fo
 }
 
 PyEpsSample epsSample(std::shared_ptr<ControlMesh> mesh, double eps, const std::string& criterion, double delta,
-                      const PipelineArgs& a, const py::object& axis) {
+                      long triangles, const PipelineArgs& a, const py::object& axis) {
     checkDelta(delta);
     PipelineParams p = a.params(*mesh);
     p.eps = eps;
     p.criterion = parseEpsCriterion(criterion);
     p.delta = delta;
     checkEps(eps);
+    if (triangles < 0) throw InputError("triangles must be > 0 (0: by eps), got " + std::to_string(triangles));
+    if (triangles > 0 && !a.force && double(triangles) > kEpsTriangleLimit)
+        throw InputError("triangles " + std::to_string(triangles) + " is above the limit of 2e6 triangles; "
+                         "pass force=True to run anyway");
     Run run(a.progress, a.threads);
-    // As `medialoop sample`: the medial axis and lfs, the size estimate, then the sampling.
+    // As `medialoop sample`: the medial axis and lfs, the size estimate, then the sampling;
+    // with a budget (--triangles N) the eps whose mesh has at most N triangles, closest to N.
     auto r = axisStages(mesh, p, run, axis);
     PyEpsSample out;
-    out.estimate = checkedEstimate(*r, p, a.force, run);
-    p.epsSubTriangleLimit = a.force ? 0 : epsSubTriangleBudget(out.estimate);
-    p.computeSampling = true;
-    out.result = runPipelineOn(*mesh, p, run, r);
+    if (triangles > 0) {
+        EpsSamplingOptions o = estimateOptions(p, r->surface->diameter());
+        TriangleBudgetFit fit = run([&] {
+            try {
+                return fitTriangleBudget(*r->surface, *r->lfs, triangles, o, run.callback(), run.cancel());
+            } catch (const InputError& e) {
+                throw InputError(std::string("triangles: ") + e.what());
+            }
+        });
+        out.probes = fit.probes;
+        out.sampling = std::make_shared<const EpsSampling>(std::move(fit.sampling));
+        out.result = r;
+    } else {
+        out.estimate = checkedEstimate(*r, p, a.force, run);
+        p.epsSubTriangleLimit = a.force ? 0 : epsSubTriangleBudget(out.estimate);
+        p.computeSampling = true;
+        out.result = runPipelineOn(*mesh, p, run, r);
+        out.sampling = out.result->eps;
+    }
     out.mesh = std::move(mesh);
     return out;
 }
 
-const EpsSampling& samplingOf(const PyEpsSample& s) { return *s.result->eps; }
+const EpsSampling& samplingOf(const PyEpsSample& s) { return *s.sampling; }
 
 py::array_t<double> samplePoints(const EpsSampling& e) {
     py::array_t<double> a = newVec3(e.samples.size());
@@ -120,7 +143,7 @@ py::dict epsSummary(const PyEpsSample& s) {
     d["singular_vertices"] = e.singularVertices;
     d["delta"] = e.singularRadius;
     d["sub_triangles_unproven_within_delta"] = e.unproven;
-    d["estimated_triangles"] = s.estimate;
+    if (s.estimate > 0) d["estimated_triangles"] = s.estimate;
     return d;
 }
 
@@ -212,7 +235,7 @@ extraordinary vertices.
 )doc")
         .def_property_readonly("points", [](const PyEpsSample& s) { return samplePoints(samplingOf(s)); },
                                "(n, 3) float64 samples on the limit surface (eps_points.csv x, y, z).")
-        .def_property_readonly("triangles", [](const PyEpsSample& s) { return viewTris(samplingOf(s).triangles, s.result); },
+        .def_property_readonly("triangles", [](const PyEpsSample& s) { return viewTris(samplingOf(s).triangles, s.sampling); },
                                "(k, 3) int32 triangles over the samples, closed and outward (eps_mesh.obj).")
         .def_property_readonly("depth", [](const PyEpsSample& s) { return sampleColumn<int>(samplingOf(s), [](const EpsSample& e) { return e.depth; }); },
                                "(n,) int32 recursion depth at which each sample was introduced (control vertices: 0).")
@@ -237,8 +260,17 @@ extraordinary vertices.
                                "dict: summary.json's 'sampling' entry (eps, criterion, samples, triangles, max_depth, ...).")
         .def_property_readonly("axis", [](const PyEpsSample& s) { return PyMedialAxis{s.mesh, s.result}; },
                                "The MedialAxis whose lfs the sampling used.")
-        .def_property_readonly("parameters", [](const PyEpsSample& s) { return paramsDict(s.result->params); },
-                               "dict of the parameters (summary.json's 'parameters').")
+        .def_property_readonly("budget_probes", [](const PyEpsSample& s) { return s.probes; },
+                               "With triangles=N: the (eps, triangles) of every sampling the fit tried (summary.json's "
+                               "triangle_budget.bisection); else empty.")
+        .def_property_readonly(
+            "parameters",
+            [](const PyEpsSample& s) {
+                py::dict d = paramsDict(s.result->params);
+                d["eps"] = s.sampling->eps;  // with a triangle budget: the fitted eps, as the CLI writes
+                return d;
+            },
+            "dict of the parameters (summary.json's 'parameters').")
         .def_property_readonly("timings", [](const PyEpsSample& s) { return timingsDict(*s.result); },
                                "dict stage -> seconds of the stages this call computed.")
         .def("__repr__", [](const PyEpsSample& s) {
@@ -249,25 +281,26 @@ extraordinary vertices.
 
     m.def(
         "eps_sample",
-        [](std::shared_ptr<ControlMesh> mesh, double eps, const std::string& criterion, double delta, int level,
+        [](std::shared_ptr<ControlMesh> mesh, double eps, const std::string& criterion, double delta, long triangles, int level,
            int startLevel, int tolExp, const std::string& evaluator, const std::string& method, int approxLevel,
            int singularRings, const std::string& search, double lfsErrorTarget, double nearFocalAccuracy, bool cache,
            py::object cacheDir, bool force, py::object progress, int threads, py::object axis) {
-            return epsSample(std::move(mesh), eps, criterion, delta,
+            return epsSample(std::move(mesh), eps, criterion, delta, triangles,
                              PipelineArgs{level, startLevel, tolExp, evaluator, method, approxLevel, singularRings, search,
                                           lfsErrorTarget, nearFocalAccuracy, cache, std::move(cacheDir), force,
                                           std::move(progress), threads},
                              axis);
         },
         py::arg("mesh"), py::arg("eps") = 0.5, py::arg("criterion") = "tight", py::arg("delta") = 0.0,
-        MEDIALOOP_PIPELINE_ARGS, py::arg("axis") = py::none(),
-        R"doc(eps_sample(mesh, eps=0.5, criterion='tight', delta=0.0, level=4, ..., axis=None) -> EpsSample
+        py::arg("triangles") = 0, MEDIALOOP_PIPELINE_ARGS, py::arg("axis") = py::none(),
+        R"doc(eps_sample(mesh, eps=0.5, criterion='tight', delta=0.0, triangles=0, level=4, ..., axis=None) -> EpsSample
 
 The eps-sampling of the limit surface and its triangulation (`medialoop sample`): each patch is
 split until every sub-patch passes the criterion ('tight' or the seed's 'seed') against the lfs
 of medial_axis(mesh, level, ...), which it computes first (or takes from axis=, a MedialAxis of
 the same mesh and parameters). delta: radius, in units of D, of the unproven disks around
-singular EVs (0: 1000 tau_mesh). The other keywords are medial_axis's. Refused (ValueError)
+singular EVs (0: 1000 tau_mesh). triangles=N instead of eps: the eps whose mesh has at most N
+triangles, closest to N (`sample --triangles N`). The other keywords are medial_axis's. Refused (ValueError)
 when the estimated size is above 2e6 triangles unless force=True.)doc");
 
     py::class_<PyRemesh>(m, "Remesh", R"doc(
