@@ -8,7 +8,11 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <set>
 
 using namespace medialoop;
@@ -84,6 +88,69 @@ TEST(StagedOutputFolder, ATargetThatIsAFileIsAnInputError) {
     writeTextFile((t.path / "f").string(), "x");
     EXPECT_THROW(StagedOutputFolder((t.path / "f").string()), InputError);
     EXPECT_THROW(StagedOutputFolder(""), InputError);
+}
+
+
+// Issue 22: the explorer's screenshot and slice SVG, and its batch PNGs, are written through
+// these: a folder that cannot be written and a full disk are errors naming the reason, and a
+// failure of one file leaves none of the set behind.
+TEST(AtomicFiles, SeveralFilesAppearAllOrNone) {
+    TempDir t;
+    const std::string png = (t.path / "out.png").string(), svg = (t.path / "missing-folder" / "slice.svg").string();
+    try {
+        writeTextFiles({{png, "png bytes"}, {svg, "<svg/>"}});
+        ADD_FAILURE() << "a file in a missing folder was written";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("slice.svg: No such file or directory"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(listing(t.path).empty()) << "the first file (or a temporary) was left behind";
+    writeTextFiles({{png, "png bytes"}, {(t.path / "slice.svg").string(), "<svg/>"}});
+    EXPECT_EQ(listing(t.path), (std::set<std::string>{"out.png", "slice.svg"}));
+    EXPECT_EQ(slurp(t.path / "out.png"), "png bytes");
+}
+
+TEST(AtomicFiles, AFullDiskIsAnErrorAndLeavesNoFile) {
+    TempDir t;
+    const fs::path small = t.path / "small";
+    fs::create_directories(small);
+    if (std::system(("mount -t tmpfs -o size=64k tmpfs " + small.string() + " 2>/dev/null").c_str()) != 0)
+        GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+    const std::string big(1 << 20, 'x');
+    std::string message;
+    try {
+        writeTextFile((small / "big.png").string(), big);
+    } catch (const InputError& e) {
+        message = e.what();
+    }
+    const std::set<std::string> left = listing(small);
+    std::system(("umount " + small.string()).c_str());
+    EXPECT_NE(message.find("big.png: No space left on device"), std::string::npos) << message;
+    EXPECT_TRUE(left.empty()) << *left.begin();
+}
+
+// Issue 22: staging folders and cache temporaries left by SIGKILL were never cleaned; the next
+// run in the folder removes those whose process is gone and leaves a running one's alone.
+TEST(AtomicFiles, ARunRemovesWhatAKilledRunLeft) {
+    TempDir t;
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    int status = 0;
+    ::waitpid(child, &status, 0);  // now a process id that runs nothing
+    const std::string dead = std::to_string(child), live = "1";  // init runs
+    fs::create_directories(t.path / (".medialoop-tmp-" + dead + "-abc123"));
+    writeTextFile((t.path / (".medialoop-tmp-" + dead + "-abc123") / "summary.json").string(), "{}");
+    std::ofstream(t.path / (".entry.mlax.tmp" + dead + ".mlax")) << "partial";
+    fs::create_directories(t.path / (".medialoop-tmp-" + live + "-def456"));
+    std::ofstream(t.path / (".entry.mlax.tmp" + live + ".mlax")) << "being written";
+    EXPECT_EQ(writerProcessOf(".medialoop-tmp-" + dead + "-abc123"), long(child));
+    EXPECT_EQ(writerProcessOf(".x.tmp" + dead + ".png"), long(child));
+    EXPECT_EQ(writerProcessOf("summary.json"), 0);
+    {
+        StagedOutputFolder staged(t.path.string());
+        writeTextFile(staged.path("a.txt"), "a");
+        staged.publish();
+    }
+    EXPECT_EQ(listing(t.path), (std::set<std::string>{"a.txt", ".medialoop-tmp-" + live + "-def456", ".entry.mlax.tmp" + live + ".mlax"}));
 }
 
 }  // namespace

@@ -69,7 +69,10 @@ const std::vector<BadCase> kBadCases = {
     {"zero_area_face.off", "zero-area faces"},
     {"duplicate_face.off", "duplicate faces"},
     {"nan_coordinate_binary.ply", "non-finite coordinates"},
-    {"nan_coordinate.obj", "corrupt or unreadable obj file"},  // CGAL's ASCII readers reject "nan"
+    // CGAL's ASCII readers reject "nan" without saying why; the message names it.
+    {"nan_coordinate.obj", "vertex 3 has 'nan' where a coordinate should be"},
+    {"nan_coordinate.off", "vertex 1 has 'nan' where a coordinate should be"},  // was "vertex 1 has 0 numbers"
+    {"inf_coordinate.off", "vertex 2 has '-inf' where a coordinate should be"},
     {"too_few_faces.off", "too few faces"},
     {"empty.off", "empty file"},
     {"garbage.off", "corrupt or unreadable off file"},

@@ -2,6 +2,8 @@
 #include "medialoop/mesh/MeshIO.h"
 #include "medialoop/io/ResultIO.h"
 #include "medialoop/medial/SphereEmptiness.h"
+#include "SizeGuard.h"
+#include "medialoop/surface/Tessellation.h"
 #include "medialoop/base/Geometry.h"
 #include "medialoop/base/Parameters.h"
 
@@ -64,6 +66,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         if (*spheres > 0) j["sphere_meshes"] = sphereMeshes;
         std::string emptinessText;
         if (*emptinessLevel > 0) {
+            checkCountLimit("--check-emptiness", std::to_string(*emptinessLevel), uniformTessellationVertices(double(r->mesh->mesh.points.size()), double(r->mesh->mesh.faces.size()), *emptinessLevel), "samples", a->force);
             const double tol = 50 * tauMesh(1.0, r->params.tolExp);
             ProgressBar bar(!g.quiet);
             const SphereEmptinessReport e = checkSphereEmptiness(*r->surface, *r->spheres, *emptinessLevel, tol, bar.callback());

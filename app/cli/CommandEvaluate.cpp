@@ -6,6 +6,8 @@
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshIO.h"
+#include "SizeGuard.h"
+#include "medialoop/surface/Tessellation.h"
 #include "medialoop/mesh/MeshValidation.h"
 #include "medialoop/sampling/ReconstructionError.h"
 
@@ -14,26 +16,6 @@
 
 namespace medialoop::cli {
 namespace {
-
-// The candidate as a triangle mesh: any polygon other than a triangle, or an index out of
-// range, is an error naming the polygon.
-TriMesh readCandidate(const std::string& path) {
-    const PolygonSoup soup = readPolygonSoup(path);
-    TriMesh m;
-    m.points = soup.points;
-    for (std::size_t i = 0; i < soup.polygons.size(); ++i) {
-        const auto& p = soup.polygons[i];
-        if (p.size() != 3)
-            throw InputError(path + ": polygon " + std::to_string(i) + " has " + std::to_string(p.size()) +
-                             " vertices; the candidate must be a triangle mesh");
-        for (int v : p)
-            if (v < 0 || std::size_t(v) >= m.points.size())
-                throw InputError(path + ": polygon " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
-                                 " of " + std::to_string(m.points.size()));
-        m.faces.push_back({p[0], p[1], p[2]});
-    }
-    return m;
-}
 
 nlohmann::json statsJson(const DistanceStats& s, double D) {
     return {{"samples", s.distances.size()},
@@ -81,12 +63,16 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     cmds.add(sub, [=, &g] {
         a->params.computeSampling = false;
         checkOutDir(a->outDir);
-        const TriMesh cand = readCandidate(*candidate);  // before the pipeline: a bad file fails at once
-        checkCandidateNear(cand, loadControlMesh(a->params.meshPath).mesh);
+        const TriMesh cand = readCandidateMesh(*candidate);  // before the pipeline: a bad file fails at once
+        const TriMesh control = loadControlMesh(a->params.meshPath).mesh;
+        checkCandidateNear(cand, control);
+        checkCountLimit("--surface-level", std::to_string(o->surfaceLevel), uniformTessellationVertices(double(control.points.size()), double(control.faces.size()), o->surfaceLevel), "surface points", a->force);
         auto r = runWithProgress(*a, g);
         const double D = r->surface->diameter();
         ReconstructionErrorOptions opts = *o;
         opts.tauMesh = r->spheres->tauMesh;
+        EpsSamplingOptions so = epsSamplingOptions(r->params, D);
+        opts.singularRadius = singularRadius(so, D);  // the delta-disks sample and remesh leave out
         ProgressBar bar(!g.quiet);
         // A medial axis from the cache comes without the patch BVH the closest points need.
         std::shared_ptr<const PatchBvh> bvh = r->bvh;
@@ -94,9 +80,8 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         const ReconstructionError e =
             measureReconstructionError(*bvh, r->lfs.get(), cand, opts, bar.callback(), &interruptToken());
         std::string refText;
-        EpsSamplingOptions so = epsSamplingOptions(r->params, D);
         const nlohmann::json reference =
-            referenceCheckJson(*r, *refPoints, cand.points, *refEps, singularRadius(so, D), refText);
+            referenceCheckJson(*r, *refPoints, cand.points, *refEps, opts.singularRadius, refText);
         bar.done();
 
         StagedOutputFolder staged = stageOutDir(a->outDir);
@@ -116,6 +101,10 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"surface_to_candidate", statsJson(e.surfaceToCandidate, D)},
                             {"vertex_eps", e.vertexEps},
                             {"vertex_eps_at", {e.vertexEpsAt[0], e.vertexEpsAt[1], e.vertexEpsAt[2]}},
+                            {"vertex_eps_outside", "the delta-disks around singular EVs (radius delta), as sample and remesh guarantee"},
+                            {"delta", opts.singularRadius / D},
+                            {"vertex_eps_within_delta", e.vertexEpsWithinDelta},
+                            {"surface_points_within_delta", e.pointsWithinDelta},
                             {"histogram_png", plotted},
                             {"independent_lfs", reference},
                             {"timings_s", timingsJson(*r)},
@@ -129,7 +118,9 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
              << e.candidateToSurface.rms / D << ", mean " << e.candidateToSurface.mean / D << "\n"
              << "  surface -> candidate: hausdorff " << e.surfaceToCandidate.hausdorff / D << ", rms "
              << e.surfaceToCandidate.rms / D << ", mean " << e.surfaceToCandidate.mean / D << "\n"
-             << "  vertices as a sampling: eps = " << e.vertexEps << "\n"
+             << "  vertices as a sampling: eps = " << e.vertexEps << " outside the delta-disks (delta = "
+             << opts.singularRadius / D << " D); " << e.vertexEpsWithinDelta << " within them (" << e.pointsWithinDelta
+             << " surface points)\n"
              << refText
              << "wrote " << a->outDir << "/{summary.json, distances.csv" << (plotted ? ", distances.png" : "") << "}\n";
         report(g, text.str(), j);

@@ -5,6 +5,7 @@
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/base/Geometry.h"
+#include "medialoop/base/Parameters.h"
 #include "medialoop/io/ResultIO.h"
 #include "medialoop/mesh/MeshIO.h"
 #include "medialoop/sampling/EpsAnalysis.h"
@@ -90,6 +91,10 @@ void registerRates(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         o.singularRadius = a->params.delta * r->surface->diameter();
         const auto t0 = std::chrono::steady_clock::now();
         const TessellationRates tr = computeTessellationRates(*r->surface, *r->lfs, o, bar.callback(), &interruptToken());
+        // Facets no rate up to the cap certifies: the mesh would not be the eps-sample asked for.
+        if (o.from == RateSource::MinLfs && tr.facetsFailingAtRateCap > 0)
+            throw InputError(std::to_string(tr.facetsFailingAtRateCap) + " facets need a rate above --max-rate " +
+                             std::to_string(o.maxRate) + " for eps = " + formatNumber(o.eps) + ": raise --max-rate");
         const Tessellation t = tessellateWithRates(*r->surface, tr.rates, bar.callback(), &interruptToken());
         const double ratesSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -115,6 +115,12 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                 for (const auto& [s, n] : fit.probes) probes.push_back({{"size_scale", s}, {"triangles", n}});
                 budget = {{"target", *triangles}, {"probes", probes}};
                 m = std::move(fit.remesh);
+                // Below what the surface allows (Mesh_3's coarsest mesh of it), as sample refuses
+                // a budget below eps = 1: an error, not a mesh several times the budget and exit 0.
+                const long got = long(m.vertices.triangles.size());
+                if (double(got) > 1.5 * double(*triangles))
+                    throw InputError("--triangles " + std::to_string(*triangles) + ": the remesh comes no closer than " +
+                                     std::to_string(got) + " triangles; ask for at least that many");
             } else {
                 m = remeshLimitSurface(*bvh, *r->lfs, o, bar.callback(), &interruptToken());
             }

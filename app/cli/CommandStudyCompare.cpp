@@ -4,11 +4,13 @@
 // the soups sampled by area, with time and memory per run.
 #include "PipelineOptions.h"
 #include "PlotScript.h"
+#include "SizeGuard.h"
 #include "StudyLists.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/medial/SoupDistance.h"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -50,6 +52,8 @@ void runCompare(CompareArgs& a, const GlobalOptions& g) {
     const std::vector<MedialMethod> methods = parseMethodList(a.methods);
     checkRange(kFootLevel, a.referenceLevel);
     checkOutDir(a.pipeline.outDir);
+    checkFootLevelSize(a.pipeline.params.meshPath, "--reference-level", a.referenceLevel, a.pipeline.force);
+    checkFootLevelSize(a.pipeline.params.meshPath, "--levels", *std::max_element(levels.begin(), levels.end()), a.pipeline.force);
 
     auto runOne = [&](MedialMethod m, int level, double& seconds) {
         PipelineArgs p = a.pipeline;

@@ -4,6 +4,7 @@
 // vertices from their finest-level position (ch. 5.1.1), per level, with the time per level.
 #include "PipelineOptions.h"
 #include "PlotScript.h"
+#include "SizeGuard.h"
 #include "StudyLists.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
@@ -50,6 +51,7 @@ void runConvergence(ConvergenceArgs& a, const GlobalOptions& g) {
     using Clock = std::chrono::steady_clock;
     const std::vector<int> levels = parseIncreasingList(a.levels, "--levels", kFootLevel, 2);
     checkOutDir(a.pipeline.outDir);
+    checkFootLevelSize(a.pipeline.params.meshPath, "--levels", levels.back(), a.pipeline.force);  // before level 1 runs
 
     std::vector<LevelRun> runs;
     std::shared_ptr<const PipelineResult> previous;

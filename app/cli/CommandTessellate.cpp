@@ -1,12 +1,13 @@
 #include "CliCommon.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/mesh/MeshIO.h"
+#include "SizeGuard.h"
 #include "medialoop/surface/Tessellation.h"
 
 namespace medialoop::cli {
 
 void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
-    struct Args { std::string mesh, out, evaluator = "bfr"; int level = 4; int approx = 6; };
+    struct Args { std::string mesh, out, evaluator = "bfr"; int level = 4; int approx = 6; bool force = false; };
     auto a = std::make_shared<Args>();
     auto* sub = app.add_subcommand("tessellate", "Uniformly tessellate the Loop limit surface at level l");
     sub->add_option("mesh", a->mesh, "Control mesh")->required();
@@ -18,8 +19,10 @@ void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         ->capture_default_str();
     addEvaluatorOption(sub, a->evaluator);
     sub->add_option("-o,--output", a->out, "Output OBJ with normals")->required();
+    sub->add_flag("--force", a->force, "Tessellate even above the size limit (2e6 vertices)");
     cmds.add(sub, [=, &g] {
         ValidatedMesh vm = loadMeshOrThrow(a->mesh, g);
+        checkCountLimit("--level", std::to_string(a->level), uniformTessellationVertices(double(vm.mesh.points.size()), double(vm.mesh.faces.size()), a->level), "vertices", a->force);
         ProgressBar bar(!g.quiet);
         LimitSurface::Options opts;
         opts.approxLevelSmooth = a->approx;

@@ -2,7 +2,9 @@
 #include "CliCommon.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/base/Parameters.h"
+#include "medialoop/mesh/MeshValidation.h"
 #include "medialoop/sampling/EpsSizeEstimate.h"
+#include "medialoop/surface/Tessellation.h"
 
 #include <cstdio>
 
@@ -18,6 +20,13 @@ void checkCountLimit(const std::string& flag, const std::string& value, double c
     if (force || count <= kEpsTriangleLimit) return;
     throw InputError(flag + " " + value + " would need ~" + approximately(count) + " " + what +
                      " (limit " + approximately(kEpsTriangleLimit) + "); use --force to run anyway");
+}
+
+void checkFootLevelSize(const std::string& meshPath, const std::string& flag, int level, bool force) {
+    if (force) return;
+    const TriMesh m = loadControlMesh(meshPath).mesh;
+    checkCountLimit(flag, std::to_string(level), uniformTessellationVertices(double(m.points.size()), double(m.faces.size()), level),
+                    "foot points", force);
 }
 
 double checkEpsSamplingSize(const PipelineResult& r, double eps, bool force) {

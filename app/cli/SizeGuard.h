@@ -17,4 +17,8 @@ double checkEpsSamplingSize(const PipelineResult& r, double eps, bool force);
 // is above the limit, unless FORCE.
 void checkCountLimit(const std::string& flag, const std::string& value, double count, const char* what, bool force);
 
+// The same for a foot-point LEVEL of the control mesh at MESHPATH (a study's largest level,
+// checked before its first run rather than when it comes to that level).
+void checkFootLevelSize(const std::string& meshPath, const std::string& flag, int level, bool force);
+
 }  // namespace medialoop::cli

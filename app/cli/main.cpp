@@ -5,6 +5,23 @@
 #include <tbb/global_control.h>
 
 #include <iostream>
+#include <new>
+#include <sstream>
+
+namespace {
+// One line of readable length whatever the input put in it: a 50 MB path or a 300-digit
+// number is shown by its ends.
+std::string oneLine(const std::string& message) {
+    std::istringstream words(message);
+    std::string out, word;
+    while (words >> word) {
+        if (word.size() > 160)
+            word = word.substr(0, 100) + "...(" + std::to_string(word.size()) + " characters)..." + word.substr(word.size() - 40);
+        out += (out.empty() ? "" : " ") + word;
+    }
+    return out;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace medialoop;
@@ -47,7 +64,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "medialoop: error: " << e.what() << "\n";
+        std::cerr << "medialoop: error: " << oneLine(e.what()) << "\n";
         return 2;
     } catch (const Cancelled&) {
         std::cerr << "medialoop: interrupted: stopped before writing results\n";
@@ -56,10 +73,15 @@ int main(int argc, char** argv) {
         std::cerr << "medialoop: interrupted: stopped before writing results\n";
         return 130;
     } catch (const InputError& e) {
-        std::cerr << "medialoop: error: " << e.what() << "\n";
+        std::cerr << "medialoop: error: " << oneLine(e.what()) << "\n";
+        return 2;
+    } catch (const std::bad_alloc&) {
+        // A size knob the guards did not bound (or --force): a refusal, not an internal error.
+        std::cerr << "medialoop: error: out of memory: the sizes asked for need more memory than this machine has; "
+                     "lower them (the level, eps or sample counts)\n";
         return 2;
     } catch (const std::exception& e) {
-        std::cerr << "medialoop: internal error: " << e.what() << "\n";
+        std::cerr << "medialoop: internal error: " << oneLine(e.what()) << "\n";
         return 1;
     }
     return 0;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -18,6 +19,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+// Bounds on what one jobs file may ask for, checked before any job is built or rendered.
+constexpr double kMaxBatchJobs = 100000, kMaxBatchPngs = 100000;
 
 const std::set<std::string> kFields = {
     "name", "mesh", "layers", "camera", "yaw_deg", "pitch_deg", "zoom", "size", "turntable", "msaa",
@@ -174,6 +178,12 @@ BatchFile parseBatchJobs(const std::string& text, const std::string& baseDir) {
             const std::vector<json> meshes = alternatives(e, "mesh"), layerSets = alternatives(e, "layers"),
                                     cameras = alternatives(e, "camera");
             if (meshes.front().is_null()) throw BadField("no \"mesh\"");
+            // Counted before any job is built: 1000 x 1000 x 1000 alternatives must not be.
+            const double combinations = double(meshes.size()) * double(layerSets.size()) * double(cameras.size());
+            if (double(file.jobs.size()) + combinations > kMaxBatchJobs)
+                throw medialoop::InputError("jobs file: entry " + std::to_string(entry) + " makes the batch " +
+                                            medialoop::cli::brief(json(double(file.jobs.size()) + combinations)) +
+                                            " jobs, more than " + std::to_string(long(kMaxBatchJobs)));
             std::vector<BatchJob> expanded;
             for (std::size_t mi = 0; mi < meshes.size(); ++mi)
                 for (const json& layers : layerSets)
@@ -209,6 +219,22 @@ BatchFile parseBatchJobs(const std::string& text, const std::string& baseDir) {
         } catch (const std::exception& err) {  // nlohmann type errors
             bad.error = err.what();
             file.jobs.push_back(bad);
+        }
+    }
+    // Two jobs writing one PNG would leave only the last: refused before anything is rendered.
+    std::map<std::string, int> writer;
+    double frames = 0;
+    for (const BatchJob& job : file.jobs) {
+        if (!job.error.empty()) continue;
+        frames += std::max(job.turntable, 1);
+        if (frames > kMaxBatchPngs)
+            throw medialoop::InputError("jobs file: the batch would write more than " + std::to_string(long(kMaxBatchPngs)) + " PNGs");
+        for (int f = 0; f < std::max(job.turntable, 1); ++f) {
+            const std::string png = batchPngName(job, job.turntable > 0 ? f : -1);
+            const auto [it, isNew] = writer.emplace(png, job.entry);
+            if (!isNew)
+                throw medialoop::InputError("jobs file: entries " + std::to_string(it->second) + " and " + std::to_string(job.entry) +
+                                            " both write " + medialoop::cli::brief(json(png)) + ": give them distinct \"name\"s");
         }
     }
     return file;

@@ -50,6 +50,18 @@ void Camera::pan(float dx, float dy, float viewportH) {
 
 void Camera::zoom(float steps) { distance = std::max(distance * std::pow(0.9f, steps), 1e-4f * sceneRadius); }
 
+void Camera::lookFrom(const glm::vec3& dir) {
+    const float n = glm::length(dir);
+    if (!(n > 0)) return;
+    const glm::vec3 d = dir / n;
+    glm::vec3 a(0.0f), b(0.0f);  // the frame of eye()
+    a[(up + 1) % 3] = 1.0f;
+    b[(up + 2) % 3] = 1.0f;
+    pitch = std::clamp(std::asin(std::clamp(d[up], -1.0f, 1.0f)), -kMaxPitch, kMaxPitch);
+    const float x = glm::dot(d, a), y = glm::dot(d, b);
+    if (x * x + y * y > 1e-12f) yaw = std::atan2(y, x);
+}
+
 glm::vec3 Camera::upVector() const {
     glm::vec3 u(0.0f);
     u[up] = 1.0f;

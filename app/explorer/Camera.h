@@ -27,6 +27,9 @@ struct Camera {
     // Moves the target by a drag of (DX, DY) pixels in a viewport VIEWPORT_H pixels tall.
     void pan(float dx, float dy, float viewportH);
     void zoom(float steps);  // wheel steps, positive: closer
+    // Yaw and pitch that put the eye on the side DIR points to (|DIR| > 0), as far as the
+    // pitch limit allows: a view down a surface normal.
+    void lookFrom(const glm::vec3& dir);
 
     glm::vec3 upVector() const;
     glm::vec3 eye() const;

@@ -64,11 +64,11 @@ glm::vec3 valenceColor(int valence) {
     switch (valence) {
         case 3: return {0.90f, 0.15f, 0.15f};
         case 4: return {1.00f, 0.55f, 0.10f};
-        case 5: return {0.95f, 0.85f, 0.10f};
+        case 5: return {0.20f, 0.72f, 0.25f};  // not the focal status' yellow
         case 6: return {0.60f, 0.60f, 0.60f};
         case 7: return {0.10f, 0.80f, 0.90f};
         case 8: return {0.20f, 0.35f, 1.00f};
-        default: return valence < 3 ? glm::vec3(0.5f, 0.0f, 0.0f) : glm::vec3(0.90f, 0.20f, 0.90f);
+        default: return valence < 3 ? glm::vec3(0.5f, 0.0f, 0.0f) : glm::vec3(0.55f, 0.33f, 0.12f);  // not singular's magenta
     }
 }
 

@@ -12,8 +12,8 @@ const std::array<glm::vec3, 256>& viridisLut();
 // Distinct colours for patches: golden-ratio hue walk at fixed saturation/value.
 glm::vec3 categorical(int i);
 
-// Colour of a control vertex by valence: 6 (regular) grey, 3 red, 4 orange, 5 yellow,
-// 7 cyan, 8 blue, 9+ magenta.
+// Colour of a control vertex by valence: 6 (regular) grey, 3 red, 4 orange, 5 green,
+// 7 cyan, 8 blue, 9+ brown: none is a status marker's yellow (focal) or magenta (singular).
 glm::vec3 valenceColor(int valence);
 
 // Colour of a medial sphere's status (medialoop::SphereStatus as int): converged grey,

@@ -151,7 +151,11 @@ bool Explorer::syncWithModel() {
     shownComparison = comparison.result();
     if (!r) return false;
     // Layers rebuild only the parts whose inputs changed (each stage publishes a snapshot).
-    const bool newMesh = !shown || shown->mesh != r->mesh;
+    // A run with another evaluator or approx level loads the same mesh again: the camera stays
+    // (it went home, away from the EV being compared); only another control mesh reframes.
+    const bool newMesh = !shown || !shown->mesh || !r->mesh ||
+                         (shown->mesh != r->mesh && (shown->mesh->mesh.points != r->mesh->mesh.points ||
+                                                     shown->mesh->mesh.faces != r->mesh->mesh.faces));
     shown = r;
     scene.rebuild(*r, shownComparison);
     // B's half shows B's own layers; its lfs-diff is B against A.
@@ -332,11 +336,27 @@ void Explorer::drawReadout(int w, int h) {
 
 bool Explorer::focusVertex(int v) {
     if (!shown || !shown->mesh || v < 0 || std::size_t(v) >= shown->mesh->mesh.points.size()) return false;
-    Vec3 p = shown->mesh->mesh.points[std::size_t(v)];
-    if (shown->foot && std::size_t(v) < shown->foot->vertices.size()) p = shown->foot->vertices[std::size_t(v)].geom.p;
-    const float half = kFocusFraction * float(shown->mesh->stats.diameter);
+    const TriMesh& control = shown->mesh->mesh;
+    Vec3 p = control.points[std::size_t(v)], normal = Vec3::Zero();
+    if (shown->foot && std::size_t(v) < shown->foot->vertices.size()) {
+        p = shown->foot->vertices[std::size_t(v)].geom.p;  // the limit point (Tessellation.h)
+        normal = shown->foot->vertices[std::size_t(v)].geom.normal();
+    }
+    // The EV's own size where it is smaller than the model's close-up: its ring of patches (the
+    // longest control edge at it) fills the view on a dense mesh, where a fixed fraction of D
+    // showed hundreds of patches around it.
+    double ring = 0;
+    for (const auto& f : control.faces)
+        for (int i = 0; i < 3; ++i)
+            if (f[std::size_t(i)] == v)
+                for (int j = 1; j < 3; ++j) ring = std::max(ring, (control.points[std::size_t(f[std::size_t((i + j) % 3)])] - control.points[std::size_t(v)]).norm());
+    const float closeUp = kFocusFraction * float(shown->mesh->stats.diameter);
+    const float half = ring > 0 ? std::min(closeUp, float(0.75 * ring)) : closeUp;
     const Camera home = camera;
     camera.frame(toGlm(p) - glm::vec3(half), toGlm(p) + glm::vec3(half));
+    // Down the limit normal from outside: the old direction put the EV on the silhouette or
+    // the eye inside the surface.
+    if (normal.squaredNorm() > 0) camera.lookFrom(toGlm(normal));
     camera.homeTarget = home.homeTarget;
     camera.homeDistance = home.homeDistance;
     camera.homeYaw = home.homeYaw;

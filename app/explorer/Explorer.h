@@ -20,6 +20,14 @@ struct GLFWwindow;
 
 namespace explorer {
 
+// The pipeline's defaults, plus the patch BVH on every run: the growth replay traces the
+// picked sphere's search also when the spheres came from the cache.
+inline medialoop::PipelineParams explorerParams() {
+    medialoop::PipelineParams p;
+    p.needPatchBvh = true;
+    return p;
+}
+
 struct ExplorerOptions {
     std::string meshPath;
     std::string cameraPath = "camera.json";
@@ -29,7 +37,7 @@ struct ExplorerOptions {
     // Window: P, Export OBJ and Save camera write numbered files (OutputNames.h) here.
     std::string outputDir = ".";
     int displayLevel = 8;
-    medialoop::PipelineParams params;
+    medialoop::PipelineParams params = explorerParams();
     int threads = 0;
     bool printFrameTimes = false;
     bool hideTimings = false;  // panel shows no times (reproducible --ui screenshots)
@@ -163,6 +171,7 @@ public:
     std::vector<std::string> assets;
     void scanAssets();
     char meshPathBuf[1024] = {};
+    bool runAfterPanel = false;  // a panel choice (an asset) that runs at once
 
 private:
     bool dragging_[3] = {false, false, false};

@@ -43,8 +43,13 @@ void drawHeadlessFrames(Explorer& app, int w, int h, bool ui) {
 void parseClipPlane(const std::string& s, ClipPlaneSettings& c) {
     char a = 0, b = 0;
     std::istringstream in(s);
-    if (!(in >> c.azimuthDeg >> a >> c.elevationDeg >> b >> c.offset) || a != ',' || b != ',')
-        throw InputError("--clip must be AZIMUTH,ELEVATION,OFFSET (degrees, degrees, -1..1), got '" + s + "'");
+    const std::string shown = s.size() > 60 ? s.substr(0, 57) + "..." : s;
+    std::string rest;
+    if (!(in >> c.azimuthDeg >> a >> c.elevationDeg >> b >> c.offset) || a != ',' || b != ',' || (in >> rest))
+        throw InputError("--clip must be AZIMUTH,ELEVATION,OFFSET (degrees, degrees, -1..1), got '" + shown + "'");
+    // The panel's ranges: an angle beyond them is a typo, an offset beyond +-1 a plane off the model.
+    if (!(std::abs(c.azimuthDeg) <= 360 && std::abs(c.elevationDeg) <= 90 && std::abs(c.offset) <= 1))
+        throw InputError("--clip: azimuth must be in [-360, 360], elevation in [-90, 90] and offset in [-1, 1], got '" + shown + "'");
     c.enabled = true;
 }
 

@@ -95,7 +95,7 @@ void Explorer::comparisonControls() {
     }
     if (c.eps) {
         float e = float(*c.eps);
-        if (ImGui::SliderFloat("B: eps", &e, 0.05f, 1.0f, "%.2f")) c.eps = e;
+        if (ImGui::SliderFloat("B: eps", &e, 0.05f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) c.eps = e;
     }
     if (shown) textWrapped("A | B: " + describeDifference(shown->params, comparisonParams(shown->params)));
 }
@@ -123,8 +123,11 @@ void Explorer::drawPanel(int w, int h) {
             if (ImGui::BeginCombo("assets", preview.c_str())) {
                 for (const auto& a : assets) {
                     const std::string name = std::filesystem::path(a).filename().string();
-                    if (ImGui::Selectable(name.c_str(), a == cur))
+                    // Choosing a mesh is asking to see it: it runs at once (issue 23).
+                    if (ImGui::Selectable(name.c_str(), a == cur)) {
                         std::snprintf(meshPathBuf, sizeof meshPathBuf, "%s", a.c_str());
+                        runAfterPanel = true;
+                    }
                 }
                 ImGui::EndCombo();
             }
@@ -133,13 +136,22 @@ void Explorer::drawPanel(int w, int h) {
         }
         PipelineParams& p = opt.params;
         intParameter("level l", p.level, kFootLevel, 32);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("foot points: the limit surface tessellated with l segments per control edge; "
+                              "a medial sphere grows at each (cost ~ l^2)");
         intParameter("singular rings", p.singularRings, kSingularRings, 10);
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("foot-point rings toward valence-3 and >= 7 EVs (0: uniform foot points)");
         intParameter("start level l'", p.startLevel, kStartLevel, 64);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("start values of the closest-point searches: at most l' segments per patch edge "
+                              "(finer: fewer Newton steps, more memory)");
         intParameter("tol exp m", p.tolExp, kTolExp);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("sphere tolerance tau_mesh = D 10^-m: a sphere is empty when no surface point is "
+                              "closer than r - tau to its centre");
         float eps = float(p.eps);
-        if (ImGui::SliderFloat("eps", &eps, 0.05f, 1.0f, "%.2f")) p.eps = eps;
+        if (ImGui::SliderFloat("eps", &eps, 0.05f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) p.eps = eps;
         int criterion = p.criterion == EpsCriterion::Seed ? 1 : 0;
         const char* criteria[] = {toString(EpsCriterion::Tight), toString(EpsCriterion::Seed)};
         if (ImGui::Combo("eps criterion", &criterion, criteria, 2))
@@ -172,7 +184,8 @@ void Explorer::drawPanel(int w, int h) {
         ImGui::SameLine();
         ImGui::Checkbox("auto-run", &autoRun.enabled);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("rerun in the background when a parameter changes");
-        if (ImGui::Button("Run")) runPipeline(false);
+        if (ImGui::Button("Run") || runAfterPanel) runPipeline(false);
+        runAfterPanel = false;
         ImGui::SameLine();
         if (ImGui::Button("Cancel")) {
             model.cancel();
@@ -183,6 +196,10 @@ void Explorer::drawPanel(int w, int h) {
         // One line, always there: is the view of the panel's parameters?
         if (parametersStale())
             textLine(autoRun.enabled ? "parameters changed - auto-run soon" : "parameters changed - Run", &kWarningColour);
+        else if (shown && shown->cancelled)
+            textLine("cancelled: Run to compute again", &kWarningColour);
+        else if (shown && !shown->error.empty())
+            textLine("the run failed: " + shown->error, &kWarningColour);
         else if (shown && shown->axisFromCache)
             textLine("medial axis from the cache", &kNoteColour);
         else
@@ -231,7 +248,7 @@ void Explorer::drawPanel(int w, int h) {
             if (l.hasOpacitySlider()) {
                 ImGui::SameLine(260);
                 ImGui::SetNextItemWidth(-1);
-                ImGui::SliderFloat("##o", &l.opacity, 0.05f, 1.0f, "%.2f");
+                ImGui::SliderFloat("##o", &l.opacity, 0.05f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
             }
             if (!l.available) ImGui::PopStyleVar();
             l.panelRow(ctx);
@@ -243,12 +260,12 @@ void Explorer::drawPanel(int w, int h) {
         slice.panelToggle();
         // The slice view cuts at the same plane, so its sliders show for either.
         if (settings.clip.enabled || slice.open) {
-            ImGui::SliderFloat("azimuth", &settings.clip.azimuthDeg, -180.0f, 180.0f, "%.0f deg");
-            ImGui::SliderFloat("elevation", &settings.clip.elevationDeg, -90.0f, 90.0f, "%.0f deg");
-            ImGui::SliderFloat("offset", &settings.clip.offset, -1.0f, 1.0f, "%.2f");
+            ImGui::SliderFloat("azimuth", &settings.clip.azimuthDeg, -180.0f, 180.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+            ImGui::SliderFloat("elevation", &settings.clip.elevationDeg, -90.0f, 90.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+            ImGui::SliderFloat("offset", &settings.clip.offset, -1.0f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
         }
         slice.panelSettings();
-        ImGui::SliderFloat("outer MA box", &settings.outerBoxScale, 1.0f, 4.0f, "%.2fx bbox");
+        ImGui::SliderFloat("outer MA box", &settings.outerBoxScale, 1.0f, 4.0f, "%.2fx bbox", ImGuiSliderFlags_AlwaysClamp);
         if (ImGui::Button("Reload shaders")) {
             try {
                 renderer.reloadShaders();

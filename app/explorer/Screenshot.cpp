@@ -1,6 +1,7 @@
 #include "Screenshot.h"
 
 #include "Gl.h"
+#include "medialoop/base/AtomicFile.h"
 
 #include <stb_image_write.h>
 
@@ -34,9 +35,17 @@ std::vector<unsigned char> readFramebuffer(int w, int h, bool keepAlpha) {
     return px;
 }
 
+std::string encodePng(int w, int h, const std::vector<unsigned char>& rgba) {
+    // In memory: stb's file writer does not check its fwrite, so a full disk gave a truncated
+    // PNG and success; the atomic writer checks every byte and publishes the file whole.
+    std::string png;
+    auto append = [](void* to, void* data, int size) { static_cast<std::string*>(to)->append(static_cast<const char*>(data), std::size_t(size)); };
+    if (!stbi_write_png_to_func(append, &png, w, h, 4, rgba.data(), w * 4)) throw std::runtime_error("cannot encode a PNG");
+    return png;
+}
+
 void writePng(const std::string& path, int w, int h, const std::vector<unsigned char>& rgba) {
-    if (!stbi_write_png(path.c_str(), w, h, 4, rgba.data(), w * 4))
-        throw std::runtime_error("cannot write PNG '" + path + "'");
+    medialoop::writeTextFile(path, encodePng(w, h, rgba));
 }
 
 }  // namespace explorer

@@ -1,4 +1,5 @@
 #include "SliceView.h"
+#include "medialoop/base/AtomicFile.h"
 
 #include "PanelText.h"
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace explorer {
@@ -188,7 +190,7 @@ void SliceView::panelToggle() {
 void SliceView::panelSettings() {
     if (!open) return;
     ImGui::Indent();
-    ImGui::SliderInt("slice discs", &discCount, 0, 100);
+    ImGui::SliderInt("slice discs", &discCount, 0, 100, "%d", ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("foot points near the plane whose spheres are drawn as discs");
     ImGui::Checkbox("inner discs", &innerDiscs);
     ImGui::SameLine();
@@ -337,10 +339,9 @@ void SliceView::drawFigure(const glm::vec2& p0, const glm::vec2& size, const Sli
     }
 }
 
-void SliceView::writeSvg(const std::string& path, const SliceStyle& style) const {
+std::string SliceView::svgText(const SliceStyle& style) const {
     if (surface_.empty()) throw std::runtime_error("the plane misses the surface: no slice to export");
-    std::ofstream f(path);
-    if (!f) throw std::runtime_error("cannot write " + path);
+    std::ostringstream f;
     // y up in the plane is y down in SVG: every point is written as (x, -y).
     const glm::vec2 ext = hi_ - lo_, pad = 0.06f * glm::vec2(std::max(ext.x, ext.y));
     const float stroke = 0.004f * std::max(ext.x, ext.y);
@@ -383,7 +384,11 @@ void SliceView::writeSvg(const std::string& path, const SliceStyle& style) const
         circle(pick_.foot, 2 * stroke, kPickColour, 2 * stroke, 1.0f);
     }
     f << "</svg>\n";
-    if (!f) throw std::runtime_error("cannot write " + path);
+    return f.str();
+}
+
+void SliceView::writeSvg(const std::string& path, const SliceStyle& style) const {
+    medialoop::writeTextFile(path, svgText(style));
 }
 
 }  // namespace explorer

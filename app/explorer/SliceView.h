@@ -42,6 +42,8 @@ public:
     void draw(int w, int h, const SliceStyle& style);
     // The figure as SVG (world units, the frame of the 2D view without zoom); throws
     // std::runtime_error. The window's Export SVG button sets EXPORTREQUESTED.
+    // The slice as SVG text (throws if the plane misses the surface), and written atomically.
+    std::string svgText(const SliceStyle& style) const;
     void writeSvg(const std::string& path, const SliceStyle& style) const;
     bool exportRequested = false;
     // In the panel: the toggle (beside the clipping plane's), the disc settings when open.

@@ -8,6 +8,7 @@
 #include "ImGuiGlue.h"
 #include "OffscreenTarget.h"
 #include "Screenshot.h"
+#include "medialoop/base/AtomicFile.h"
 
 #include "medialoop/base/Errors.h"
 #include "medialoop/sampling/EpsSizeEstimate.h"
@@ -102,6 +103,9 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
     const double pipelineSec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!app.shown) fail("the pipeline produced no result");
     if (!app.shown->error.empty()) fail(app.shown->error);
+    // As the CLI says them (a self-intersecting limit surface): a headless run has no panel.
+    if (app.shown->mesh)
+        for (const std::string& w : app.shown->mesh->warnings) std::fprintf(stderr, "medialoop-explorer: warning: %s\n", w.c_str());
     if (pickVertex >= 0) {
         if (!app.shown->foot || pickVertex >= int(app.shown->foot->vertices.size()))
             fail("--pick-vertex " + std::to_string(pickVertex) + " is not a foot-point vertex (" +
@@ -135,19 +139,14 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
                     "(msaa %d)\n",
                     ctx.glInfo().c_str(), pipelineSec, app.scene.rebuildSeconds * 1000.0, app.avgFrameMs(), renderMs,
                     target->samples());
-    if (!screenshot.empty()) {
-        try {
-            writePng(screenshot, w, h, pixels);
-        } catch (const std::exception& e) {
-            fail(e.what());
-        }
-    }
-    if (!sliceSvg.empty()) {
-        try {
-            app.slice.writeSvg(sliceSvg, app.sliceStyle());
-        } catch (const std::exception& e) {
-            fail(e.what());
-        }
+    // Both outputs or neither: a slice that cannot be written must not leave the PNG behind.
+    try {
+        std::vector<std::pair<std::string, std::string>> files;
+        if (!screenshot.empty()) files.emplace_back(screenshot, encodePng(w, h, pixels));
+        if (!sliceSvg.empty()) files.emplace_back(sliceSvg, app.slice.svgText(app.sliceStyle()));
+        medialoop::writeTextFiles(files);
+    } catch (const std::exception& e) {
+        fail(e.what());
     }
     target.reset();
     if (imgui) imguiShutdown(nullptr);
@@ -354,6 +353,7 @@ int main(int argc, char** argv) {
     // The panel's level goes to 32: on a large control mesh that is tens of millions of foot
     // points; the run says so instead of starting.
     opt.params.maxFootPoints = long(medialoop::kEpsTriangleLimit);
+    opt.params.maxEpsTriangles = medialoop::kEpsTriangleLimit;  // the eps and rates layers, as the CLI's --eps
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

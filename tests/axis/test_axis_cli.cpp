@@ -140,6 +140,42 @@ TEST(AxisCli, AFootLevelAboveTheSizeLimitIsRefusedWithItsEstimate) {
     EXPECT_FALSE(fs::exists(t.path / "x"));
 }
 
+// Issue 22: these knobs ran out of memory ("internal error: std::bad_alloc") or for hours;
+// each is now refused at once with its estimate, through the same guard as --level and --eps.
+TEST(AxisCli, EveryUniformLevelKnobIsRefusedWithItsEstimate) {
+    TempDir t;
+    const std::string out = " -o " + shellQuote(t.str("x"));
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"tessellate " + kMesh + " --level 512" + out + ".obj", "--level 512 would need ~5.2e+07 vertices"},
+        {"axis " + kMesh + " -l 2 --check-emptiness 512" + t.cache() + out, "--check-emptiness 512 would need ~5.2e+07 samples"},
+        {"evaluate " + kMesh + " --candidate " + kMesh + " -l 2 --surface-level 512 --no-plots" + t.cache() + out,
+         "--surface-level 512 would need ~5.2e+07 surface points"},
+        {"generate torus --nu 100000 --nv 100000" + out + ".off", "torus of 100000 x 100000 = 10000000000 vertices: at most 1e7"},
+        // A study's largest level, before its first level runs (1..128 ran for an hour first).
+        {"study convergence " + kMesh + " --levels 1..128" + t.cache() + out, "--levels 128 would need ~3.3e+06 foot points"},
+        {"study compare " + kMesh + " --levels 2,128" + t.cache() + out, "--levels 128 would need ~3.3e+06 foot points"},
+    };
+    for (const auto& [command, message] : cases) {
+        const CliResult r = runCli(command);
+        EXPECT_EQ(r.exitCode, 2) << command;
+        const auto e = lines(r.err);
+        ASSERT_EQ(e.size(), 1u) << command << "\n" << r.err;
+        EXPECT_NE(e[0].find(message), std::string::npos) << e[0];
+        EXPECT_FALSE(fs::exists(t.path / "x") || fs::exists(t.path / "x.obj") || fs::exists(t.path / "x.off")) << command;
+    }
+}
+
+// Issue 22: a 50 MB path came back whole in the error line; now its ends are shown.
+TEST(AxisCli, AnErrorLineStaysShortWhateverThePath) {
+    const std::string longPath = "/tmp/" + std::string(100000, 'a') + ".off";
+    const CliResult r = runCli("validate " + longPath);
+    EXPECT_EQ(r.exitCode, 2);
+    const auto e = lines(r.err);
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_LT(e[0].size(), 400u);
+    EXPECT_NE(e[0].find("(100009 characters)"), std::string::npos) << e[0];
+}
+
 // --spheres N: more than the bounded spheres of a side writes all of them; a side without
 // any (the outside of a convex surface: every outer sphere is unbounded) gets no file rather
 // than an empty one; N beyond the stated maximum is an error before any computation.

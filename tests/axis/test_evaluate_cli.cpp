@@ -59,3 +59,21 @@ TEST(EvaluateCli, NonTriangleOrMissingCandidateIsAOneLineErrorAndWritesNothing) 
         EXPECT_FALSE(fs::exists(tmp.path / "out"));
     }
 }
+
+// Issue 22: evaluate said eps = 2.30 for a remesh certified at eps = 1: its worst point was
+// inside a delta-disk around a singular EV, which remesh (like sample) leaves out and evaluate
+// did not. Now its eps is over the same surface as the certificate's, and the disks apart.
+TEST(EvaluateCli, TheVertexEpsOfACertifiedRemeshLeavesOutTheDeltaDisksAsItsCertificate) {
+    TempDir tmp;
+    const std::string mesh = shellQuote(asset("bunny440.off"));  // 6 valence-3 EVs: singular
+    ASSERT_EQ(runQuiet("remesh " + mesh + " -l 3 --eps 1 --analysis-level 8" + tmp.cache() + " -o " + shellQuote(tmp.str("r"))), 0);
+    const auto remesh = nlohmann::json::parse(slurp(tmp.path / "r" / "summary.json"));
+    ASSERT_TRUE(remesh["certificate"]["certified"].get<bool>());
+    const CliResult r = runCli("-q evaluate " + mesh + " -l 3 --samples 2000 --surface-level 24 --no-plots" + tmp.cache() +
+                               " --candidate " + shellQuote(tmp.str("r/remesh.obj")) + " -o " + shellQuote(tmp.str("e")));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(slurp(tmp.path / "e" / "summary.json"));
+    EXPECT_LE(j["vertex_eps"].get<double>(), 1.0) << "the certified remesh is no eps = 1 sample outside delta";
+    EXPECT_GT(j["surface_points_within_delta"].get<long>(), 0);
+    EXPECT_GT(j["delta"].get<double>(), 0);
+}

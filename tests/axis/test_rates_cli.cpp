@@ -96,7 +96,9 @@ TEST(RatesCli, BadParametersFailWithOneLineAndWriteNothing) {
     TempDir t;
     const fs::path err = t.path / "err.txt";
     for (const std::string args : {"--eps 0.5 --from median", "--eps 0", "--eps 1.5", "--eps 0.5 --max-rate 0",
-                                   "--eps 0.5 --max-rate 5000", "--eps 0.5 --analysis-level -1"}) {
+                                   "--eps 0.5 --max-rate 5000", "--eps 0.5 --analysis-level -1",
+                                   // Issue 22: exited 0 with 338 facets no rate up to the cap certified.
+                                   "--eps 0.5 --max-rate 1"}) {
         EXPECT_EQ(runQuiet("rates " + kEight + " -l 3 " + args + t.cache() + " -o " + t.str("o"), err), 2) << args;
         const std::vector<std::string> msg = lines(slurp(err));
         ASSERT_EQ(msg.size(), 1u) << slurp(err);

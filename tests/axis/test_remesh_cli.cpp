@@ -61,6 +61,19 @@ TEST(RemeshCli, BadParametersFailWithOneLineAndWriteNothing) {
     EXPECT_FALSE(fs::exists(t.path / "o"));
 }
 
+// Issue 22: `--triangles 10` exited 0 with a mesh of 90-224 triangles (sample refuses a budget
+// below eps = 1); now the smallest count reached is the error's advice. Also --domain-level 1
+// said "internal error: a vertex far from the limit surface".
+TEST(RemeshCli, ATriangleBudgetBelowTheCoarsestMeshIsAnError) {
+    TempDir t;
+    const CliResult r = runCli("-q remesh " + kEight + " -l 3 --triangles 10" + t.cache() + " -o " + t.str("o"));
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    const auto e = lines(r.err);
+    ASSERT_EQ(e.size(), 1u) << r.err;
+    EXPECT_NE(e[0].find("--triangles 10: the remesh comes no closer than "), std::string::npos) << e[0];
+    EXPECT_FALSE(fs::exists(t.path / "o"));
+}
+
 // Issue 22: remesh of a valid mesh scaled by 1e25 or 1e-12 stuck at "Delaunay refinement
 // (round 1) 0%" and ignored SIGTERM (the unscaled one remeshes in seconds); at 1e-29 it ran
 // into its query limit blaming lfs. Mesh_3 now works in units of D: the same mesh at any

@@ -106,4 +106,30 @@ TEST(BatchJobs, DeeplyNestedJsonIsOneErrorNotAStackOverflow) {
     }
 }
 
+// Issue 22: two jobs with one output name overwrote each other ("2 PNGs", one file), also
+// jobs named from defaults only; a list of 1000 x 1000 x 1000 alternatives was built in full.
+TEST(BatchJobs, TwoJobsWritingOnePngAreRefusedBeforeAnyRender) {
+    for (const char* jobs : {R"([{"name": "a", "mesh": "m.off"}, {"name": "a", "mesh": "n.off"}])",
+                             R"([{"mesh": "m.off"}, {"mesh": "m.off", "eps": 0.5}])",
+                             R"([{"name": "t", "mesh": "m.off", "turntable": 3}, {"name": "t-001", "mesh": "m.off"}])"}) {
+        try {
+            parseBatchJobs(std::string("{\"jobs\": ") + jobs + "}", "/");
+            ADD_FAILURE() << "accepted " << jobs;
+        } catch (const medialoop::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("both write"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_NO_THROW(parseBatchJobs(R"({"jobs": [{"name": "a", "mesh": "m.off"}, {"name": "b", "mesh": "m.off"}]})", "/"));
+    std::string thousand = "[";
+    for (int i = 0; i < 1000; ++i) thousand += (i ? ",\"m" : "\"m") + std::to_string(i) + ".off\"";
+    thousand += "]";
+    std::string cameras = "[";
+    for (int i = 0; i < 1000; ++i) cameras += i ? ",{}" : "{}";
+    cameras += "]";
+    const BatchFile f =
+        parseBatchJobs("{\"jobs\": [{\"name\": \"x\", \"mesh\": " + thousand + ", \"camera\": " + cameras + "}]}", "/");
+    ASSERT_EQ(f.jobs.size(), 1u) << "the 1e6 combinations were built";
+    EXPECT_NE(f.jobs[0].error.find("more than 100000"), std::string::npos) << f.jobs[0].error;
+}
+
 }  // namespace

@@ -67,3 +67,21 @@ TEST(CameraJson, OutOfRangeViewsAreRefused) {
     const std::string deep = std::string(200000, '[') + std::string(200000, ']');
     EXPECT_THROW(c.fromJson(deep), medialoop::InputError);
 }
+
+// Issue 23: fly-to-EV kept the old view direction (the EV on the silhouette, or the eye inside
+// the surface); it now looks down the EV's limit normal: the eye on the side the normal points to.
+TEST(Camera, LookFromPutsTheEyeAlongTheGivenDirection) {
+    for (int up = 0; up < 3; ++up)
+        for (const glm::vec3& n : {glm::vec3(0.3f, -0.8f, 0.5f), glm::vec3(-1, 0, 0), glm::vec3(0.1f, 0.2f, -0.97f)}) {
+            explorer::Camera c;
+            c.up = up;
+            c.target = glm::vec3(1, 2, 3);
+            c.distance = 4;
+            c.lookFrom(n);
+            const glm::vec3 d = glm::normalize(c.eye() - c.target), want = glm::normalize(n);
+            if (std::abs(want[up]) < 0.99f) {
+                EXPECT_GT(glm::dot(d, want), 0.9999f) << "up " << up;
+            }
+            EXPECT_NEAR(glm::length(c.eye() - c.target), 4.0f, 1e-4f);
+        }
+}

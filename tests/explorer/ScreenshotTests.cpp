@@ -1085,6 +1085,92 @@ TEST_F(ExplorerScreenshots, SphereGrowthReplayFirstAndLastStep) {
     EXPECT_GT(growthBallFraction(first), growthBallFraction(last)) << "the first ball is the larger";
 }
 
+// Issue 22/23: with the spheres from a warm cache the run had no patch BVH, and the replay said
+// "--growth-step needs a picked foot point" although --pick-vertex was given. Now the second,
+// cached run replays the same search: the same picture as the run that computed the spheres.
+TEST_F(ExplorerScreenshots, SphereGrowthReplayWorksWithTheSpheresFromTheCache) {
+    const fs::path cache = out() / "growth-cache";
+    fs::remove_all(cache);
+    auto run = [&](const std::string& name) {
+        const fs::path png = out() / (name + ".png");
+        const std::string cmd = "cd '" + out().string() + "' && MEDIALOOP_CACHE_DIR='" + cache.string() + "' '" +
+                                std::string(EXPLORER_BIN) + "' --headless --size 320x200 --mesh cuboid.obj "
+                                "--camera cam-cuboid-close.json --layers surface,growth --opacity surface=0.3 --pick-vertex 20 --growth-side inner --growth-step -1 "
+                                "--lfs-error-target 0 --screenshot '" + png.string() + "' > '" + name + ".log' 2>&1";
+        EXPECT_EQ(std::system(cmd.c_str()), 0) << readText(out() / (name + ".log"));
+        Image img;
+        EXPECT_TRUE(loadPng(png.string(), img));
+        return img;
+    };
+    const Image computed = run("growth-cold-cache"), cached = run("growth-warm-cache");
+    ASSERT_TRUE(fs::exists(cache) && !fs::is_empty(cache)) << "the first run stored no cache entry";
+    ASSERT_GT(cached.pixels(), 0);
+    EXPECT_GT(growthBallFraction(cached), 0.005) << "no growth ball from the cached run";
+    EXPECT_LT(differingFraction(computed, cached), 1e-4) << "the cached run replays another search";
+}
+
+// Issue 22: `--slice-svg /proc/nope.svg --screenshot out.png` exited 2 after writing out.png; both
+// files are now written together or not at all, and a clip offset outside -1..1 is refused.
+TEST_F(ExplorerScreenshots, ScreenshotAndSliceSvgAppearTogetherOrNotAtAll) {
+    const fs::path png = out() / "pair.png", svg = out() / "pair.svg";
+    fs::remove(png), fs::remove(svg);
+    auto run = [&](const std::string& args) {
+        const fs::path log = out() / "pair.log";
+        const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
+                                "' --headless --no-cache --size 320x200 --mesh cross.obj --slice " + args + " > '" +
+                                log.string() + "' 2>&1";
+        const int rc = std::system(cmd.c_str());
+        return std::pair{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, readText(log)};
+    };
+    auto [rc, text] = run("--clip 0,90,0 --screenshot '" + png.string() + "' --slice-svg /proc/nope/slice.svg");
+    EXPECT_EQ(rc, 2) << text;
+    EXPECT_NE(text.find("slice.svg"), std::string::npos) << text;
+    EXPECT_FALSE(fs::exists(png)) << "the PNG was written although the SVG failed";
+    std::tie(rc, text) = run("--clip 0,90,5 --screenshot '" + png.string() + "'");
+    EXPECT_EQ(rc, 2) << text;
+    EXPECT_NE(text.find("offset in [-1, 1]"), std::string::npos) << text;
+    std::tie(rc, text) = run("--clip 0,90,0 --screenshot '" + png.string() + "' --slice-svg '" + svg.string() + "'");
+    EXPECT_EQ(rc, 0) << text;
+    EXPECT_TRUE(fs::exists(png) && fs::exists(svg));
+    EXPECT_NE(readText(svg).find("</svg>"), std::string::npos);
+}
+
+// Issue 22: the headless explorer dropped the warnings the CLI prints (a self-intersecting
+// limit surface, a mesh turned outwards); the same lines now go to stderr.
+TEST_F(ExplorerScreenshots, HeadlessRunsPrintTheMeshWarnings) {
+    std::ostringstream inverted;
+    std::istringstream obj(readText(out() / "cuboid.obj"));
+    for (std::string line; std::getline(obj, line);) {
+        std::istringstream in(line);
+        std::string tag, a, b, c;
+        in >> tag;
+        if (tag == "f" && (in >> a >> b >> c)) inverted << "f " << a << ' ' << c << ' ' << b << '\n';
+        else inverted << line << '\n';
+    }
+    std::ofstream(out() / "cuboid-inwards.obj") << inverted.str();
+    const fs::path log = out() / "warnings.log";
+    const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
+                            "' --headless --no-cache --size 160x100 --mesh cuboid-inwards.obj --screenshot warnings.png > '" +
+                            log.string() + "' 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << readText(log);
+    EXPECT_NE(readText(log).find("medialoop-explorer: warning: faces were oriented inwards"), std::string::npos) << readText(log);
+}
+
+// Issue 22: the eps and rates layers at eps = 1e-3 ran for hours (the CLI refuses the same
+// --eps with its estimate); the explorer now refuses it the same way, in one line.
+TEST_F(ExplorerScreenshots, AnEpsTooSmallForTheMachineIsRefusedWithItsEstimate) {
+    for (const char* layer : {"eps", "rates"}) {
+        const fs::path log = out() / "tiny-eps.log";
+        const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
+                                "' --headless --no-cache --size 160x100 --mesh cuboid.obj --layers " + std::string(layer) +
+                                " --eps 1e-3 --screenshot tiny-eps.png > '" + log.string() + "' 2>&1";
+        const int rc = std::system(cmd.c_str());
+        EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << layer << ": " << readText(log);
+        EXPECT_NE(readText(log).find("eps 0.001 would need ~"), std::string::npos) << readText(log);
+        EXPECT_FALSE(fs::exists(out() / "tiny-eps.png"));
+    }
+}
+
 // Bad replay values are one line and exit 2: a side that is none, a step past the last, a
 // step without a pick, a patch that is none.
 TEST_F(ExplorerScreenshots, ReplayFlagsWithBadValuesFailWithOneLine) {

@@ -4,6 +4,8 @@
 #   fuzz_off fuzz_obj fuzz_ply fuzz_stl   loadControlMesh on a file of that format
 #   fuzz_cache                            loadCachedSpheres on a cache entry
 #   fuzz_camera                           explorer::Camera::load (JSON)
+#   fuzz_batch                            explorer::parseBatchJobs (the --batch job list, JSON)
+#   fuzz_candidate                        evaluate's candidate mesh: read, scale check, distances
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 function(medialoop_fuzz_target name)
@@ -27,3 +29,9 @@ medialoop_fuzz_target(fuzz_camera
 target_include_directories(fuzz_camera PRIVATE ${PROJECT_SOURCE_DIR}/app/explorer ${PROJECT_SOURCE_DIR}/app/common)
 target_include_directories(fuzz_camera SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
 target_compile_definitions(fuzz_camera PRIVATE GLM_FORCE_RADIANS)
+
+medialoop_fuzz_target(fuzz_batch
+  SOURCES ${PROJECT_SOURCE_DIR}/app/explorer/BatchJobs.cpp ${PROJECT_SOURCE_DIR}/app/common/UntrustedJson.cpp
+  LIBS medialoop_base nlohmann_json::nlohmann_json)
+target_include_directories(fuzz_batch PRIVATE ${PROJECT_SOURCE_DIR}/app/explorer ${PROJECT_SOURCE_DIR}/app/common)
+medialoop_fuzz_target(fuzz_candidate LIBS medialoop_sampling)

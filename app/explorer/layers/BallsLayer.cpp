@@ -63,7 +63,7 @@ public:
         ImGui::PushID(this);
         int n = count_;
         // Logarithmic: 1, 10, 100 and 1000 balls each get a readable stretch of the slider.
-        if (ImGui::SliderInt("balls", &n, 1, kMaxBalls, "%d", ImGuiSliderFlags_Logarithmic) && n != count_) {
+        if (ImGui::SliderInt("balls", &n, 1, kMaxBalls, "%d", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp) && n != count_) {
             setCount(n);
             rebuildMesh();
         }

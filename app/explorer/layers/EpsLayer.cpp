@@ -89,7 +89,7 @@ public:
         int mode = zebra_ ? 1 : 0;
         const char* modes[] = {"recursion depth", "zebra (reflection lines)"};
         if (ImGui::Combo("eps colour", &mode, modes, 2)) zebra_ = mode == 1;
-        if (zebra_) ImGui::SliderInt("eps stripes", &stripes_, 2, 40);
+        if (zebra_) ImGui::SliderInt("eps stripes", &stripes_, 2, 40, "%d", ImGuiSliderFlags_AlwaysClamp);
         ImGui::PopID();
         if (zebra_) return;
         ImDrawList* dl = ImGui::GetWindowDrawList();

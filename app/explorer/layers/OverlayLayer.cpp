@@ -136,7 +136,7 @@ public:
             ImGui::Checkbox("overlay edges", &wire_);
             ImGui::SameLine();
             ImGui::Checkbox("zebra##overlay", &zebra_);
-            if (zebra_) ImGui::SliderInt("overlay stripes", &stripes_, 2, 40);
+            if (zebra_) ImGui::SliderInt("overlay stripes", &stripes_, 2, 40, "%d", ImGuiSliderFlags_AlwaysClamp);
         }
     }
 

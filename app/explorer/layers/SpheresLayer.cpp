@@ -64,7 +64,7 @@ public:
 
     void picked(const PipelineResult& r, const Scene& scene) override {
         pick_ = PickInfo{};
-        diameter_ = r.mesh ? r.mesh->stats.diameter : 1.0;
+        diameter_ = r.surface ? r.surface->diameter() : r.mesh ? r.mesh->stats.diameter : 1.0;  // the growth replay's D
         points_.clear();
         lines_.clear();
         const int v = scene.pickedVertex();
@@ -169,7 +169,8 @@ public:
                     textWrapped(format("%s: unbounded", side == 0 ? "inner" : "outer"));
                     continue;
                 }
-                textWrapped(format("%s: r = %.5g (%s, %d it)", side == 0 ? "inner" : "outer", s.radius,
+                // In units of D, as the growth replay and the readout say it (issue 23).
+                textWrapped(format("%s: r = %.6g D (%s, %d it)", side == 0 ? "inner" : "outer", s.radius / diameter_,
                                    toString(s.status), s.iterations));
                 textWrapped(format("   touch (%.4g, %.4g, %.4g) on patch %d", s.touch.x(), s.touch.y(), s.touch.z(),
                                    s.touchPatch));
@@ -177,7 +178,7 @@ public:
         } else {
             ImGui::TextDisabled("no spheres computed");
         }
-        if (p.hasLfs) textWrapped(format("lfs = %.5g", p.lfs));
+        if (p.hasLfs) textWrapped(format("lfs = %.6g D", p.lfs / diameter_));
         if (ctx.framePick && ImGui::SmallButton("frame the pick (C)")) ctx.framePick();
     }
 

@@ -186,7 +186,7 @@ public:
                         coloring_ == Coloring::Extraordinary)) {
             ImGui::Checkbox("log lfs", &lfsLog_);
             ImGui::DragFloatRange2("lfs range", &lfsMin_, &lfsMax_, (lfsDataMax_ - lfsDataMin_) / 200.0f,
-                                   lfsDataMin_ * 0.0f, lfsDataMax_ * 2.0f, "%.4g");
+                                   lfsDataMin_ * 0.0f, lfsDataMax_ * 2.0f, "%.4g", nullptr, ImGuiSliderFlags_AlwaysClamp);
             lfsMin_ = std::max(lfsMin_, 1e-12f);
             lfsMax_ = std::max(lfsMax_, lfsMin_ * 1.0001f);
             if (ImGui::SmallButton("reset range")) {
@@ -200,7 +200,7 @@ public:
         if (isCurvature(coloring_)) curvaturePanel();
         if (coloring_ == Coloring::LfsSource) lfsSourcePanel();
         if (coloring_ == Coloring::Zebra || coloring_ == Coloring::Isophotes)
-            ImGui::SliderInt("stripes", &stripes_, 2, 40);
+            ImGui::SliderInt("stripes", &stripes_, 2, 40, "%d", ImGuiSliderFlags_AlwaysClamp);
     }
 
     void panelStatistics(PanelContext&) override {
@@ -231,7 +231,7 @@ private:
             return;
         }
         bool changed = ImGui::Checkbox("signed log", &curvLog_);
-        changed |= ImGui::DragFloat("curvature range", &curvRange_, curvRange_ / 50.0f, 1e-9f, curv_.maxAbs * 2.0f, "%.3g");
+        changed |= ImGui::DragFloat("curvature range", &curvRange_, curvRange_ / 50.0f, 1e-9f, curv_.maxAbs * 2.0f, "%.3g", ImGuiSliderFlags_AlwaysClamp);
         curvRange_ = std::max(curvRange_, 1e-9f);
         if (ImGui::SmallButton("reset curvature range")) curvRange_ = curv_.range, changed = true;
         if (changed) uploadColors();
@@ -463,7 +463,7 @@ private:
             ImGui::TextDisabled("lfs difference: %s", diff_.why.c_str());
             return;
         }
-        if (ImGui::DragFloat("diff range", &diffRange_, diffRange_ / 50.0f, 1e-12f, diff_.maxAbs * 2.0f, "%.2e D")) {
+        if (ImGui::DragFloat("diff range", &diffRange_, diffRange_ / 50.0f, 1e-12f, diff_.maxAbs * 2.0f, "%.2e D", ImGuiSliderFlags_AlwaysClamp)) {
             diffRange_ = std::max(diffRange_, 1e-12f);
             uploadColors();
         }

@@ -1,8 +1,10 @@
 #include "medialoop/base/OutputFolder.h"
+#include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -23,7 +25,8 @@ StagedOutputFolder::StagedOutputFolder(const std::string& target) : target_(targ
     const fs::path home = targetIsNew_ ? t.parent_path() : t;
     fs::create_directories(home, ec);
     if (ec) throw InputError("cannot create output folder " + target + ": " + ec.message());
-    std::string pattern = (home / (kStagingPrefix + "XXXXXX")).string();
+    removeStaleTemporaries(home.string());  // what a killed run left here
+    std::string pattern = (home / (kStagingPrefix + std::to_string(::getpid()) + "-XXXXXX")).string();
     if (!::mkdtemp(pattern.data()))
         throw InputError("cannot write output folder " + target + ": no staging folder in " + home.string());
     staging_ = pattern;

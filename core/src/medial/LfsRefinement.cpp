@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <memory>
 
 namespace medialoop {
 namespace {
@@ -53,6 +55,30 @@ struct DomainTriangle {
 struct RoundPoints {
     std::vector<SurfaceSample> samples;
     std::vector<int> neighbour;  // an endpoint of the split edge: the sphere search starts from it
+};
+
+// lfs from a soup that only grows: the union of the soups added round by round, one tree each,
+// so that a round builds a tree over its own triangles only (the distance to a union is the
+// smallest distance to its parts).
+class GrowingSoupLfs {
+public:
+    explicit GrowingSoupLfs(const MedialAxis& axis) { layers_.push_back(std::make_unique<LfsOracle>(axis)); }
+    void add(const MedialAxis& axis, std::size_t innerFrom, std::size_t outerFrom) {
+        MedialAxis part;
+        part.inner.points = axis.inner.points, part.outer.points = axis.outer.points;
+        part.inner.triangles.assign(axis.inner.triangles.begin() + long(innerFrom), axis.inner.triangles.end());
+        part.outer.triangles.assign(axis.outer.triangles.begin() + long(outerFrom), axis.outer.triangles.end());
+        layers_.push_back(std::make_unique<LfsOracle>(part));
+    }
+    // Over the first N layers (the soup as it was after round N - 1).
+    double lfs(const Vec3& q, std::size_t n) const {
+        double d = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < n; ++i) d = std::min(d, layers_[i]->lfs(q));
+        return d;
+    }
+    std::size_t layers() const { return layers_.size(); }
+private:
+    std::vector<std::unique_ptr<LfsOracle>> layers_;
 };
 
 bool boundedTriangle(const std::vector<MedialSphere>& s, const Tri& t) {
@@ -131,6 +157,7 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
         }
     }
     std::vector<MedialSphere> inner = spheres.inner, outer = spheres.outer;
+    GrowingSoupLfs soups(axis);
 
     // Rounds: every triangle with a point above the target is split 1-to-4 at its edge
     // midpoints (all triangles at such a point: its whole neighbourhood), the children's
@@ -181,7 +208,7 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
         });
         stage.finish();
         out.addedFootPoints += long(n);
-        const LfsOracle before(axis);
+        const std::size_t innerFrom = axis.inner.triangles.size(), outerFrom = axis.outer.triangles.size();
         for (std::size_t i = 0; i < n; ++i) {
             const std::size_t id = std::size_t(first) + i;
             axis.inner.points.push_back(inner[id].centre), axis.inner.radii.push_back(inner[id].radius);
@@ -195,7 +222,8 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
             if (boundedTriangle(inner, t.ids)) axis.inner.triangles.push_back(t.ids);
             if (boundedTriangle(outer, t.ids)) axis.outer.triangles.push_back(t.ids);
         }
-        const LfsOracle after(axis);
+        soups.add(axis, innerFrom, outerFrom);
+        const std::size_t before = soups.layers() - 1, after = soups.layers();
         // The children's points, old and new, estimated from the soups before and after.
         eta.resize(position.size(), -1.0);
         std::vector<int> touched;
@@ -205,7 +233,7 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
         touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
         tbb::parallel_for(std::size_t(0), touched.size(), [&](std::size_t j) {
             const std::size_t id = std::size_t(touched[j]);
-            if (estimatedAt[id]) eta[id] = relativeEstimate(before.lfs(position[id]), after.lfs(position[id]), 2);
+            if (estimatedAt[id]) eta[id] = relativeEstimate(soups.lfs(position[id], before), soups.lfs(position[id], after), 2);
         });
         for (int id : touched) out.pointsEstimated += estimatedAt[std::size_t(id)];
         for (const DomainTriangle* t : flagged)

@@ -154,6 +154,7 @@ bool plausibleSpheres(const MedialSpheres& spheres, const Tessellation& foot, co
 void storeCachedSpheres(const std::string& dir, const MedialAxisKey& key, const MedialSpheres& s) {
     std::error_code ec;
     fs::create_directories(dir, ec);
+    removeStaleTemporaries(dir);  // entries a killed run was writing
     const std::uint64_t k = key.hash(), n = s.inner.size();
     std::vector<unsigned char> bytes(sizeof kMagic + 24 + 2 * n * kRecordBytes + 8);
     std::memcpy(bytes.data(), kMagic, sizeof kMagic);

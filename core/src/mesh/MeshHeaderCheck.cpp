@@ -78,7 +78,9 @@ static void checkOffBinaryFaces(CGAL::File_scanner_OFF& scanner, std::istream& i
 
 // The numbers on one element line as CGAL's scanner reads them: comments skipped, the line
 // up to '#'.
-static std::vector<double> offLineNumbers(std::istream& in) {
+// The first word that is not a number stays in NOTANUMBER (empty if none), so that a "nan"
+// is named as such rather than counted as a missing coordinate.
+static std::vector<double> offLineNumbers(std::istream& in, std::string* notANumber = nullptr) {
     in >> CGAL::skip_comment_OFF;
     std::string line;
     std::getline(in, line);
@@ -86,6 +88,13 @@ static std::vector<double> offLineNumbers(std::istream& in) {
     std::istringstream words(line);
     std::vector<double> numbers;
     for (double d; words >> CGAL::IO::iformat(d);) numbers.push_back(d);
+    if (notANumber) {
+        // The word itself (the failed read may have taken its sign): the first after the numbers.
+        std::istringstream again(line);
+        std::string word;
+        for (std::size_t i = 0; i <= numbers.size() && again >> word; ++i)
+            if (i == numbers.size()) *notANumber = word.substr(0, 24);
+    }
     return numbers;
 }
 
@@ -118,10 +127,14 @@ static void checkOffAsciiLines(const CGAL::File_scanner_OFF& scanner, std::istre
     const std::size_t perVertex = (3 + h) + (scanner.has_normals() ? 3 + h : 0) + (scanner.has_textures() ? 2 + h : 0);
     bool vertexColoured = false, faceColoured = false;  // CGAL's flags: once set, set for good
     for (std::size_t i = 0; i < vertices; ++i) {
-        const std::vector<double> numbers = offLineNumbers(in);
+        std::string notANumber;
+        const std::vector<double> numbers = offLineNumbers(in, &notANumber);
         const std::size_t n = numbers.size();
         // CGAL reads a coloured vertex's colour even from a line it could not read.
         if (in.fail()) throw InputError(offError(path, "the file ends in vertex " + std::to_string(i)));
+        if (n < perVertex && !notANumber.empty())
+            throw InputError(offError(path, "vertex " + std::to_string(i) + " has '" + notANumber +
+                                                "' where a coordinate should be: coordinates must be finite numbers"));
         if (n < perVertex)
             throw InputError(offError(path, "vertex " + std::to_string(i) + " has " + std::to_string(n) +
                                                 " numbers, fewer than " + std::to_string(perVertex)));
@@ -414,6 +427,27 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
     // CGAL takes a header without end_header as complete and reads elements from the ended
     // stream (uninitialised list counts).
     throw InputError("corrupt or unreadable ply file: " + path + " (no end_header line)");
+}
+
+std::string objVertexProblem(const std::string& path) {
+    std::ifstream in(path);
+    std::size_t vertex = 0;
+    for (std::string line; std::getline(in, line);) {
+        std::istringstream words(line.substr(0, line.find('#')));
+        std::string tag;
+        if (!(words >> tag) || tag != "v") continue;
+        ++vertex;
+        for (int i = 0; i < 3; ++i) {
+            std::string word;
+            if (!(words >> word)) return "vertex " + std::to_string(vertex) + " has fewer than 3 coordinates";
+            std::istringstream number(word);
+            double d;
+            if (!(number >> d) || !number.eof())
+                return "vertex " + std::to_string(vertex) + " has '" + word.substr(0, 24) +
+                       "' where a coordinate should be: coordinates must be finite numbers";
+        }
+    }
+    return {};
 }
 
 }  // namespace medialoop

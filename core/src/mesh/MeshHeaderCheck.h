@@ -24,4 +24,8 @@ void checkOffHeader(const std::string& path, std::uintmax_t fileSize);
 // hold.
 void checkPlyHeader(const std::string& path, std::uintmax_t fileSize);
 
+// For an OBJ file CGAL could not read: the first vertex line with a word that is not a number
+// ("vertex 3 has 'nan' where a coordinate should be ..."), or empty if every one reads.
+std::string objVertexProblem(const std::string& path);
+
 }  // namespace medialoop

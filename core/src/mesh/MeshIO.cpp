@@ -9,6 +9,8 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -29,6 +31,8 @@ PolygonSoup readPolygonSoup(const std::string& path) {
     if (fs::is_directory(path, ec)) throw InputError("not a file: " + path + " is a directory");
     const std::uintmax_t fileSize = fs::file_size(path, ec);
     if (ec || fileSize == 0) throw InputError((ec ? "unreadable file: " : "empty file: ") + path);
+    // The readers say only that they failed; the system says why a file cannot be opened.
+    if (!std::ifstream(path)) throw InputError("cannot read " + path + ": " + std::strerror(errno));
     const std::string ext = lowerExtension(path);
     if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl")
         throw InputError("unsupported mesh format '" + ext + "': " + path + " (use .obj, .off, .ply or .stl)");
@@ -52,6 +56,9 @@ PolygonSoup readPolygonSoup(const std::string& path) {
             if (i >= pts.size())
                 throw InputError("corrupt mesh: face " + std::to_string(f) + " references vertex " +
                                  std::to_string(i) + " of " + std::to_string(pts.size()) + " (index out of range)");
+    if (!ok && ext == ".obj")
+        if (const std::string why = objVertexProblem(path); !why.empty())
+            throw InputError("corrupt or unreadable obj file: " + path + " (" + why + ")");
     if (!ok) throw InputError("corrupt or unreadable " + ext.substr(1) + " file: " + path);
     if (polys.empty()) throw InputError("empty mesh: " + path + " has no faces");
 

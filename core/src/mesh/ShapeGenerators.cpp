@@ -9,6 +9,10 @@ namespace medialoop {
 TriMesh makeTorus(double R, double r, int nu, int nv) {
     if (!(R > r && r > 0)) throw InputError("torus needs R > r > 0");
     if (nu < 3 || nv < 3) throw InputError("torus needs nu, nv >= 3");
+    // Refused before the vectors are sized (100000 x 100000 ran out of memory).
+    if (double(nu) * double(nv) > 1e7)
+        throw InputError("torus of " + std::to_string(nu) + " x " + std::to_string(nv) + " = " +
+                         std::to_string(long(double(nu) * double(nv))) + " vertices: at most 1e7");
     TriMesh m;
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nv; ++j) {

@@ -123,17 +123,11 @@ std::shared_ptr<const PipelineResult> runPipeline(
             if (prev && prev->display == res->display && prev->displayCurvature) res->displayCurvature = prev->displayCurvature;
             else res->displayCurvature = std::make_shared<const std::vector<SurfaceCurvature>>(tessellationCurvature(*res->display));
         }
-        if (params.maxFootPoints > 0) {
-            const TriMesh& m = res->mesh->mesh;
-            const double l = params.level, V = double(m.points.size()), F = double(m.faces.size()), E = 1.5 * F;
-            const double count = V + E * (l - 1) + F * (l - 1) * (l - 2) / 2;
-            if (count > double(params.maxFootPoints)) {
-                char msg[200];
-                std::snprintf(msg, sizeof msg, "--level %d would need ~%.2g foot points on %ld faces (limit %.2g)",
-                              params.level, count, long(F), double(params.maxFootPoints));
-                res->sizeLimitReached = true;
-                throw InputError(msg);
-            }
+        try {
+            checkTessellationSize("--level", res->mesh->mesh, params.level, double(params.maxFootPoints), "foot points");
+        } catch (const InputError&) {
+            res->sizeLimitReached = true;
+            throw;
         }
         const bool sameFoot = sameSurface && prev->foot && pp->level == params.level &&
                               pp->singularRings == params.singularRings;
@@ -211,6 +205,8 @@ std::shared_ptr<const PipelineResult> runPipeline(
                     res->axis = std::move(axis);
                 });
             }
+            if (params.needPatchBvh && !res->bvh)
+                timed("patch bvh", [&] { res->bvh = std::make_shared<PatchBvh>(*res->surface, params.startLevel, progress, cancel); });
             const double margin = res->lfsRefinement ? 1 + res->lfsRefinement->eta : 1.0;
             timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis, margin); });
         }
@@ -227,6 +223,17 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 res->displayLfs = std::make_shared<const std::vector<double>>(res->lfs->lfs(q, *side));
                 res->displayLfsSide = std::move(side);
                 publish();
+            }
+        }
+        if ((params.computeSampling || params.computeRates) && params.maxEpsTriangles > 0) {
+            const EpsSamplingOptions o = epsSamplingOptions(params, res->surface->diameter());
+            const double estimate = estimateEpsTriangles(*res->surface, *res->lfs, o, cancel);
+            if (estimate > params.maxEpsTriangles) {
+                char msg[160];
+                std::snprintf(msg, sizeof msg, "eps %g would need ~%.2g triangles (limit %.2g)", params.eps, estimate,
+                              params.maxEpsTriangles);
+                res->sizeLimitReached = true;
+                throw InputError(msg);
             }
         }
         if (params.computeSampling) {

@@ -172,7 +172,10 @@ void finishRemesh(const PatchBvh& bvh, SurfaceMesh& sm, double D, int tolExp, Re
     cp.multiStart = 4;
     tbb::parallel_for(std::size_t(0), verts.size(), [&](std::size_t i) {
         const Vec3 p = toVec(sm.point(verts[i]));
-        const SurfaceHit h = bvh.nearest(p, 0.05 * D, cp);
+        SurfaceHit h = bvh.nearest(p, 0.05 * D, cp);
+        // A coarse domain (--domain-level 1: the control polygon's limit points) can put a
+        // vertex farther off; every point within the box is within 2 D of the surface.
+        if (h.patch < 0) h = bvh.nearest(p, 2 * D, cp);
         EpsSample& e = samples[i];
         if (h.patch < 0) throw std::runtime_error("remesh: a vertex far from the limit surface");
         e = {h.patch, h.u, h.v, h.p, 0, 0.0};

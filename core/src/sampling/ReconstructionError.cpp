@@ -1,4 +1,6 @@
 #include "medialoop/sampling/ReconstructionError.h"
+#include "medialoop/mesh/MeshIO.h"
+#include "medialoop/mesh/ExtraordinaryVertices.h"
 #include "base/CgalTriangleTree.h"
 #include "medialoop/base/Errors.h"
 
@@ -70,6 +72,24 @@ void checkCandidateNear(const TriMesh& candidate, const TriMesh& control) {
             throw InputError(msg);
         }
     }
+}
+
+TriMesh readCandidateMesh(const std::string& path) {
+    const PolygonSoup soup = readPolygonSoup(path);
+    TriMesh m;
+    m.points = soup.points;
+    for (std::size_t i = 0; i < soup.polygons.size(); ++i) {
+        const auto& p = soup.polygons[i];
+        if (p.size() != 3)
+            throw InputError(path + ": polygon " + std::to_string(i) + " has " + std::to_string(p.size()) +
+                             " vertices; the candidate must be a triangle mesh");
+        for (int v : p)
+            if (v < 0 || std::size_t(v) >= m.points.size())
+                throw InputError(path + ": polygon " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
+                                 " of " + std::to_string(m.points.size()));
+        m.faces.push_back({p[0], p[1], p[2]});
+    }
+    return m;
 }
 
 ReconstructionError measureReconstructionError(const PatchBvh& bvh, const LfsOracle* lfs, const TriMesh& candidate,
@@ -145,10 +165,25 @@ ReconstructionError measureReconstructionError(const PatchBvh& bvh, const LfsOra
     e.candidateToSurface = summarise(std::move(toSurface));
     e.surfaceToCandidate = summarise(std::move(toCandidate));
     if (lfs) {
-        const auto worst = std::max_element(ratio.begin(), ratio.end());  // first of equals: deterministic
-        e.vertexEps = *worst;
-        const Vec3& p = surfacePoints[std::size_t(worst - ratio.begin())];
-        for (int k = 0; k < 3; ++k) e.vertexEpsAt[k] = p[k];
+        // The tessellation's first vertices are the control vertices' limit points (Tessellation.h).
+        std::vector<Vec3> singular;
+        for (const ExtraordinaryVertex& ev : extraordinaryVertices(surface.controlMesh()))
+            if (ev.singular()) singular.push_back(fine.vertices[std::size_t(ev.vertex)].geom.p);
+        std::size_t worst = n2;  // first of equals: deterministic
+        for (std::size_t i = 0; i < n2; ++i) {
+            bool within = false;
+            for (const Vec3& c : singular) within = within || (surfacePoints[i] - c).norm() < options.singularRadius;
+            if (within) {
+                ++e.pointsWithinDelta;
+                e.vertexEpsWithinDelta = std::max(e.vertexEpsWithinDelta, ratio[i]);
+            } else if (worst == n2 || ratio[i] > ratio[worst]) {
+                worst = i;
+            }
+        }
+        if (worst < n2) {
+            e.vertexEps = ratio[worst];
+            for (int k = 0; k < 3; ++k) e.vertexEpsAt[k] = surfacePoints[worst][k];
+        }
     }
     return e;
 }

@@ -3,6 +3,7 @@
 #include "medialoop/base/Geometry.h"
 #include "medialoop/base/Errors.h"
 
+#include <cstdio>
 #include <opensubdiv/bfr/parameterization.h>
 #include <opensubdiv/bfr/tessellation.h>
 
@@ -47,6 +48,20 @@ std::vector<Vec3> Tessellation::normals() const {
     n.reserve(vertices.size());
     for (const auto& s : vertices) n.push_back(s.geom.normal());
     return n;
+}
+
+double uniformTessellationVertices(double vertices, double faces, int level) {
+    const double l = level, E = 1.5 * faces;
+    return vertices + E * (l - 1) + faces * (l - 1) * (l - 2) / 2;
+}
+
+void checkTessellationSize(const std::string& option, const TriMesh& mesh, int level, double limit, const std::string& noun) {
+    const double count = uniformTessellationVertices(double(mesh.points.size()), double(mesh.faces.size()), level);
+    if (!(limit > 0) || count <= limit) return;
+    char estimate[32], rest[96];
+    std::snprintf(estimate, sizeof estimate, " %d would need ~%.2g ", level, count);
+    std::snprintf(rest, sizeof rest, " on %zu faces (limit %.2g)", mesh.faces.size(), limit);
+    throw InputError(option + estimate + noun + rest);
 }
 
 Tessellation tessellate(const LimitSurface& surface, int level, const ProgressCallback& progress,

@@ -19,7 +19,7 @@ namespace medialoop {
 
 struct LfsRefinementOptions {
     double target = 0.02;   // eta to reach on every patch
-    int maxRounds = 2;      // each splits the triangles still at a point above the target
+    int maxRounds = 4;      // each splits the triangles still at a point above the target
     MedialSphereOptions spheres;
 };
 

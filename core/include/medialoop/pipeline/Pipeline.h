@@ -46,6 +46,9 @@ struct PipelineParams {
     // certified), for viewers that colour the surface by rate.
     bool computeRates = false;
     bool useCache = true;
+    // Also the patch BVH when the spheres come from the cache (or a baseline), so that a
+    // viewer can trace one sphere's search (SphereGrowthTrace) on any run.
+    bool needPatchBvh = false;
     std::string cacheDir;     // empty: default cache folder
     RadiusSearch search = RadiusSearch::ShrinkingBall;
     double nearFocalAccuracy = 1e-3;  // MedialSphereOptions::nearFocalAccuracy (0: off)
@@ -60,6 +63,9 @@ struct PipelineParams {
     // would be more than this (error and sizeLimitReached; axis --level 128 on a 400-face mesh
     // is 3.3 M foot points, most of an hour). 0: no limit.
     long maxFootPoints = 0;
+    // > 0: refuse, before sampling, an eps (for the eps-sampling and the rates) whose size
+    // estimate (EpsSizeEstimate.h) is above this many triangles (error and sizeLimitReached).
+    double maxEpsTriangles = 0;
     // Sub-triangles the eps-sampling may test (EpsSamplingOptions::maxSubTriangles): > 0 this
     // many, 0 no limit, kEpsLimitFromEstimate the budget of its size estimate (EpsSizeEstimate.h).
     long epsSubTriangleLimit = kEpsLimitFromEstimate;
@@ -94,7 +100,7 @@ struct PipelineResult {
     std::string error;        // set when a stage failed (e.g. the mesh's validation message)
     bool cancelled = false;   // stopped by its CancelToken (error then says so too)
     bool epsLimitReached = false;  // the eps-sampling hit params.epsSubTriangleLimit (error says so)
-    bool sizeLimitReached = false; // the foot level is above params.maxFootPoints (error says so)
+    bool sizeLimitReached = false; // the foot level or eps is above params.maxFootPoints / maxEpsTriangles (error says so)
     bool finished = false;    // all requested stages done (or failed)
 };
 

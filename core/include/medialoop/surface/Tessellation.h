@@ -32,6 +32,16 @@ struct Tessellation {
 Tessellation tessellate(const LimitSurface& surface, int level, const ProgressCallback& progress = {},
                         const CancelToken* cancel = nullptr);
 
+// That count for a closed triangle mesh with VERTICES vertices and FACES faces (E = 3F/2).
+double uniformTessellationVertices(double vertices, double faces, int level);
+
+// The one size guard of every uniform-level knob (foot points, display, emptiness check,
+// evaluate's reference): refuses, before anything is allocated, a level whose tessellation of
+// MESH would have more than LIMIT vertices (LIMIT <= 0: no limit), with the estimate:
+// "OPTION L would need ~3.3e+06 NOUN on 400 faces (limit 2e+06)".
+void checkTessellationSize(const std::string& option, const TriMesh& mesh, int level, double limit,
+                           const std::string& noun = "points");
+
 // Just the (u, v) points of a Bfr uniform tessellation of the triangle at rate LEVEL, and
 // its triangles in local numbering: the building block for per-patch start values.
 void tessellateDomain(int level, std::vector<Vec2>& uv, std::vector<Tri>& triangles);
