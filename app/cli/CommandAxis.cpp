@@ -80,7 +80,7 @@ void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             emptinessText = buf;
         }
         j["lfs_error"] = lfsErrorJson(*r);
-        writeTextFile(out("summary.json"), j.dump(2) + "\n");
+        writeSummary(out("summary.json"), j);
         publishOutDir(staged);
         const auto& ms = j["medial_axis"];
         report(g,

@@ -109,7 +109,7 @@ void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"independent_lfs", reference},
                             {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
-        writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+        writeSummary(staged.path("summary.json"), j);
         publishOutDir(staged);
         std::ostringstream text;
         text.precision(4);

@@ -155,7 +155,7 @@ void registerRates(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                             {"timings_s", timingsJson(*r)},
                             {"peak_memory_mib", peakMemoryMiB()}};
         j["lfs_error"] = lfsErrorJson(*r);
-        writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+        writeSummary(staged.path("summary.json"), j);
         publishOutDir(staged);
         report(g, text + "wrote " + a->outDir + "/{rates.csv, rates.json, rates_mesh.obj, summary.json}\n", j);
     });

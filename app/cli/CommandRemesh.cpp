@@ -237,7 +237,7 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         writeObj(staged.path("remesh.obj"), mesh, w);
         if (uniform) writeObj(staged.path("uniform_mesh.obj"), uniform->mesh());
         j["lfs_error"] = lfsErrorJson(*r);
-        writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+        writeSummary(staged.path("summary.json"), j);
         publishOutDir(staged);
         std::string list;
         for (const auto& f : files) list += (list.empty() ? "" : ", ") + f;

@@ -103,7 +103,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                     std::to_string(t.triangles.size()) + " triangles (uniform_mesh.obj)\n";
         }
         j["lfs_error"] = lfsErrorJson(*r);
-        writeTextFile(out("summary.json"), j.dump(2) + "\n");
+        writeSummary(out("summary.json"), j);
         publishOutDir(staged);
         report(g, text + "wrote " + a->outDir + "/{eps_mesh.obj, eps_points.csv, eps_depth.csv, summary.json}\n", j);
     });
@@ -208,7 +208,7 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                 << ',' << an.lfs[i] << ',' << an.ratio[i] << '\n';
         writeTextFile(out("analysis.csv"), csv.str());
         j["lfs_error"] = lfsErrorJson(*r);
-        writeTextFile(out("summary.json"), j.dump(2) + "\n");
+        writeSummary(out("summary.json"), j);
         publishOutDir(staged);
         report(g, text + "wrote " + a->outDir + "/{analysis.csv, summary.json}\n", j);
     });

@@ -212,7 +212,7 @@ void runStudy(const StudyArgs& a, const GlobalOptions& g) {
                         {"per_valence", perValence},
                         {"plots", plotted},
                         {"timings_s", timings}};
-    writeTextFile(out("summary.json"), j.dump(2) + "\n");
+    writeSummary(out("summary.json"), j);
     publishOutDir(staged);
     text << "wrote " << a.outDir << "/{ev.csv, ev_fit.csv, summary.json" << (plotted ? ", ev_valence_*.png" : "")
          << "}\n";

@@ -111,7 +111,7 @@ void runCompare(CompareArgs& a, const GlobalOptions& g) {
                         {"units", "Chamfer RMS in D (bounding-box diagonal)"},
                         {"rows", rows},
                         {"plots", plotted}};
-    writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+    writeSummary(staged.path("summary.json"), j);
     publishOutDir(staged);
     text << "wrote " << a.pipeline.outDir << "/{compare.csv, summary.json" << (plotted ? ", compare.png" : "") << "}\n";
     report(g, text.str(), j);

@@ -159,7 +159,7 @@ void runConvergence(ConvergenceArgs& a, const GlobalOptions& g) {
                                   "level (the first level also builds the surface and the start-value grid)"},
                         {"rows", rows},
                         {"plots", plotted}};
-    writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+    writeSummary(staged.path("summary.json"), j);
     publishOutDir(staged);
     text << "wrote " << a.pipeline.outDir << "/{convergence.csv, convergence_vertices.csv, summary.json"
          << (plotted ? ", convergence.png" : "") << "}\n";

@@ -166,7 +166,7 @@ void runTolerance(const ToleranceArgs& a, const GlobalOptions& g) {
                         {"setup_seconds", setupSeconds},
                         {"rows", rows},
                         {"plots", plotted}};
-    writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+    writeSummary(staged.path("summary.json"), j);
     publishOutDir(staged);
     text << "wrote " << a.outDir << "/{tolerance.csv, tolerance_points.csv, summary.json"
          << (plotted ? ", tolerance.png" : "") << "}\n";

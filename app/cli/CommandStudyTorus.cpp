@@ -199,13 +199,13 @@ void runTorus(const TorusArgs& a, const GlobalOptions& g) {
         {"seconds", std::chrono::duration<double>(Clock::now() - t0).count()},
         {"plots", false}};
     // The plot script reads summary.json (R, the predicted segment): write it first.
-    writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+    writeSummary(staged.path("summary.json"), j);
     std::string why;
     const bool plotted =
         !a.noPlots && runPlotScript(MEDIALOOP_TORUS_PLOT_SCRIPT, "MEDIALOOP_TORUS_PLOT_SCRIPT", staged.staging(), why);
     if (!a.noPlots && !plotted && !g.quiet) std::fprintf(stderr, "medialoop: warning: plot skipped: %s\n", why.c_str());
     j["plots"] = plotted;
-    writeTextFile(staged.path("summary.json"), j.dump(2) + "\n");
+    writeSummary(staged.path("summary.json"), j);
     publishOutDir(staged);
     std::ostringstream head;
     head.precision(4);

@@ -1,4 +1,6 @@
 #include "PipelineOptions.h"
+#include "UntrustedJson.h"
+#include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/medial/SphereStatistics.h"
 #include "medialoop/sampling/EpsSizeEstimate.h"
@@ -7,7 +9,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace medialoop::cli {
 
@@ -129,8 +134,53 @@ void prepareOutDir(const std::string& dir) {
     if (ec) throw InputError("cannot create output folder " + dir + ": " + ec.message());
 }
 
+namespace {
+std::string& commandName() {
+    static std::string name;
+    return name;
+}
+
+// The command recorded in the summary.json at PATH ("" if none can be read: an older version's
+// or another program's file).
+std::string summaryCommand(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > (64u << 20)) return {};
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+        const nlohmann::json j = parseUntrustedJson(text.str(), "summary.json");
+        if (j.is_object() && j.contains("command") && j.at("command").is_string()) return j.at("command").get<std::string>();
+    } catch (const std::exception&) {
+    }
+    return {};
+}
+
+// Another command's summary.json in the target folder, renamed out of the way of this one's.
+void keepOtherCommandsSummary(const StagedOutputFolder& out) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path mine = out.path("summary.json"), theirs = fs::path(out.target()) / "summary.json";
+    if (commandName().empty() || !fs::exists(mine, ec) || !fs::is_regular_file(theirs, ec)) return;
+    std::string other = summaryCommand(theirs);
+    if (other == commandName()) return;
+    if (other.empty()) other = "earlier";
+    for (char& c : other)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '-';
+    fs::rename(theirs, fs::path(out.target()) / ("summary." + other + ".json"), ec);
+}
+}  // namespace
+
+void setCommandName(const std::string& name) { commandName() = name; }
+
+void writeSummary(const std::string& path, nlohmann::json summary) {
+    if (!commandName().empty()) summary["command"] = commandName();
+    writeTextFile(path, summary.dump(2) + "\n");
+}
+
 void publishOutDir(StagedOutputFolder& out) {
     checkInterrupted();  // the last point at which an interrupt leaves no file behind
+    keepOtherCommandsSummary(out);
     out.publish();
 }
 

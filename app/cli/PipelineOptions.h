@@ -40,6 +40,13 @@ void checkOutDir(const std::string& dir);
 StagedOutputFolder stageOutDir(const std::string& dir);
 void publishOutDir(StagedOutputFolder& out);
 
+// The command being run ("sample", "study compare"), set by main before it runs.
+void setCommandName(const std::string& name);
+// summary.json with a "command" field naming the command that wrote it. When publishOutDir
+// finds another command's summary.json in the folder, it keeps it as summary.<command>.json:
+// four commands into one folder leave four summaries, not the last one's alone.
+void writeSummary(const std::string& path, nlohmann::json summary);
+
 // Creates the output folder (error if it is a file) for commands that write their files in
 // place, one by one; prefer stageOutDir.
 void prepareOutDir(const std::string& dir);

@@ -1,5 +1,6 @@
 // medialoop: medial axis, lfs and eps-sampling of Loop limit surfaces from the command line.
 #include "CliCommon.h"
+#include "PipelineOptions.h"
 #include "medialoop/base/Errors.h"
 
 #include <tbb/global_control.h>
@@ -58,7 +59,11 @@ int main(int argc, char** argv) {
             threadLimit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                                 std::size_t(g.threads));
         for (auto& [sub, run] : cmds.entries)
-            if (sub->parsed()) run();
+            if (sub->parsed()) {
+                const CLI::App* parent = sub->get_parent();
+                cli::setCommandName(parent && parent != &app ? parent->get_name() + " " + sub->get_name() : sub->get_name());
+                run();
+            }
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {

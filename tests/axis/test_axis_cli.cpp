@@ -156,13 +156,32 @@ TEST(AxisCli, EveryUniformLevelKnobIsRefusedWithItsEstimate) {
         {"study compare " + kMesh + " --levels 2,128" + t.cache() + out, "--levels 128 would need ~3.3e+06 foot points"},
     };
     for (const auto& [command, message] : cases) {
-        const CliResult r = runCli(command);
+        const CliResult r = runCli("-q " + command);  // no progress lines on a slow machine
         EXPECT_EQ(r.exitCode, 2) << command;
         const auto e = lines(r.err);
         ASSERT_EQ(e.size(), 1u) << command << "\n" << r.err;
         EXPECT_NE(e[0].find(message), std::string::npos) << e[0];
         EXPECT_FALSE(fs::exists(t.path / "x") || fs::exists(t.path / "x.obj") || fs::exists(t.path / "x.off")) << command;
     }
+}
+
+// Issue 22: four commands into one folder left one summary.json, the last one's. Each summary
+// now names its command, and another command's is kept beside the new one.
+TEST(AxisCli, CommandsSharingAFolderKeepEachOnesSummary) {
+    TempDir t;
+    const std::string out = " -o " + shellQuote(t.str("shared"));
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2" + t.cache() + out), 0);
+    ASSERT_EQ(runQuiet("sample " + kMesh + " -l 2 --eps 1" + t.cache() + out), 0);
+    ASSERT_EQ(runQuiet("rates " + kMesh + " -l 2 --eps 1 --analysis-level 0" + t.cache() + out), 0);
+    ASSERT_EQ(runQuiet("rates " + kMesh + " -l 2 --eps 1 --analysis-level 0" + t.cache() + out), 0);  // again: replaces its own
+    const fs::path d = t.path / "shared";
+    auto command = [&](const char* file) { return nlohmann::json::parse(slurp(d / file)).at("command").get<std::string>(); };
+    EXPECT_EQ(command("summary.json"), "rates");
+    EXPECT_EQ(command("summary.axis.json"), "axis");
+    EXPECT_EQ(command("summary.sample.json"), "sample");
+    long summaries = 0;
+    for (const auto& e : fs::directory_iterator(d)) summaries += e.path().filename().string().rfind("summary", 0) == 0;
+    EXPECT_EQ(summaries, 3);
 }
 
 // Issue 22: a 50 MB path came back whole in the error line; now its ends are shown.
