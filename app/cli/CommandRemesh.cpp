@@ -54,7 +54,7 @@ void registerRemesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto* sub = app.add_subcommand("remesh", "lfs-aware restricted-Delaunay remeshing of the limit surface (CGAL Mesh_3)");
     addPipelineOptions(sub, *a, true);
     sub->add_option("--triangles", *triangles, "Instead of --eps: the size scale whose mesh has about N triangles")
-        ->check(CLI::PositiveNumber)
+        ->check(medialoop::cli::positiveNumber())
         ->excludes(sub->get_option("--eps"));
     sub->add_option("--analysis-level", *level, "Level of the independent eps-sample check (0: skip)")
         ->check(CLI::Range(0, kTessellationLevel.hi))

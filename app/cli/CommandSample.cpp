@@ -42,7 +42,7 @@ void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     addPipelineOptions(sub, *a, true);
     addCriterionOption(sub, *a);
     sub->add_option("--triangles", *triangles, "Instead of --eps: the eps whose mesh has at most N triangles, closest to N")
-        ->check(CLI::PositiveNumber)
+        ->check(medialoop::cli::positiveNumber())
         ->excludes(sub->get_option("--eps"));
     cmds.add(sub, [=, &g] {
         nlohmann::json trace = nlohmann::json::array();
@@ -126,7 +126,7 @@ void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         ->capture_default_str();
     sub->add_option("--uniform-level", *uniform,
                     "Check the vertices of the uniform tessellation at this level instead of the eps-sampling")
-        ->check(CLI::NonNegativeNumber);
+        ->check(medialoop::cli::nonNegativeNumber());
     addReferenceOption(sub, *refPoints);
     cmds.add(sub, [=, &g] {
         checkOutDir(a->outDir);

@@ -247,7 +247,7 @@ void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
         ->check(rangeOf(kTolExp))
         ->capture_default_str();
     sub->add_option("--max-evs", a->maxEvs, "Study at most N EVs, at least one per valence (0: all)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(medialoop::cli::nonNegativeNumber())
         ->capture_default_str();
     sub->add_option("--finest", a->finestExp, "Finest rho = 2^-K")->check(CLI::Range(4, 30))->capture_default_str();
     sub->add_option("--fit-octaves", a->fitOctaves, "Fit over the finest N octaves of rho")->capture_default_str();

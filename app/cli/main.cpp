@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     app.add_flag("-q,--quiet", g.quiet, "No progress bar, no warnings");
     app.add_flag("--progress", g.progress,
                  "Progress lines (stage and percent, every 10 %) on stderr even when it is not a terminal");
-    app.add_option("-j,--threads", g.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+    app.add_option("-j,--threads", g.threads, "Worker threads (0: all cores)")->check(medialoop::cli::nonNegativeNumber());
 
     cli::Commands cmds;
     cli::registerValidate(app, g, cmds);

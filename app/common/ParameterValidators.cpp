@@ -1,5 +1,6 @@
 #include "ParameterValidators.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -33,6 +34,23 @@ CLI::Validator finiteRange(double lo, double hi) {
         },
         "FLOAT in " + range);
 }
+
+namespace {
+CLI::Validator signCheck(bool zeroAllowed) {
+    return CLI::Validator(
+        [zeroAllowed](std::string& in) -> std::string {
+            double x = 0;
+            if (!CLI::detail::lexical_cast(in, x) || !std::isfinite(x) || x < 0 || (!zeroAllowed && x == 0))
+                return std::string("must be a number ") + (zeroAllowed ? ">= 0" : "> 0") + ", got " +
+                       (in.size() > 40 ? in.substr(0, 37) + "..." : in);
+            return {};
+        },
+        zeroAllowed ? "NUMBER >= 0" : "NUMBER > 0");
+}
+}  // namespace
+
+CLI::Validator positiveNumber() { return signCheck(false); }
+CLI::Validator nonNegativeNumber() { return signCheck(true); }
 
 CLI::Validator epsRange() {
     return CLI::Validator(

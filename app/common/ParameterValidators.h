@@ -11,6 +11,10 @@ CLI::Validator rangeOf(const IntRange& r);
 CLI::Validator epsRange();
 // A real number in [LO, HI]; unlike CLI::Range it refuses NaN (which compares false both ways).
 CLI::Validator finiteRange(double lo, double hi);
+// A number > 0 (POSITIVE) or >= 0: CLI11's own validators quote the largest double in full
+// (309 digits) when they refuse a value.
+CLI::Validator positiveNumber();
+CLI::Validator nonNegativeNumber();
 
 // --evaluator bfr|exact: Bfr (OpenSubdiv, Gregory end caps near extraordinary vertices, depth
 // --approx-level) or the exact Loop limit surface.

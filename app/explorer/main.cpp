@@ -282,14 +282,14 @@ int main(int argc, char** argv) {
     cli.add_option("--display-level", opt.displayLevel, "Tessellation level of the displayed surface")
         ->capture_default_str();
     cli.add_option("--threads", opt.threads, "Pipeline threads (0: all cores)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(medialoop::cli::nonNegativeNumber())
         ->capture_default_str();
     cli.add_option("--pick-vertex", pickVertex, "Show the medial spheres of this foot-point vertex")
-        ->check(CLI::NonNegativeNumber);
+        ->check(medialoop::cli::nonNegativeNumber());
     int focusVertex = -1;
     cli.add_option("--focus-vertex", focusVertex,
                    "Headless: frame and pick this control vertex, as a click on its EV-panel row does")
-        ->check(CLI::NonNegativeNumber);
+        ->check(medialoop::cli::nonNegativeNumber());
     float outerBox = 1.5f;
     cli.add_option("--outer-box", outerBox, "Outer MA is clipped to this multiple of the bounding box")->capture_default_str();
     cli.add_option("--clip", clip, "Clipping plane AZIMUTH,ELEVATION,OFFSET");

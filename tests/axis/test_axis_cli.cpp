@@ -193,6 +193,15 @@ TEST(AxisCli, AnErrorLineStaysShortWhateverThePath) {
     ASSERT_EQ(e.size(), 1u);
     EXPECT_LT(e[0].size(), 400u);
     EXPECT_NE(e[0].find("(100009 characters)"), std::string::npos) << e[0];
+    // CLI11's sign checks quoted the largest double in full (309 digits).
+    for (const std::string& bad : {"-j -1 validate " + kMesh, "sample " + kMesh + " --triangles -5 -o /tmp/never"}) {
+        const CliResult s = runCli(bad);
+        EXPECT_EQ(s.exitCode, 2) << bad;
+        ASSERT_EQ(lines(s.err).size(), 1u) << s.err;
+        EXPECT_LT(s.err.size(), 120u) << s.err;
+        EXPECT_NE(s.err.find("must be a number >"), std::string::npos) << s.err;
+        EXPECT_NE(s.err.find(", got -"), std::string::npos) << s.err;
+    }
 }
 
 // --spheres N: more than the bounded spheres of a side writes all of them; a side without
