@@ -136,21 +136,27 @@ TEST(AtomicFiles, ARunRemovesWhatAKilledRunLeft) {
     if (child == 0) ::_exit(0);
     int status = 0;
     ::waitpid(child, &status, 0);  // now a process id that runs nothing
-    const std::string dead = std::to_string(child), live = "1";  // init runs
-    fs::create_directories(t.path / (".medialoop-tmp-" + dead + "-abc123"));
-    writeTextFile((t.path / (".medialoop-tmp-" + dead + "-abc123") / "summary.json").string(), "{}");
+    const std::string dead = writerTag(child), live = writerTag(1);  // init runs
+    const std::string otherMachine = std::to_string(child) + "@another-host";
+    fs::create_directories(t.path / (".medialoop-tmp-" + dead + "+abc123"));
+    writeTextFile((t.path / (".medialoop-tmp-" + dead + "+abc123") / "summary.json").string(), "{}");
     std::ofstream(t.path / (".entry.mlax.tmp" + dead + ".mlax")) << "partial";
-    fs::create_directories(t.path / (".medialoop-tmp-" + live + "-def456"));
+    fs::create_directories(t.path / (".medialoop-tmp-" + live + "+def456"));
     std::ofstream(t.path / (".entry.mlax.tmp" + live + ".mlax")) << "being written";
-    EXPECT_EQ(writerProcessOf(".medialoop-tmp-" + dead + "-abc123"), long(child));
+    // The same process id on another machine sharing the folder: not ours to judge.
+    fs::create_directories(t.path / (".medialoop-tmp-" + otherMachine + "+ghi789"));
+    EXPECT_EQ(writerProcessOf(".medialoop-tmp-" + dead + "+abc123"), long(child));
     EXPECT_EQ(writerProcessOf(".x.tmp" + dead + ".png"), long(child));
+    EXPECT_EQ(writerProcessOf(".medialoop-tmp-" + otherMachine + "+ghi789"), 0);
     EXPECT_EQ(writerProcessOf("summary.json"), 0);
+    EXPECT_EQ(writerProcessOf(".x.tmp" + dead + "x.png"), 0) << "a longer host name is another host";
     {
         StagedOutputFolder staged(t.path.string());
         writeTextFile(staged.path("a.txt"), "a");
         staged.publish();
     }
-    EXPECT_EQ(listing(t.path), (std::set<std::string>{"a.txt", ".medialoop-tmp-" + live + "-def456", ".entry.mlax.tmp" + live + ".mlax"}));
+    EXPECT_EQ(listing(t.path), (std::set<std::string>{"a.txt", ".medialoop-tmp-" + live + "+def456", ".entry.mlax.tmp" + live + ".mlax",
+                                                       ".medialoop-tmp-" + otherMachine + "+ghi789"}));
 }
 
 }  // namespace

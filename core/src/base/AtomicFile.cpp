@@ -18,12 +18,24 @@ std::string temporaryPathFor(const std::string& path) {
     // The process id in the name: two processes writing the same file (batch runs sharing
     // one cache folder) each fill their own temporary, and the last rename wins whole.
     const fs::path p(path);
-    return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string()))
+    return (p.parent_path() / ("." + p.filename().string() + ".tmp" + writerTag(::getpid()) + p.extension().string()))
         .string();
 }
 
+std::string writerTag(long pid) {
+    static const std::string host = [] {
+        char name[256] = {};
+        if (::gethostname(name, sizeof name - 1) != 0) return std::string("host");
+        std::string h(name);
+        for (char& c : h)
+            if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '-';
+        return h.substr(0, 32);
+    }();
+    return std::to_string(pid) + "@" + host;
+}
+
 long writerProcessOf(const std::string& name) {
-    // ".<file>.tmp<pid>[.<ext>]" or ".medialoop-tmp-<pid>-XXXXXX"
+    // ".<file>.tmp<tag>[.<ext>]" or ".medialoop-tmp-<tag>+XXXXXX"
     static const std::string staging = ".medialoop-tmp-";
     std::size_t at = std::string::npos;
     if (name.rfind(staging, 0) == 0) at = staging.size();
@@ -32,7 +44,13 @@ long writerProcessOf(const std::string& name) {
     long pid = 0;
     std::size_t i = at;
     for (; i < name.size() && std::isdigit(static_cast<unsigned char>(name[i])) && pid < 1L << 40; ++i) pid = 10 * pid + (name[i] - '0');
-    return i > at ? pid : 0;
+    if (i == at) return 0;
+    // The whole tag, up to its end ('+' before a staging folder's suffix, '.' or the end after a
+    // temporary's: neither can be in a host name): another machine's is never ours to judge.
+    const std::string tag = writerTag(pid);
+    const std::size_t end = at + tag.size();
+    const bool ends = end == name.size() || name[end] == '+' || name[end] == '.';
+    return name.compare(at, tag.size(), tag) == 0 && ends ? pid : 0;
 }
 
 void removeStaleTemporaries(const std::string& dir) {

@@ -26,7 +26,7 @@ StagedOutputFolder::StagedOutputFolder(const std::string& target) : target_(targ
     fs::create_directories(home, ec);
     if (ec) throw InputError("cannot create output folder " + target + ": " + ec.message());
     removeStaleTemporaries(home.string());  // what a killed run left here
-    std::string pattern = (home / (kStagingPrefix + std::to_string(::getpid()) + "-XXXXXX")).string();
+    std::string pattern = (home / (kStagingPrefix + writerTag(::getpid()) + "+XXXXXX")).string();
     if (!::mkdtemp(pattern.data()))
         throw InputError("cannot write output folder " + target + ": no staging folder in " + home.string());
     staging_ = pattern;

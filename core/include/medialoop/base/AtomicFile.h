@@ -9,15 +9,19 @@
 namespace medialoop {
 
 // Temporary name beside PATH that keeps its extension (some writers pick the format by it);
-// it holds the writer's process id, so that a later run can tell a leftover (below).
+// it holds the writer's tag (below), so that a later run can tell a leftover.
 std::string temporaryPathFor(const std::string& path);
 
-// Whether NAME is one of this process's or another's temporaries ("." NAME ".tmp" PID ...) or
-// staging folders (".medialoop-tmp-" PID "-" ...), and the PID it holds (0 if none).
+// "PID@HOST" for process PID of this machine: temporaries and staging folders carry it, so that
+// a folder shared by several machines (a cluster's home) never loses a running writer's files.
+std::string writerTag(long pid);
+
+// The process id in NAME if it is a temporary ("." FILE ".tmp" TAG ...) or a staging folder
+// (".medialoop-tmp-" TAG "+" ...) written on this machine; 0 otherwise.
 long writerProcessOf(const std::string& name);
 
-// Removes the temporaries and staging folders in DIR whose writer is no longer running (a run
-// killed by SIGKILL or a power cut leaves them; nothing else can).
+// Removes the temporaries and staging folders in DIR that this machine's processes wrote and
+// that are no longer running (a run killed by SIGKILL or a power cut leaves them).
 void removeStaleTemporaries(const std::string& dir);
 
 // Calls WRITE(tmp) to produce the file at a temporary path, then renames it to PATH.

@@ -4,9 +4,9 @@
 // either all of the new files or none of them (an error, a cancel or a crash before publish
 // leaves it untouched). An unpublished staging folder is removed with the object.
 //
-//   OUT exists:   staging OUT/.medialoop-tmp-PID-XXXXXX, publish renames each file into OUT;
-//   OUT is new:   staging PARENT/.medialoop-tmp-PID-XXXXXX, publish renames the folder to OUT.
-// A staging folder whose process is gone (SIGKILL) is removed by the next run there.
+//   OUT exists:   staging OUT/.medialoop-tmp-PID@HOST+XXXXXX, publish renames each file into OUT;
+//   OUT is new:   staging PARENT/.medialoop-tmp-PID@HOST+XXXXXX, publish renames the folder to OUT.
+// A staging folder whose process is gone (SIGKILL) is removed by the next run there on HOST.
 #include <string>
 #include <vector>
 
