@@ -12,6 +12,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace medialoop::cli {
@@ -140,9 +141,9 @@ std::string& commandName() {
     return name;
 }
 
-// The command recorded in the summary.json at PATH ("" if none can be read: an older version's
-// or another program's file).
-std::string summaryCommand(const std::filesystem::path& path) {
+// The command recorded in the summary.json at PATH: "earlier" for a JSON summary that names none
+// (an older version's), nullopt when the file is no JSON object at all (nothing worth keeping).
+std::optional<std::string> summaryCommand(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > (64u << 20)) return {};
     std::ifstream in(path);
@@ -150,7 +151,10 @@ std::string summaryCommand(const std::filesystem::path& path) {
     text << in.rdbuf();
     try {
         const nlohmann::json j = parseUntrustedJson(text.str(), "summary.json");
-        if (j.is_object() && j.contains("command") && j.at("command").is_string()) return j.at("command").get<std::string>();
+        if (!j.is_object()) return {};
+        if (j.contains("command") && j.at("command").is_string() && !j.at("command").get<std::string>().empty())
+            return j.at("command").get<std::string>();
+        return std::string("earlier");
     } catch (const std::exception&) {
     }
     return {};
@@ -162,9 +166,9 @@ void keepOtherCommandsSummary(const StagedOutputFolder& out) {
     std::error_code ec;
     const fs::path mine = out.path("summary.json"), theirs = fs::path(out.target()) / "summary.json";
     if (commandName().empty() || !fs::exists(mine, ec) || !fs::is_regular_file(theirs, ec)) return;
-    std::string other = summaryCommand(theirs);
-    if (other == commandName()) return;
-    if (other.empty()) other = "earlier";
+    const std::optional<std::string> recorded = summaryCommand(theirs);
+    if (!recorded || *recorded == commandName()) return;
+    std::string other = *recorded;
     for (char& c : other)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '-';
     fs::rename(theirs, fs::path(out.target()) / ("summary." + other + ".json"), ec);

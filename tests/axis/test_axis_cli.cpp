@@ -182,6 +182,18 @@ TEST(AxisCli, CommandsSharingAFolderKeepEachOnesSummary) {
     long summaries = 0;
     for (const auto& e : fs::directory_iterator(d)) summaries += e.path().filename().string().rfind("summary", 0) == 0;
     EXPECT_EQ(summaries, 3);
+
+    // A summary.json that is no JSON object is not a summary: replaced, not kept.
+    const fs::path own = t.path / "own";
+    fs::create_directories(own);
+    std::ofstream(own / "summary.json") << "old";
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2" + t.cache() + " -o " + shellQuote(own.string())), 0);
+    EXPECT_EQ(nlohmann::json::parse(slurp(own / "summary.json")).at("command"), "axis");
+    EXPECT_FALSE(fs::exists(own / "summary.earlier.json"));
+    // One without a command (an older version's) is kept as summary.earlier.json.
+    std::ofstream(own / "summary.json") << R"({"level": 2})";
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2" + t.cache() + " -o " + shellQuote(own.string())), 0);
+    EXPECT_EQ(nlohmann::json::parse(slurp(own / "summary.earlier.json")).at("level"), 2);
 }
 
 // Issue 22: a 50 MB path came back whole in the error line; now its ends are shown.
