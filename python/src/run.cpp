@@ -103,22 +103,8 @@ std::shared_ptr<const PipelineResult> runPipelineOn(ControlMesh& mesh, PipelineP
             stub->params = params;
             stub->mesh = mesh.mesh;
             run([&] {
-                LimitSurface::Options o;
-                o.approxLevelSmooth = params.approxLevelSmooth;
-                o.evaluator = params.evaluator;
-                stub->surface = std::make_shared<LimitSurface>(stub->mesh->mesh, o, run.callback(), run.cancel());
-                const int level = selfIntersectionCheckLevel(int(stub->mesh->mesh.faces.size()));
-                auto report = std::make_shared<SelfIntersectionReport>(
-                    checkSelfIntersections(*stub->surface, level, run.cancel()));
-                if (report->intersectingPairs > 0) {
-                    auto vm = std::make_shared<ValidatedMesh>(*stub->mesh);
-                    vm->warnings.push_back("the limit surface intersects itself: " +
-                                           std::to_string(report->intersectingPairs) +
-                                           " pairs of triangles of its level-" + std::to_string(report->level) +
-                                           " tessellation cross (its medial axis and lfs are not defined)");
-                    stub->mesh = std::move(vm);
-                }
-                stub->selfIntersection = std::move(report);
+                buildLimitSurface(*stub, params, run.callback(), run.cancel());
+                checkLimitSurfaceSelfIntersections(*stub, run.cancel());
             });
             stub->finished = true;
             prepared = std::move(stub);

@@ -48,20 +48,11 @@ void checkDelta(double delta) {
         throw InputError("delta must be in [0, 1] (units of D), got " + formatNumber(delta));
 }
 
-EpsSamplingOptions estimateOptions(const PipelineParams& p, double diameter) {
-    EpsSamplingOptions o;
-    o.eps = p.eps;
-    o.criterion = p.criterion;
-    o.tolExp = p.tolExp;
-    o.singularRadius = p.delta * diameter;
-    return o;
-}
-
 // The CLI's size guard (SizeGuard.cpp): the estimated triangle count of the eps-sampling,
 // refused above 2e6 unless forced.
 double checkedEstimate(const PipelineResult& r, const PipelineParams& p, bool force, Run& run) {
     const double estimate = run(
-        [&] { return estimateEpsTriangles(*r.surface, *r.lfs, estimateOptions(p, r.surface->diameter()), run.cancel()); });
+        [&] { return estimateEpsTriangles(*r.surface, *r.lfs, epsSamplingOptions(p, r.surface->diameter()), run.cancel()); });
     if (!force && estimate > kEpsTriangleLimit) {
         char text[160];
         std::snprintf(text, sizeof text, "eps %s would need ~%.2g triangles (limit %.2g); pass force=True to run anyway",
@@ -89,7 +80,7 @@ PyEpsSample epsSample(std::shared_ptr<ControlMesh> mesh, double eps, const std::
     auto r = axisStages(mesh, p, run, axis);
     PyEpsSample out;
     if (triangles > 0) {
-        EpsSamplingOptions o = estimateOptions(p, r->surface->diameter());
+        EpsSamplingOptions o = epsSamplingOptions(p, r->surface->diameter());
         TriangleBudgetFit fit = run([&] {
             try {
                 return fitTriangleBudget(*r->surface, *r->lfs, triangles, o, run.callback(), run.cancel());

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace medialoop {
 namespace {
@@ -97,25 +98,8 @@ std::shared_ptr<const PipelineResult> runPipeline(
             res->selfIntersection = prev->selfIntersection;
         } else {
             timed("load", [&] { res->mesh = std::make_shared<ValidatedMesh>(loadControlMesh(params.meshPath)); });
-            timed("limit surface", [&] {
-                LimitSurface::Options o;
-                o.approxLevelSmooth = params.approxLevelSmooth;
-                o.evaluator = params.evaluator;
-                res->surface = std::make_shared<LimitSurface>(res->mesh->mesh, o, progress, cancel);
-            });
-            timed("self-intersection", [&] {
-                const int level = selfIntersectionCheckLevel(int(res->mesh->mesh.faces.size()));
-                auto report = std::make_shared<SelfIntersectionReport>(checkSelfIntersections(*res->surface, level, cancel));
-                if (report->intersectingPairs > 0) {
-                    auto mesh = std::make_shared<ValidatedMesh>(*res->mesh);
-                    mesh->warnings.push_back("the limit surface intersects itself: " +
-                                             std::to_string(report->intersectingPairs) +
-                                             " pairs of triangles of its level-" + std::to_string(report->level) +
-                                             " tessellation cross (its medial axis and lfs are not defined)");
-                    res->mesh = std::move(mesh);
-                }
-                res->selfIntersection = std::move(report);
-            });
+            timed("limit surface", [&] { buildLimitSurface(*res, params, progress, cancel); });
+            timed("self-intersection", [&] { checkLimitSurfaceSelfIntersections(*res, cancel); });
         }
         if (params.displayLevel > 0) {
             if (sameSurface && prev->display && pp->displayLevel == params.displayLevel) res->display = prev->display;
@@ -225,36 +209,39 @@ std::shared_ptr<const PipelineResult> runPipeline(
                 publish();
             }
         }
-        if ((params.computeSampling || params.computeRates) && params.maxEpsTriangles > 0) {
-            const EpsSamplingOptions o = epsSamplingOptions(params, res->surface->diameter());
-            const double estimate = estimateEpsTriangles(*res->surface, *res->lfs, o, cancel);
-            if (estimate > params.maxEpsTriangles) {
-                char msg[160];
-                std::snprintf(msg, sizeof msg, "eps %g would need ~%.2g triangles (limit %.2g)", params.eps, estimate,
-                              params.maxEpsTriangles);
-                res->sizeLimitReached = true;
-                throw InputError(msg);
-            }
+        const bool sameEpsParams =
+            sameAxis && pp->eps == params.eps && pp->delta == params.delta && pp->criterion == params.criterion;
+        const bool sameEps = sameEpsParams && prev->eps, sameRates = sameEpsParams && prev->rates;
+        // The size estimate, computed at most once and only when a stage below runs anew.
+        std::optional<double> epsEstimate;
+        auto estimate = [&] {
+            if (!epsEstimate)
+                epsEstimate = estimateEpsTriangles(*res->surface, *res->lfs,
+                                                   epsSamplingOptions(params, res->surface->diameter()), cancel);
+            return *epsEstimate;
+        };
+        if (((params.computeSampling && !sameEps) || (params.computeRates && !sameRates)) && params.maxEpsTriangles > 0 &&
+            estimate() > params.maxEpsTriangles) {
+            char msg[160];
+            std::snprintf(msg, sizeof msg, "eps %g would need ~%.2g triangles (limit %.2g)", params.eps, estimate(),
+                          params.maxEpsTriangles);
+            res->sizeLimitReached = true;
+            throw InputError(msg);
         }
         if (params.computeSampling) {
-            const bool sameEps = sameAxis && prev->eps && pp->eps == params.eps && pp->delta == params.delta &&
-                                 pp->criterion == params.criterion;
             if (sameEps) res->eps = prev->eps;
             else {
                 timed("eps sampling", [&] {
                     EpsSamplingOptions o = epsSamplingOptions(params, res->surface->diameter());
-                    o.maxSubTriangles =
-                        params.epsSubTriangleLimit == PipelineParams::kEpsLimitFromEstimate
-                            ? epsSubTriangleBudget(estimateEpsTriangles(*res->surface, *res->lfs, o, cancel))
-                            : std::max(params.epsSubTriangleLimit, 0L);
+                    o.maxSubTriangles = params.epsSubTriangleLimit == PipelineParams::kEpsLimitFromEstimate
+                                            ? epsSubTriangleBudget(estimate())
+                                            : std::max(params.epsSubTriangleLimit, 0L);
                     res->eps = std::make_shared<EpsSampling>(
                         computeEpsSampling(*res->surface, *res->lfs, o, progress, cancel));
                 });
             }
         }
         if (params.computeRates) {
-            const bool sameRates = sameAxis && prev->rates && pp->eps == params.eps && pp->delta == params.delta &&
-                                   pp->criterion == params.criterion;
             if (sameRates) res->rates = prev->rates;
             else {
                 timed("tessellation rates", [&] {
@@ -282,6 +269,27 @@ std::shared_ptr<const PipelineResult> runPipeline(
     res->finished = true;
     publish();
     return res;
+}
+
+void buildLimitSurface(PipelineResult& result, const PipelineParams& params, const ProgressCallback& progress,
+                       const CancelToken* cancel) {
+    LimitSurface::Options o;
+    o.approxLevelSmooth = params.approxLevelSmooth;
+    o.evaluator = params.evaluator;
+    result.surface = std::make_shared<LimitSurface>(result.mesh->mesh, o, progress, cancel);
+}
+
+void checkLimitSurfaceSelfIntersections(PipelineResult& result, const CancelToken* cancel) {
+    const int level = selfIntersectionCheckLevel(int(result.mesh->mesh.faces.size()));
+    auto report = std::make_shared<SelfIntersectionReport>(checkSelfIntersections(*result.surface, level, cancel));
+    if (report->intersectingPairs > 0) {
+        auto mesh = std::make_shared<ValidatedMesh>(*result.mesh);
+        mesh->warnings.push_back("the limit surface intersects itself: " + std::to_string(report->intersectingPairs) +
+                                 " pairs of triangles of its level-" + std::to_string(report->level) +
+                                 " tessellation cross (its medial axis and lfs are not defined)");
+        result.mesh = std::move(mesh);
+    }
+    result.selfIntersection = std::move(report);
 }
 
 }  // namespace medialoop

@@ -114,6 +114,13 @@ std::shared_ptr<const PipelineResult> runPipeline(
     const CancelToken* cancel,
     const std::function<void(std::shared_ptr<const PipelineResult>)>& onStage = {});
 
+// The pipeline's first stages on a mesh already in RESULT.mesh, for callers that hold the mesh in
+// memory rather than at a path (the Python module): the limit surface of PARAMS' evaluator, and
+// the self-intersection check, whose crossings also become a mesh warning.
+void buildLimitSurface(PipelineResult& result, const PipelineParams& params, const ProgressCallback& progress,
+                       const CancelToken* cancel);
+void checkLimitSurfaceSelfIntersections(PipelineResult& result, const CancelToken* cancel);
+
 // The options runPipeline hands the sphere search and the eps-sampling for PARAMS (DIAMETER: the
 // limit surface's D), so that a replay of one sphere or one patch (SphereGrowthTrace.h,
 // EpsRecursionTrace.h) runs exactly what the pipeline ran.
