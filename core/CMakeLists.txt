@@ -42,7 +42,7 @@ medialoop_layer(surface
 
 medialoop_layer(medial
   SOURCES src/medial/MedialSpheres.cpp src/medial/MedialAxis.cpp src/medial/LfsOracle.cpp
-          src/medial/MedialAxisCache.cpp src/medial/EvStudy.cpp src/medial/SphereStatistics.cpp
+          src/medial/MedialAxisCache.cpp src/medial/CacheFile.cpp src/medial/LfsRefinementCache.cpp src/medial/EvStudy.cpp src/medial/SphereStatistics.cpp
           src/medial/PointBaselines.cpp src/medial/PowerShape.cpp src/medial/SoupDistance.cpp
           src/medial/SliceDiscs.cpp src/medial/RadiusSensitivity.cpp src/medial/ConvergenceStudy.cpp
           src/medial/TorusStudy.cpp src/medial/ShrinkingCircle2d.cpp src/medial/SphereEmptiness.cpp

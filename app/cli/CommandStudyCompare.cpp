@@ -68,6 +68,8 @@ void runCompare(CompareArgs& a, const GlobalOptions& g) {
     double refSeconds = 0;
     const auto reference = runOne(MedialMethod::Smooth, a.referenceLevel, refSeconds);
     const double D = reference->surface->diameter();
+    // Its tree and samples serve every row (seed 2: what chamferDistance(.., seed 1) draws on it).
+    const ChamferReference referenceSoup(reference->axis->inner, a.points, 2, &interruptToken());
 
     std::ostringstream csv;
     csv.precision(9);
@@ -80,7 +82,7 @@ void runCompare(CompareArgs& a, const GlobalOptions& g) {
         for (int level : levels) {
             double seconds = 0;
             const auto r = runOne(m, level, seconds);
-            const ChamferDistance c = chamferDistance(r->axis->inner, reference->axis->inner, a.points, 1, &interruptToken());
+            const ChamferDistance c = referenceSoup.distanceTo(r->axis->inner, 1, &interruptToken());
             const double mem = peakMemoryMiB();
             csv << toString(m) << "," << level << "," << r->foot->vertices.size() << "," << c.rmsAToB / D << ","
                 << c.rmsBToA / D << "," << seconds << "," << mem << "\n";

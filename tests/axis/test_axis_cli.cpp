@@ -65,8 +65,12 @@ TEST(AxisCli, CacheIsReusedCheckedAndKeyedByParameters) {
     EXPECT_EQ(slurp(t.path / "a" / "spheres_outer.csv"), slurp(t.path / "b" / "spheres_outer.csv"));
 
     // Truncate the entry: detected, recomputed, and the result is the same.
-    ASSERT_EQ(std::distance(fs::directory_iterator(t.path / "c"), fs::directory_iterator()), 1);
-    const fs::path entry = fs::directory_iterator(t.path / "c")->path();
+    // Two entries: the spheres' (axis-*) and the lfs refinement's (refine-*).
+    ASSERT_EQ(std::distance(fs::directory_iterator(t.path / "c"), fs::directory_iterator()), 2);
+    fs::path entry;
+    for (const auto& e : fs::directory_iterator(t.path / "c"))
+        if (e.path().filename().string().rfind("axis-", 0) == 0) entry = e.path();
+    ASSERT_FALSE(entry.empty());
     fs::resize_file(entry, fs::file_size(entry) / 2);
     ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2" + cache + " -o " + (t.path / "c2").string()), 0);
     EXPECT_FALSE(fromCache(t.path / "c2" / "summary.json"));
@@ -90,6 +94,11 @@ TEST(AxisCli, CacheIsReusedCheckedAndKeyedByParameters) {
         ASSERT_EQ(runQuiet("axis " + kMesh + " " + p + cache + " -o " + (t.path / "e").string()), 0);
         EXPECT_FALSE(fromCache(t.path / "e" / "summary.json")) << p;
     }
+    // Another lfs error target: the same spheres, from the cache, and a refinement of its own.
+    ASSERT_EQ(runQuiet("axis " + kMesh + " -l 2 --lfs-error-target 0.05" + cache + " -o " + (t.path / "f").string()), 0);
+    EXPECT_TRUE(fromCache(t.path / "f" / "summary.json"));
+    EXPECT_NE(slurp(t.path / "f" / "summary.json").find("\"lfs refinement\""), std::string::npos);
+    EXPECT_EQ(nlohmann::json::parse(slurp(t.path / "f" / "summary.json"))["lfs_error"]["target"], 0.05);
 }
 
 TEST(AxisCli, OneAndTwoThreadsWriteIdenticalFiles) {

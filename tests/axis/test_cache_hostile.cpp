@@ -30,26 +30,34 @@ std::uint64_t fnv1a(const std::vector<unsigned char>& b, std::size_t n) {
     return h;
 }
 
-fs::path onlyEntry(const fs::path& cache) {
+// The one entry whose name starts with PREFIX ("axis-": spheres, "refine-": the lfs refinement).
+fs::path onlyEntry(const fs::path& cache, const std::string& prefix = "axis-") {
     fs::path entry;
     int n = 0;
-    for (const auto& e : fs::directory_iterator(cache)) entry = e.path(), ++n;
-    EXPECT_EQ(n, 1);
+    for (const auto& e : fs::directory_iterator(cache))
+        if (e.path().filename().string().rfind(prefix, 0) == 0) entry = e.path(), ++n;
+    EXPECT_EQ(n, 1) << prefix;
     return entry;
 }
 
-void rewriteFirstCentre(const fs::path& entry, double x) {
-    std::vector<unsigned char> b;
-    {
-        std::ifstream in(entry, std::ios::binary);
-        b.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
-    ASSERT_GT(b.size(), 48u);
-    std::memcpy(b.data() + 32, &x, 8);  // header: magic, key, count, tau; then centre.x of inner sphere 0
+std::vector<unsigned char> readBytes(const fs::path& entry) {
+    std::ifstream in(entry, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Puts VALUE's bytes at OFFSET and recomputes the checksum, as an attacker would.
+template <class T> void forge(const fs::path& entry, std::size_t offset, T value) {
+    std::vector<unsigned char> b = readBytes(entry);
+    ASSERT_GE(b.size(), offset + sizeof value + 8);
+    std::memcpy(b.data() + offset, &value, sizeof value);
     const std::uint64_t h = fnv1a(b, b.size() - 8);
     std::memcpy(b.data() + b.size() - 8, &h, 8);
     std::ofstream out(entry, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+}
+
+void rewriteFirstCentre(const fs::path& entry, double x) {
+    forge(entry, 32, x);  // header: magic, key, count, tau; then centre.x of inner sphere 0
 }
 
 }  // namespace
@@ -84,4 +92,52 @@ TEST(CacheHostile, ForgedEntriesAndFifosAreMissesNotCrashesOrHangs) {
     EXPECT_EQ(f.exitCode, 0) << f.err;
     EXPECT_NE(slurp(t.path / "fifo" / "summary.json").find("\"from_cache\": false"), std::string::npos);
     EXPECT_EQ(slurp(t.path / "fifo" / "spheres_inner.csv"), reference);
+}
+
+// The lfs refinement's entry (refined soups and estimate) is input too: a forged point, radius
+// or triangle index with a recomputed checksum is a miss, recomputed to the same soups.
+TEST(CacheHostile, ForgedRefinementEntriesAreMisses) {
+    TempDir t;
+    const std::string mesh = shellQuote(asset("eight400.off"));
+    const std::string cache = " --cache-dir " + shellQuote(t.str("cache"));
+    auto axis = [&](const std::string& out) {
+        return runCli("-q -j 1 axis " + mesh + " -l 2" + cache + " -o " + shellQuote(t.str(out)));
+    };
+    ASSERT_EQ(axis("first").exitCode, 0);
+    const std::string reference = slurp(t.path / "first" / "ma_inner.ma");
+    ASSERT_FALSE(reference.empty());
+    // A whole entry is used: the second run does no refinement and writes the same soups.
+    ASSERT_EQ(axis("cached").exitCode, 0);
+    EXPECT_EQ(slurp(t.path / "cached" / "ma_inner.ma"), reference);
+    EXPECT_EQ(slurp(t.path / "cached" / "summary.json").find("\"lfs refinement\""), std::string::npos);
+    EXPECT_NE(slurp(t.path / "first" / "summary.json").find("\"lfs refinement\""), std::string::npos);
+
+    const fs::path entry = onlyEntry(t.path / "cache", "refine-");
+    std::uint64_t n = 0, tris = 0;
+    {
+        const std::vector<unsigned char> b = readBytes(entry);
+        ASSERT_GT(b.size(), 40u);
+        std::memcpy(&n, b.data() + 16, 8);  // magic, key; then the inner soup's point and triangle counts
+        std::memcpy(&tris, b.data() + 24, 8);
+    }
+    ASSERT_GT(n, 0u);
+    ASSERT_GT(tris, 0u);
+    const std::size_t points = 40, radii = points + 24 * n, triangles = points + 32 * n;
+    struct Case { const char* what; std::size_t offset; double x; std::int32_t i; };
+    const Case cases[] = {
+        {"NaN point", points, std::numeric_limits<double>::quiet_NaN(), 0},
+        {"negative radius of an added point", radii + 8 * (n - 1), -1.0, 0},
+        {"triangle index out of range", triangles + 12 * (tris - 1), 0, std::int32_t(n)},
+    };
+    int round = 0;
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.what);
+        if (c.i) forge(entry, c.offset, c.i);
+        else forge(entry, c.offset, c.x);
+        const std::string out = "forged" + std::to_string(round++);
+        const CliResult r = axis(out);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_NE(slurp(t.path / out / "summary.json").find("\"lfs refinement\""), std::string::npos);
+        EXPECT_EQ(slurp(t.path / out / "ma_inner.ma"), reference);
+    }
 }

@@ -30,11 +30,13 @@ TEST(CacheRace, TwoProcessesWritingOneKey) {
             EXPECT_EQ(name.find(".tmp"), std::string::npos) << "temporary left behind: " << name;
             ++entries;
         }
-        EXPECT_EQ(entries, 1);
+        EXPECT_EQ(entries, 2);  // the spheres' and the lfs refinement's
         EXPECT_EQ(slurp(t.path / "a" / "spheres_inner.csv"), slurp(t.path / "b" / "spheres_inner.csv"));
+        EXPECT_EQ(slurp(t.path / "a" / "ma_inner.ma"), slurp(t.path / "b" / "ma_inner.ma"));
         // The entry is whole: a third run reads it (its checksum passes) and agrees.
         ASSERT_EQ(std::system(run("c").c_str()), 0);
         EXPECT_NE(slurp(t.path / "c" / "summary.json").find("\"from_cache\": true"), std::string::npos);
         EXPECT_EQ(slurp(t.path / "a" / "spheres_inner.csv"), slurp(t.path / "c" / "spheres_inner.csv"));
+        EXPECT_EQ(slurp(t.path / "a" / "ma_inner.ma"), slurp(t.path / "c" / "ma_inner.ma"));
     }
 }

@@ -36,6 +36,47 @@ TEST(SoupDistance, ZeroAgainstItselfAndAtMostATranslation) {
     EXPECT_THROW(chamferDistance(empty, moved, 100), InputError);
 }
 
+namespace {
+// A grid of N x N squares (two triangles each) over [X0, X1]^2 at height Z, with a bump of
+// HEIGHT at every other vertex (0: flat).
+MedialSoup gridSoup(int n, double x0, double x1, double z, double bump) {
+    MedialSoup s;
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j) {
+            const double x = x0 + (x1 - x0) * i / n, y = x0 + (x1 - x0) * j / n;
+            s.points.emplace_back(x, y, z + ((i + j) % 2 ? bump : 0.0));
+            s.radii.push_back(0);
+        }
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+            s.triangles.push_back({a, c, b});
+            s.triangles.push_back({b, c, d});
+        }
+    return s;
+}
+}  // namespace
+
+// Every sample of a flat soup above a larger flat soup is at the height exactly: a query that
+// returned any but the closest triangle (a stale hint) would come out larger.
+TEST(SoupDistance, ParallelGridsAreAtTheirHeightAndAPreparedReferenceAgrees) {
+    const MedialSoup below = gridSoup(60, -1, 1, 0, 0), above = gridSoup(17, -0.5, 0.5, 0.01, 0);
+    const ChamferDistance c = chamferDistance(above, below, 50000);
+    EXPECT_NEAR(c.rmsAToB, 0.01, 1e-12);
+    EXPECT_GT(c.rmsBToA, 0.01);  // most of the larger grid is beside the smaller one
+    const ChamferReference prepared(below, 50000, 2);
+    const ChamferDistance p = prepared.distanceTo(above, 1);
+    EXPECT_EQ(p.rmsAToB, c.rmsAToB);
+    EXPECT_EQ(p.rmsBToA, c.rmsBToA);
+    // A bumpy reference: the nearest triangle changes from sample to sample.
+    const MedialSoup bumpy = gridSoup(40, -1, 1, 0, 0.02);
+    const ChamferReference b(bumpy, 50000, 2);
+    const ChamferDistance q = b.distanceTo(above, 1);
+    EXPECT_EQ(q.rmsAToB, chamferDistance(above, bumpy, 50000).rmsAToB);
+    EXPECT_GT(q.rmsAToB, 0.0);
+    EXPECT_LT(q.rmsAToB, 0.01);
+}
+
 TEST(StudyCompareCli, OneRowPerMethodAndLevelAndTheSmoothMethodConverges) {
     TempDir tmp;
     const CliResult r = runCli("-q study compare " + shellQuote(asset("hand480.off")) +

@@ -59,7 +59,8 @@ struct RoundPoints {
 
 // lfs from a soup that only grows: the union of the soups added round by round, one tree each,
 // so that a round builds a tree over its own triangles only (the distance to a union is the
-// smallest distance to its parts).
+// smallest distance to its parts). Per point, the distance over the layers already asked is
+// kept, so that each round queries the newest layer only (the same minimum, in fewer queries).
 class GrowingSoupLfs {
 public:
     explicit GrowingSoupLfs(const MedialAxis& axis) { layers_.push_back(std::make_unique<LfsOracle>(axis)); }
@@ -70,15 +71,21 @@ public:
         part.outer.triangles.assign(axis.outer.triangles.begin() + long(outerFrom), axis.outer.triangles.end());
         layers_.push_back(std::make_unique<LfsOracle>(part));
     }
-    // Over the first N layers (the soup as it was after round N - 1).
-    double lfs(const Vec3& q, std::size_t n) const {
-        double d = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < n; ++i) d = std::min(d, layers_[i]->lfs(q));
-        return d;
+    void resize(std::size_t points) {
+        upTo_.resize(points, std::numeric_limits<double>::infinity());
+        asked_.resize(points, 0);
+    }
+    // Over the first N layers (the soup as it was after round N - 1) at point ID, at Q. Calls
+    // for different ids may run concurrently; N never decreases for one id.
+    double lfs(std::size_t id, const Vec3& q, std::size_t n) {
+        for (; asked_[id] < n; ++asked_[id]) upTo_[id] = std::min(upTo_[id], layers_[asked_[id]]->lfs(q));
+        return upTo_[id];
     }
     std::size_t layers() const { return layers_.size(); }
 private:
     std::vector<std::unique_ptr<LfsOracle>> layers_;
+    std::vector<double> upTo_;
+    std::vector<std::size_t> asked_;
 };
 
 bool boundedTriangle(const std::vector<MedialSphere>& s, const Tri& t) {
@@ -132,10 +139,12 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
     std::vector<Vec3> position(foot.vertices.size());
     for (std::size_t i = 0; i < foot.vertices.size(); ++i)
         pointPatch[i] = foot.vertices[i].patch, position[i] = foot.vertices[i].geom.p;
+    GrowingSoupLfs soups(axis);  // its first layer: the level-l soups
+    soups.resize(position.size());
     {
-        const LfsOracle fine(axis), half(coarse);
+        const LfsOracle half(coarse);
         tbb::parallel_for(std::size_t(0), foot.vertices.size(), [&](std::size_t i) {
-            if (estimatedAt[i]) eta[i] = relativeEstimate(half.lfs(position[i]), fine.lfs(position[i]), ratio);
+            if (estimatedAt[i]) eta[i] = relativeEstimate(half.lfs(position[i]), soups.lfs(i, position[i], 1), ratio);
         });
         for (char c : estimatedAt) out.pointsEstimated += c;
     }
@@ -157,7 +166,6 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
         }
     }
     std::vector<MedialSphere> inner = spheres.inner, outer = spheres.outer;
-    GrowingSoupLfs soups(axis);
 
     // Rounds: every triangle with a point above the target is split 1-to-4 at its edge
     // midpoints (all triangles at such a point: its whole neighbourhood), the children's
@@ -223,6 +231,7 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
             if (boundedTriangle(outer, t.ids)) axis.outer.triangles.push_back(t.ids);
         }
         soups.add(axis, innerFrom, outerFrom);
+        soups.resize(position.size());
         const std::size_t before = soups.layers() - 1, after = soups.layers();
         // The children's points, old and new, estimated from the soups before and after.
         eta.resize(position.size(), -1.0);
@@ -233,7 +242,9 @@ LfsRefinement refineLfs(const LimitSurface& surface, const PatchBvh& bvh, const 
         touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
         tbb::parallel_for(std::size_t(0), touched.size(), [&](std::size_t j) {
             const std::size_t id = std::size_t(touched[j]);
-            if (estimatedAt[id]) eta[id] = relativeEstimate(soups.lfs(position[id], before), soups.lfs(position[id], after), 2);
+            if (!estimatedAt[id]) return;
+            const double coarser = soups.lfs(id, position[id], before);
+            eta[id] = relativeEstimate(coarser, soups.lfs(id, position[id], after), 2);
         });
         for (int id : touched) out.pointsEstimated += estimatedAt[std::size_t(id)];
         for (const DomainTriangle* t : flagged)

@@ -1,6 +1,7 @@
 #include "medialoop/medial/MedialAxisCache.h"
 #include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
+#include "medial/CacheFile.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -18,14 +19,7 @@ namespace {
 // focal points to a relative accuracy (NearFootBound), on by default.
 constexpr char kMagic[8] = {'M', 'L', 'A', 'X', 'I', 'S', '0', '5'};
 
-struct Fnv1a {
-    std::uint64_t h = 1469598103934665603ull;
-    void add(const void* data, std::size_t n) {
-        const auto* b = static_cast<const unsigned char*>(data);
-        for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-    }
-    template <class T> void add(const T& v) { add(&v, sizeof v); }
-};
+using cache::Fnv1a;
 
 // Field-by-field record so that padding never enters the file or the checksum.
 constexpr std::size_t kRecordBytes = 9 * 8 + 3 * 4 + 1;
@@ -94,28 +88,19 @@ std::string cacheEntryPath(const std::string& dir, const MedialAxisKey& key) {
 
 std::optional<MedialSpheres> loadCachedSpheres(const std::string& dir, const MedialAxisKey& key,
                                                std::size_t expectedFootPoints) {
-    // Only a regular file: opening a FIFO put there would block for ever, a device never end.
-    const std::string path = cacheEntryPath(dir, key);
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) return std::nullopt;
     const std::size_t header = sizeof kMagic + 8 + 8 + 8;
     const std::size_t payload = 2 * expectedFootPoints * kRecordBytes;
-    if (fs::file_size(path, ec) != header + payload + 8 || ec) return std::nullopt;  // before reading it all
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (bytes.size() != header + payload + 8) return std::nullopt;
+    // The size is checked before the file is read: a wrong one is a miss at no cost.
+    const auto entry = cache::readEntry(cacheEntryPath(dir, key), header + payload + 8);
+    if (!entry || entry->size() != header + payload) return std::nullopt;
+    const std::vector<unsigned char>& bytes = *entry;
     if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) return std::nullopt;
-    std::uint64_t storedKey, n, checksum;
+    std::uint64_t storedKey, n;
     double tau;
     std::memcpy(&storedKey, bytes.data() + 8, 8);
     std::memcpy(&n, bytes.data() + 16, 8);
     std::memcpy(&tau, bytes.data() + 24, 8);
-    std::memcpy(&checksum, bytes.data() + header + payload, 8);
     if (storedKey != key.hash() || n != expectedFootPoints) return std::nullopt;
-    Fnv1a f;
-    f.add(bytes.data(), header + payload);
-    if (f.h != checksum) return std::nullopt;
     MedialSpheres s;
     s.tauMesh = tau;
     s.inner.resize(n);
@@ -152,11 +137,8 @@ bool plausibleSpheres(const MedialSpheres& spheres, const Tessellation& foot, co
 }
 
 void storeCachedSpheres(const std::string& dir, const MedialAxisKey& key, const MedialSpheres& s) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    removeStaleTemporaries(dir);  // entries a killed run was writing
     const std::uint64_t k = key.hash(), n = s.inner.size();
-    std::vector<unsigned char> bytes(sizeof kMagic + 24 + 2 * n * kRecordBytes + 8);
+    std::vector<unsigned char> bytes(sizeof kMagic + 24 + 2 * n * kRecordBytes);
     std::memcpy(bytes.data(), kMagic, sizeof kMagic);
     std::memcpy(bytes.data() + 8, &k, 8);
     std::memcpy(bytes.data() + 16, &n, 8);
@@ -164,18 +146,7 @@ void storeCachedSpheres(const std::string& dir, const MedialAxisKey& key, const 
     unsigned char* p = bytes.data() + 32;
     for (const auto& m : s.inner) pack(m, p), p += kRecordBytes;
     for (const auto& m : s.outer) pack(m, p), p += kRecordBytes;
-    Fnv1a f;
-    f.add(bytes.data(), bytes.size() - 8);
-    std::memcpy(p, &f.h, 8);
-    // The cache is an optimisation: failing to write it is not an error.
-    try {
-        writeFileAtomically(cacheEntryPath(dir, key), [&](const std::string& tmp) {
-            std::ofstream out(tmp, std::ios::binary);
-            out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-            return bool(out.flush());
-        });
-    } catch (const InputError&) {
-    }
+    cache::writeEntry(cacheEntryPath(dir, key), std::move(bytes));
 }
 
 }  // namespace medialoop

@@ -5,6 +5,7 @@
 #include "medialoop/sampling/EpsSizeEstimate.h"
 #include "medialoop/base/Errors.h"
 #include "medialoop/medial/MedialAxisCache.h"
+#include "medialoop/medial/LfsRefinementCache.h"
 #include "medialoop/surface/PatchBvh.h"
 #include "medialoop/surface/SingularGrading.h"
 #include "medialoop/medial/PointBaselines.h"
@@ -177,17 +178,27 @@ std::shared_ptr<const PipelineResult> runPipeline(
             else
                 timed("ma soups", [&] { res->axis = std::make_shared<MedialAxis>(buildMedialAxis(*res->foot, *res->spheres)); });
             if (lfsErrorEstimated(params)) {
-                if (!res->bvh)
-                    timed("patch bvh", [&] { res->bvh = std::make_shared<PatchBvh>(*res->surface, params.startLevel, progress, cancel); });
-                timed("lfs refinement", [&] {
-                    auto axis = std::make_shared<MedialAxis>(*res->axis);
-                    LfsRefinementOptions o;
-                    o.target = params.lfsErrorTarget;
-                    o.spheres = medialSphereOptions(params);
-                    res->lfsRefinement = std::make_shared<const LfsRefinement>(
-                        refineLfs(*res->surface, *res->bvh, *res->foot, *res->spheres, *axis, o, progress, cancel));
-                    res->axis = std::move(axis);
-                });
+                LfsRefinementOptions o;
+                o.target = params.lfsErrorTarget;
+                o.spheres = medialSphereOptions(params);
+                std::optional<RefinedAxis> cached;
+                if (cacheable)
+                    cached = loadCachedRefinement(dir, key, o, *res->axis, res->surface->numPatches(), res->surface->diameter());
+                if (cached) {
+                    res->axis = std::make_shared<MedialAxis>(std::move(cached->axis));
+                    res->lfsRefinement = std::make_shared<const LfsRefinement>(std::move(cached->refinement));
+                } else {
+                    if (!res->bvh)
+                        timed("patch bvh", [&] { res->bvh = std::make_shared<PatchBvh>(*res->surface, params.startLevel, progress, cancel); });
+                    timed("lfs refinement", [&] {
+                        RefinedAxis refined{*res->axis, {}};
+                        refined.refinement =
+                            refineLfs(*res->surface, *res->bvh, *res->foot, *res->spheres, refined.axis, o, progress, cancel);
+                        if (cacheable) storeCachedRefinement(dir, key, o, refined);
+                        res->axis = std::make_shared<MedialAxis>(std::move(refined.axis));
+                        res->lfsRefinement = std::make_shared<const LfsRefinement>(std::move(refined.refinement));
+                    });
+                }
             }
             if (params.needPatchBvh && !res->bvh)
                 timed("patch bvh", [&] { res->bvh = std::make_shared<PatchBvh>(*res->surface, params.startLevel, progress, cancel); });
