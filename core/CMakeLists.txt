@@ -31,7 +31,9 @@ medialoop_layer(mesh
   PUBLIC medialoop_base PRIVATE OpenSubdiv::osdCPU CGAL::CGAL)
 # Eigen's fixed-size quadrics trip GCC 12's -Wmaybe-uninitialized inside CGAL's
 # Garland-Heckbert policies (a false positive in library templates instantiated here).
-set_source_files_properties(src/mesh/Decimation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang has no such warning (and warns of the option)
+  set_source_files_properties(src/mesh/Decimation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 
 medialoop_layer(surface
   SOURCES src/surface/LimitSurface.cpp src/surface/BfrEvaluator.cpp src/surface/ExactLoopEvaluator.cpp src/surface/Tessellation.cpp

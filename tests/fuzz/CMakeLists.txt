@@ -3,6 +3,7 @@
 # are in tests/data/fuzz/<target>/.
 #   fuzz_off fuzz_obj fuzz_ply fuzz_stl   loadControlMesh on a file of that format
 #   fuzz_cache                            loadCachedSpheres on a cache entry
+#   fuzz_refine                           loadCachedRefinement on a refinement cache entry
 #   fuzz_camera                           explorer::Camera::load (JSON)
 #   fuzz_batch                            explorer::parseBatchJobs (the --batch job list, JSON)
 #   fuzz_candidate                        evaluate's candidate mesh: read, scale check, distances
@@ -22,6 +23,7 @@ foreach(format off obj ply stl)
   medialoop_fuzz_target(fuzz_${format} LIBS medialoop_mesh)
 endforeach()
 medialoop_fuzz_target(fuzz_cache LIBS medialoop_medial)
+medialoop_fuzz_target(fuzz_refine LIBS medialoop_medial)
 # Camera.cpp from the explorer, compiled here as it is (it needs no GL).
 medialoop_fuzz_target(fuzz_camera
   SOURCES ${PROJECT_SOURCE_DIR}/app/explorer/Camera.cpp ${PROJECT_SOURCE_DIR}/app/common/UntrustedJson.cpp

@@ -54,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (size >= kHeaderBytes + 8) {
         const std::uint64_t k = key.hash(), n = expected;
         bytes.resize(kHeaderBytes + 2 * n * kRecordBytes + 8);
-        std::memcpy(bytes.data(), "MLAXIS02", 8);
+        std::memcpy(bytes.data(), "MLAXIS05", 8);  // MedialAxisCache.cpp kMagic
         std::memcpy(bytes.data() + 8, &k, 8);
         std::memcpy(bytes.data() + 16, &n, 8);
         const std::uint64_t sum = fnv1a(bytes.data(), bytes.size() - 8);
