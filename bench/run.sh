@@ -8,6 +8,8 @@
 # peak memory, time per stage), the 1-vs-2-thread byte comparison of their outputs and the
 # emptiness check against a level-8 tessellation (axis --check-emptiness). The
 # meshes come from scripts/setup.sh (<build>/cgal-data/meshes).
+# STUDY=1 (or STUDY=only) adds issue 27's study figure: `study compare --levels 2,4` on the
+# first mesh, cold (no cache) and warm (spheres and lfs refinement cached), wall and user time.
 # CURVE=1 (or CURVE=only) adds the cost per foot point from l = 4 to l = 32 (see curve below),
 # each level also with the built-in Voronoi-pole baseline (axis --method poles) on the same points.
 set -euo pipefail
@@ -63,9 +65,21 @@ curve() {
       "$pwall" "$puser" "$(python3 -c "print($pkb/1024)")" "$(python3 -c "print($user/max($puser,1e-3))")"
   done
 }
+study() {
+  local mesh=${MESHES[0]}
+  for run in cold warm; do
+    local cache=(--cache-dir "$TMP/study-cache"); [ "$run" = cold ] && cache=(--no-cache)
+    [ "$run" = warm ] && "$BIN" -q study compare "$mesh" --levels 2,4 --cache-dir "$TMP/study-cache" -o "$TMP/study-fill"
+    /usr/bin/time -f "%e %U %M" -o "$TMP/time" "$BIN" -q study compare "$mesh" --levels 2,4 "${cache[@]}" -o "$TMP/study-$run"
+    read -r wall user kb < "$TMP/time"
+    printf "study compare %s --levels 2,4 (%s): %6.2f s wall, %6.2f s user, peak %5.0f MiB\n" \
+      "$(basename "$mesh")" "$run" "$wall" "$user" "$(python3 -c "print($kb/1024)")"
+  done
+}
 [ -n "${LARGE:-}" ] && large
 [ -n "${CURVE:-}" ] && curve
-[ "${LARGE:-}" = only ] || [ "${CURVE:-}" = only ] && exit 0
+[ -n "${STUDY:-}" ] && study
+[ "${LARGE:-}" = only ] || [ "${CURVE:-}" = only ] || [ "${STUDY:-}" = only ] && exit 0
 
 for mesh in "${MESHES[@]}"; do
   echo "== $mesh"
