@@ -27,7 +27,7 @@ const std::set<std::string> kFields = {
     "name", "mesh", "layers", "camera", "yaw_deg", "pitch_deg", "zoom", "size", "turntable", "msaa",
     "transparent", "ui", "opacity", "clip", "overlay", "pick_vertex", "focus_vertex", "level",
     "display_level", "approx_level", "singular_rings", "eps", "evaluator", "criterion", "method",
-    "compare_with", "side_by_side", "frame_pick", "balls", "readout"};
+    "compare_with", "side_by_side", "frame_pick", "balls", "readout", "legend", "balls_b"};
 
 struct BadField : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -139,6 +139,8 @@ void readJob(const json& e, const std::string& baseDir, BatchJob& job) {
     if (e.contains("frame_pick")) job.framePick = boolField(e, "frame_pick");
     if (e.contains("balls")) job.balls = intField(e, "balls", 1, 1 << 20);
     if (e.contains("readout")) job.readout = boolField(e, "readout");
+    if (e.contains("legend")) job.legend = boolField(e, "legend");
+    if (e.contains("balls_b")) job.ballsB = intField(e, "balls_b", 1, 1 << 20);
 }
 
 }  // namespace

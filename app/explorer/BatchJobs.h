@@ -38,6 +38,8 @@ struct BatchJob {
     bool sideBySide = false, framePick = false;
     int balls = 0;         // the balls layer's count (--balls), 0: its default
     bool readout = false;  // --readout
+    bool legend = false;   // --legend: the layers' legends in the picture
+    int ballsB = 0;        // --balls-b: side by side, B's ball count (0: as A's)
     std::string error;  // non-empty: the entry is bad; reported and skipped
 };
 

@@ -39,6 +39,9 @@ add_library(medialoop_explorer_lib STATIC
   DataDirs.cpp
   Colormap.cpp
   ColourBar.cpp
+  LegendOverlay.cpp
+  EvTable.cpp
+  InputQueue.cpp
   ShaderProgram.cpp
   GpuMesh.cpp
   ComparisonSpec.cpp

@@ -1,5 +1,6 @@
 #include "Explorer.h"
 
+#include "LegendOverlay.h"
 #include "OutputNames.h"
 #include "PanelText.h"
 #include "Screenshot.h"
@@ -22,6 +23,8 @@ namespace fs = std::filesystem;
 
 Explorer::Explorer(ExplorerOptions options) : opt(std::move(options)) {
     scene.setSlice(&slice);
+    sceneB.setRunB(true);
+    if (opt.ballsB > 0) opt.linkRuns = false;
     std::snprintf(meshPathBuf, sizeof meshPathBuf, "%s", opt.meshPath.c_str());
     scanAssets();
 }
@@ -61,7 +64,26 @@ bool Explorer::parametersStale() const {
     return !sameRun(edited, shownParams);
 }
 
+void Explorer::noteComparisonWish() {
+    const bool wish = scene.wantsComparison();
+    if (wish && !sceneWantedComparison_) opt.compare = true;  // lfs A - B just chosen: run B
+    sceneWantedComparison_ = wish;
+}
+
+std::shared_ptr<const PipelineResult> Explorer::pairedComparison() const {
+    if (!comparisonWanted() || !shown || !shownComparison) return nullptr;
+    return sameRun(shownComparison->params, comparisonParams(shown->params)) ? shownComparison : nullptr;
+}
+
+std::string Explorer::comparisonWhy() const {
+    if (!comparisonWanted()) return "comparison run B is off (tick it under Mesh and pipeline)";
+    if (comparison.busy() || (shown && !shown->finished)) return "comparison run B: running...";
+    if (shownComparison && !shownComparison->error.empty()) return "comparison run B failed: " + shownComparison->error;
+    return "no comparison run of these parameters yet";
+}
+
 void Explorer::tick() {
+    noteComparisonWish();
     const auto now = AutoRun::Clock::now();
     const PipelineParams edited = editedParams();
     autoRun.observe(edited, now);
@@ -92,6 +114,7 @@ bool Explorer::animating() const {
 }
 
 void Explorer::runPipeline(bool synchronous) {
+    noteComparisonWish();
     opt.meshPath = meshPathBuf;
     opt.params.meshPath = opt.meshPath;
     opt.params.displayLevel = opt.displayLevel;
@@ -124,10 +147,19 @@ void Explorer::startComparison(const PipelineParams& params, bool synchronous) {
 }
 
 void Explorer::ensureComparison() {
-    if (!comparisonWanted() || !shown || !shown->mesh || !shown->error.empty()) return;
-    const PipelineParams p = comparisonParams(shown->params);
+    if (!comparisonWanted()) {
+        // Unticked: B stops, and nothing of it stays on screen (syncWithModel).
+        if (comparison.busy()) comparison.cancel();
+        requestedComparison.reset();
+        return;
+    }
+    if (!shown || !shown->mesh || !shown->error.empty()) return;
+    // The comparison of what A runs now, not of the older result still shown while A computes
+    // (that restarted B with the old parameters, then again with the new ones).
+    const PipelineParams& a = model.busy() && requested ? *requested : shown->params;
+    const PipelineParams p = comparisonParams(a);
     if (requestedComparison && sameRun(*requestedComparison, p)) return;
-    startComparison(shown->params, false);  // under the thread limit model.setThreads() set
+    startComparison(a, false);  // under the thread limit model.setThreads() set
 }
 
 void Explorer::setDisplayLevel(int level) {
@@ -144,11 +176,16 @@ void Explorer::setDisplayLevel(int level) {
 
 bool Explorer::syncWithModel() {
     const std::uint64_t g = model.generation(), gc = comparison.generation();
-    if (g == shownGeneration && gc == shownComparisonGeneration) return false;
+    const bool wanted = comparisonWanted();
+    if (g == shownGeneration && gc == shownComparisonGeneration && wanted == lastWanted_) {
+        syncSceneB();  // side by side ticked after the runs
+        return false;
+    }
     auto r = model.result();
     shownGeneration = g;
     shownComparisonGeneration = gc;
-    shownComparison = comparison.result();
+    lastWanted_ = wanted;
+    shownComparison = wanted ? comparison.result() : nullptr;
     if (!r) return false;
     // Layers rebuild only the parts whose inputs changed (each stage publishes a snapshot).
     // A run with another evaluator or approx level loads the same mesh again: the camera stays
@@ -157,12 +194,11 @@ bool Explorer::syncWithModel() {
                          (shown->mesh != r->mesh && (shown->mesh->mesh.points != r->mesh->mesh.points ||
                                                      shown->mesh->mesh.faces != r->mesh->mesh.faces));
     shown = r;
-    scene.rebuild(*r, shownComparison);
-    // B's half shows B's own layers; its lfs-diff is B against A.
-    if (opt.sideBySide && shownComparison && shownComparison->mesh) {
-        sceneB.rebuild(*shownComparison, r);
-        syncPickToB();
-    }
+    const auto paired = pairedComparison();
+    scene.comparisonWhy = paired ? std::string() : comparisonWhy();
+    scene.rebuild(r, paired);
+    lastPaired_ = paired.get();
+    syncSceneB();
     if (scene.hasGeometry && (newMesh || !framedOnce)) {
         if (!opt.cameraFromFile || framedOnce) camera.frame(scene.lo, scene.hi);
         else camera.sceneRadius = 0.5f * scene.size();
@@ -171,15 +207,33 @@ bool Explorer::syncWithModel() {
     return true;
 }
 
+void Explorer::syncSceneB() {
+    if (!opt.sideBySide || !shown) return;
+    const auto paired = pairedComparison();
+    if (!paired || !paired->mesh) return;
+    if (sceneB.result() == paired.get() && sceneB.rebuiltWith() == shown.get()) return;
+    const bool first = !sceneB.result();
+    // A new B scene starts with A's choices (then its own, unless the runs are linked).
+    if (first || opt.linkRuns) sceneB.copyChoicesFrom(scene);
+    if (first && opt.ballsB > 0)
+        if (Layer* balls = sceneB.find("balls")) balls->setCount(opt.ballsB);
+    sceneB.rebuild(paired, shown);
+    syncPickToB();
+}
+
 void Explorer::renderScene(int w, int h) {
     const auto t0 = std::chrono::steady_clock::now();
     // The slice-3d layer draws the slice view's section, also with the 2D window closed.
     const Layer* slice3d = scene.find("slice-3d");
     if (slice3d && slice3d->visible && shown && shown->mesh)
         slice.update(*shown, slicePlane(), scene.pickedVertex(), sliceStyle());
+    syncSceneB();
     if (splitView()) {
-        // One camera, the same layers, colourings and colour ranges: only the run differs.
-        sceneB.copySettingsFrom(scene);
+        // One camera and the colour ranges are shared; each scene keeps its own state (its
+        // run's approx level, caps, lfs, pick, ball count). Linked, the panel's choices made
+        // in A's scene are B's too.
+        if (opt.linkRuns) sceneB.copyChoicesFrom(scene);
+        sceneB.shareRangesFrom(scene);
         const int mid = splitX(w, h);
         renderer.render(scene, camera, sceneX(w), mid, h, settings);
         renderer.render(sceneB, camera, mid, sceneRight(w, h), h, settings, false);
@@ -318,6 +372,16 @@ void Explorer::drawViewLabels(int w, int h) {
     dl->AddLine(ImVec2(float(mid) + 0.5f, 0), ImVec2(float(mid) + 0.5f, float(h)), IM_COL32(90, 90, 90, 255), 1.0f);
 }
 
+void Explorer::drawLegend(int w, int h) {
+    if (!legend) return;
+    std::vector<Legend> all = scene.legends();
+    if (splitView()) appendUnique(all, sceneB.legends());
+    // Under the side-by-side labels.
+    const float top = splitView() ? ImGui::GetTextLineHeight() + 12.0f : 0.0f;
+    drawLegendOverlay(all, float(sceneX(w)), float(sceneRight(w, h)), top);
+    (void)h;
+}
+
 void Explorer::drawReadout(int w, int h) {
     if (!readout) return;
     std::string text;
@@ -429,6 +493,36 @@ void Explorer::onMouseButton(int button, bool down, float x, float y, bool shift
     dragging_[button] = down;
     lastX_ = x;
     lastY_ = y;
+}
+
+void Explorer::handleInput(const InputEvent& e, bool uiMouse, bool uiKeys, float sx, float sy, int fw, int fh) {
+    const bool shift = (e.mods & GLFW_MOD_SHIFT) != 0;
+    switch (e.kind) {
+        case InputEvent::Kind::MouseButton: {
+            if (e.code < 0 || e.code > 2) break;
+            if (e.down) {
+                if (uiMouse) break;  // a press on the panel is ImGui's
+                scenePress_[e.code] = true;
+                if (e.code == 0) pressX_ = e.x, pressY_ = e.y;
+                onMouseButton(e.code, true, float(e.x), float(e.y), shift);
+                break;
+            }
+            // A left click without drag picks a foot point.
+            if (e.code == 0 && scenePress_[0] && std::abs(e.x - pressX_) + std::abs(e.y - pressY_) < 3.0)
+                pickAt(float(e.x) * sx, float(e.y) * sy, fw, fh);
+            scenePress_[e.code] = false;
+            onMouseButton(e.code, false, float(e.x), float(e.y), shift);
+            break;
+        }
+        case InputEvent::Kind::CursorPos: onCursor(float(e.x), float(e.y), int(float(fh) / std::max(sy, 1e-6f))); break;
+        case InputEvent::Kind::Scroll:
+            if (!uiMouse) onScroll(float(e.y));
+            break;
+        case InputEvent::Kind::Key:
+            if (e.down && !uiKeys) onKey(e.code, (e.mods & GLFW_MOD_CONTROL) != 0);
+            break;
+        case InputEvent::Kind::Char: break;  // ImGui's only
+    }
 }
 
 void Explorer::onCursor(float x, float y, int viewportH) {

@@ -5,6 +5,7 @@
 #include "ComparisonSpec.h"
 #include "DataDirs.h"
 #include "FrameTimes.h"
+#include "InputQueue.h"
 #include "Model.h"
 #include "RunParameters.h"
 #include "Renderer.h"
@@ -49,6 +50,12 @@ struct ExplorerOptions {
     // The 3D view split in two: A (the shown run) left, B right, one camera, the same layers
     // and colour ranges, each half labelled with its run's parameters.
     bool sideBySide = false;
+    // Side by side: B's ball count when it is to differ from A's (--balls-b; 0: as A's). Sets
+    // linkRuns off.
+    int ballsB = 0;
+    // Side by side: the panel's edits (visibility, colourings, counts) apply to both runs'
+    // scenes; off: to the run chosen in the panel only (Explorer::panelEditsB).
+    bool linkRuns = true;
 };
 
 class Explorer {
@@ -60,9 +67,15 @@ public:
     // Starts the pipeline on the current options (background in the window), and the
     // comparison run when it is wanted.
     void runPipeline(bool synchronous);
-    bool comparisonWanted() const {
-        return opt.compare || opt.sideBySide || !opt.compareWith.empty() || scene.wantsComparison();
-    }
+    // The comparison checkbox (or side by side) is on. A layer that shows the comparison
+    // (lfs-diff) ticks it when it is switched on (noteComparisonWish), but never runs B with
+    // the box unticked.
+    bool comparisonWanted() const { return opt.compare || opt.sideBySide; }
+    void noteComparisonWish();
+    // The comparison result that belongs to the shown run: B's parameters are exactly
+    // comparisonParams(A's) (not an older B of other parameters, which a level change left
+    // paired with the new A and flipped the difference's labels); null otherwise or when off.
+    std::shared_ptr<const medialoop::PipelineResult> pairedComparison() const;
     // Starts the comparison run of the shown result if it is wanted and not yet run for it
     // (a layer switched to the difference map after the run); window mode, once a frame.
     void ensureComparison();
@@ -76,7 +89,16 @@ public:
         return explorer::comparisonParams(params, opt.compareWith, opt.sideBySide);
     }
     // Side by side and B has geometry to show: the 3D view is split.
-    bool splitView() const { return opt.sideBySide && sceneB.hasGeometry && scene.comparison(); }
+    bool splitView() const {
+        return opt.sideBySide && sceneB.hasGeometry && scene.comparison() && sceneB.result() == scene.comparison() &&
+               sceneB.rebuiltWith() == shown.get();
+    }
+    // Side by side: B's scene rebuilt from the paired comparison run whenever it or A changed,
+    // also when side by side is ticked after both runs finished (B showed an old run's state).
+    void syncSceneB();
+    // The scene the panel's layer rows edit: B's when side by side, unlinked and B chosen.
+    Scene& editedScene() { return splitView() && !opt.linkRuns && panelEditsB ? sceneB : scene; }
+    bool panelEditsB = false;
     // Display tessellation level: recomputed (with its lfs) by the worker from the shown
     // result's parameters.
     void setDisplayLevel(int level);
@@ -107,6 +129,13 @@ public:
     // draw list, also without the panel).
     bool readout = false;
     void drawReadout(int w, int h);
+    // Legends of the visible layers (colour bars with units, marker swatches) drawn in the 3D
+    // view, top right (LegendOverlay.h), with or without the panel: on in the window, --legend
+    // or the batch key "legend" headless.
+    bool legend = false;
+    void drawLegend(int w, int h);
+    // Some ImGui drawing besides the panel: the frame needs an ImGui pass.
+    bool needsImGui() const { return showUi || slice.open || splitView() || readout || legend; }
     static constexpr int kPanelWidth = 366;
     void drawPanel(int w, int h);  // ImGui calls; Panel.cpp
     void comparisonControls();     // the panel's run-B rows
@@ -140,6 +169,11 @@ public:
     void onScroll(float dy);
     void onKey(int key, bool ctrl);
     bool wantsScreenshot = false;
+    // One queued event (InputQueue.h), in window coordinates: UI_MOUSE / UI_KEYS, the ImGui
+    // frame of these events wants the mouse / keyboard (a press over the panel, typing in a
+    // field). A left press and release less than 3 pixels apart in the 3D view pick; SX, SY scale
+    // window to framebuffer pixels, FW x FH the framebuffer.
+    void handleInput(const InputEvent& e, bool uiMouse, bool uiKeys, float sx, float sy, int fw, int fh);
 
     // Frame timing.
     // WORK_MS: the frame's time on the main thread, without the wait for events.
@@ -175,9 +209,15 @@ public:
 
 private:
     bool dragging_[3] = {false, false, false};
+    bool scenePress_[3] = {false, false, false};  // the press of this button went to the 3D view
+    double pressX_ = 0, pressY_ = 0;               // where the left button went down
     float lastX_ = 0, lastY_ = 0;
     FrameTimes frames_;
     void startComparison(const medialoop::PipelineParams& params, bool synchronous);
+    std::string comparisonWhy() const;
+    bool sceneWantedComparison_ = false;
+    const medialoop::PipelineResult* lastPaired_ = nullptr;
+    bool lastWanted_ = false;
 };
 
 }  // namespace explorer

@@ -22,7 +22,7 @@ using Clock = std::chrono::steady_clock;
 
 void drawHeadlessFrames(Explorer& app, int w, int h, bool ui) {
     app.showUi = ui;
-    const bool imgui = ui || app.slice.open || app.splitView() || app.readout;
+    const bool imgui = app.needsImGui();
     const int frames = imgui ? 3 : 1;
     for (int f = 0; f < frames; ++f) {
         const auto frameStart = Clock::now();
@@ -33,6 +33,7 @@ void drawHeadlessFrames(Explorer& app, int w, int h, bool ui) {
             app.drawSliceView(w, h);
             app.drawViewLabels(w, h);
             app.drawReadout(w, h);
+            app.drawLegend(w, h);
             imguiRender();
         }
         glFinish();
@@ -76,6 +77,7 @@ ExplorerOptions jobOptions(const BatchJob& job, const ExplorerOptions& base) {
     if (job.method) opt.params.method = medialoop::parseMedialMethod(*job.method);
     if (job.compareWith) opt.compareWith = parseComparisonSpec(*job.compareWith);
     if (job.sideBySide) opt.sideBySide = true;
+    if (job.ballsB > 0) opt.ballsB = job.ballsB;
     if (!opt.compareWith.empty() || opt.sideBySide) opt.compare = true;
     opt.cameraFromFile = !job.cameraFile.empty() || !job.cameraJson.empty();
     if (!job.cameraFile.empty()) opt.cameraPath = job.cameraFile;
@@ -130,6 +132,7 @@ JobOutcome renderJob(const BatchJob& job, const BatchOptions& o, const std::stri
     if (job.framePick && !app.framePick()) throw InputError("frame_pick needs a pick (pick_vertex)");
     if (job.balls > 0) app.scene.find("balls")->setCount(job.balls);
     app.readout = job.readout;
+    app.legend = job.legend;
     if (job.yawDeg) app.camera.yaw = float(*job.yawDeg * M_PI / 180.0);
     if (job.pitchDeg) app.camera.pitch = float(*job.pitchDeg * M_PI / 180.0);
     app.camera.distance /= job.zoom;
@@ -139,7 +142,8 @@ JobOutcome renderJob(const BatchJob& job, const BatchOptions& o, const std::stri
     OffscreenTarget target(w, h, job.msaa.value_or(o.msaa));
     out.samples = target.samples();
     app.settings.backgroundAlpha = transparent ? 0.0f : 1.0f;
-    const bool imgui = job.ui || app.slice.open || app.splitView() || app.readout;
+    app.showUi = job.ui;
+    const bool imgui = app.needsImGui();
     if (imgui) imguiInit(nullptr);
     const float yaw0 = app.camera.yaw;
     const int frames = std::max(job.turntable, 1);

@@ -64,13 +64,31 @@ void lfsAccuracyControls(PipelineParams& p) {
 // Run B: which parameter it changes (one here; --compare-with takes several), and the split
 // view. The comparison reruns by itself (ensureComparison) when the spec changes.
 void Explorer::comparisonControls() {
-    ImGui::Checkbox("comparison run B", &opt.compare);
+    // One truth for both boxes: unticking B also ends the split view, side by side needs B.
+    bool compare = comparisonWanted();
+    if (ImGui::Checkbox("comparison run B", &compare)) {
+        opt.compare = compare;
+        if (!compare) opt.sideBySide = false;
+    }
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("a second run of the shown parameters with one changed: the EV panel's starred radii, "
                           "the lfs A - B map and the side-by-side view");
     ImGui::SameLine();
-    ImGui::Checkbox("side by side", &opt.sideBySide);
+    if (ImGui::Checkbox("side by side", &opt.sideBySide) && opt.sideBySide) opt.compare = true;
     if (!comparisonWanted()) return;
+    if (opt.sideBySide) {
+        // Each run has its own scene; the layer rows below edit both, or one of them.
+        int target = opt.linkRuns ? 0 : panelEditsB ? 2 : 1;
+        ImGui::TextUnformatted("layer rows edit:");
+        ImGui::SameLine();
+        ImGui::RadioButton("A and B", &target, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("A", &target, 1);
+        ImGui::SameLine();
+        ImGui::RadioButton("B", &target, 2);
+        opt.linkRuns = target == 0;
+        panelEditsB = target == 2;
+    }
     ComparisonSpec& c = opt.compareWith;
     const char* keys[] = {"other evaluator", "level l", "approx level", "method", "eps"};
     int key = c.level ? 1 : c.approxLevel ? 2 : c.method ? 3 : c.eps ? 4 : 0;
@@ -229,16 +247,18 @@ void Explorer::drawPanel(int w, int h) {
 
     // --- layers: the registry's list, then each layer's settings ----------------------
     PanelContext ctx;
-    ctx.shown = shown.get();
-    ctx.comparison = scene.comparison();
+    Scene& edited = editedScene();
+    const bool editsB = &edited == &sceneB;
+    ctx.shown = editsB ? sceneB.result() : shown.get();
+    ctx.comparison = edited.comparison();
     ctx.focusVertex = [this](int v) { focusVertex(v); };
     ctx.framePick = [this] { framePick(); };
     ctx.hideTimings = opt.hideTimings;
     ctx.displayLevel = opt.displayLevel;
     ctx.setDisplayLevel = [this](int level) { setDisplayLevel(level); };
-    if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::CollapsingHeader(editsB ? "Layers of run B###Layers" : "Layers###Layers", ImGuiTreeNodeFlags_DefaultOpen)) {
         int i = 0;
-        for (const auto& layer : scene.layers()) {
+        for (const auto& layer : edited.layers()) {
             Layer& l = *layer;
             ImGui::PushID(i++);
             if (!l.available) ImGui::PushStyleVar(ImGuiStyleVar_Alpha, 0.5f);
@@ -254,7 +274,7 @@ void Explorer::drawPanel(int w, int h) {
             l.panelRow(ctx);
             ImGui::PopID();
         }
-        for (const auto& l : scene.layers()) l->panelSettings(ctx);
+        for (const auto& l : edited.layers()) l->panelSettings(ctx);
         ImGui::Checkbox("clipping plane", &settings.clip.enabled);
         ImGui::SameLine();  // the slice view's toggle on the same row: the panel below keeps its place
         slice.panelToggle();
@@ -277,7 +297,7 @@ void Explorer::drawPanel(int w, int h) {
     }
 
     // --- the layers' own sections (picked medial spheres) ------------------------------
-    for (const auto& l : scene.layers()) l->panelSection(ctx);
+    for (const auto& l : edited.layers()) l->panelSection(ctx);
 
     // --- statistics ---------------------------------------------------------------------
     if (ImGui::CollapsingHeader("Statistics")) {
@@ -303,6 +323,11 @@ void Explorer::drawPanel(int w, int h) {
         if (ImGui::Button("Export OBJ")) exportObj();
         ImGui::SameLine();
         if (ImGui::Button("Screenshot (P)")) wantsScreenshot = true;
+        ImGui::SameLine();
+        ImGui::Checkbox("legend in view", &legend);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("the colour bars (with units) and marker legends of the shown layers in the 3D view, "
+                              "also with the panel hidden (U) and in screenshots");
         ImGui::TextDisabled("drag: orbit, right/middle: pan, wheel: zoom");
         ImGui::TextDisabled("F frame, R reset, arrows orbit, U hide panel");
         if (!status.empty()) textWrapped(status, statusIsError ? &kErrorColour : &kNoteColour);

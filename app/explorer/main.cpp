@@ -17,6 +17,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_impl_glfw.h>
 
 #include <algorithm>
 #include <chrono>
@@ -44,50 +45,47 @@ void parseSize(const std::string& s, int& w, int& h) {
 }
 
 
-Explorer* g_app = nullptr;
+// The window's input: the callbacks only queue it (InputQueue.h); the loop hands one frame's
+// events to ImGui and the explorer, so that none is lost however slow a frame is.
+InputQueue g_input;
 // Set by every input callback: the window draws a few frames after input, none when idle.
 bool g_inputSeen = true;
 
 void cbAnyInput(GLFWwindow*) { g_inputSeen = true; }
 void cbWindowSize(GLFWwindow*, int, int) { g_inputSeen = true; }
-void cbChar(GLFWwindow*, unsigned int) { g_inputSeen = true; }
-void cbFocus(GLFWwindow*, int) { g_inputSeen = true; }
+void cbChar(GLFWwindow*, unsigned int c) {
+    g_inputSeen = true;
+    g_input.character(c);
+}
+void cbFocus(GLFWwindow* w, int focused) {
+    g_inputSeen = true;
+    ImGui_ImplGlfw_WindowFocusCallback(w, focused);  // the backend installed no callbacks
+}
+void cbCursorEnter(GLFWwindow* w, int entered) {
+    g_inputSeen = true;
+    ImGui_ImplGlfw_CursorEnterCallback(w, entered);
+}
 
 void cbMouseButton(GLFWwindow* w, int button, int action, int mods) {
     double x, y;
-    glfwGetCursorPos(w, &x, &y);
-    const bool down = action == GLFW_PRESS;
+    glfwGetCursorPos(w, &x, &y);  // used only before the first cursor event
     g_inputSeen = true;
-    if (down && ImGui::GetIO().WantCaptureMouse) return;
-    // A left click without drag picks a foot point.
-    static double downX = 0, downY = 0;
-    if (button == GLFW_MOUSE_BUTTON_LEFT && down) downX = x, downY = y;
-    if (button == GLFW_MOUSE_BUTTON_LEFT && !down && std::abs(x - downX) + std::abs(y - downY) < 3.0) {
-        int ww, wh, fw, fh;
-        glfwGetWindowSize(w, &ww, &wh);
-        glfwGetFramebufferSize(w, &fw, &fh);
-        g_app->pickAt(float(x) * float(fw) / float(ww), float(y) * float(fh) / float(wh), fw, fh);
-    }
-    g_app->onMouseButton(button, down, float(x), float(y), (mods & GLFW_MOD_SHIFT) != 0);
+    g_input.mouseButton(button, action == GLFW_PRESS, mods, x, y);
 }
 
-void cbCursor(GLFWwindow* w, double x, double y) {
+void cbCursor(GLFWwindow*, double x, double y) {
     g_inputSeen = true;
-    int ww, wh;
-    glfwGetWindowSize(w, &ww, &wh);
-    g_app->onCursor(float(x), float(y), wh);
+    g_input.cursor(x, y);
 }
 
-void cbScroll(GLFWwindow*, double, double dy) {
+void cbScroll(GLFWwindow*, double dx, double dy) {
     g_inputSeen = true;
-    if (ImGui::GetIO().WantCaptureMouse) return;
-    g_app->onScroll(float(dy));
+    g_input.scroll(dx, dy);
 }
 
 void cbKey(GLFWwindow*, int key, int, int action, int mods) {
     g_inputSeen = true;
-    if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
-    g_app->onKey(key, (mods & GLFW_MOD_CONTROL) != 0);
+    g_input.key(key, action != GLFW_RELEASE, mods);
 }
 
 // One picture: the scene (and with UI the panel) into an offscreen target, multisampled with
@@ -119,7 +117,8 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
     for (const auto& l : app.scene.layers())
         if (const std::string e = l->replayError(); !e.empty()) fail(e);
     // The slice view is an ImGui window too, and the side-by-side labels ImGui text.
-    const bool imgui = ui || app.slice.open || app.splitView() || app.readout;
+    app.showUi = ui;
+    const bool imgui = app.needsImGui();
     if (imgui) imguiInit(nullptr);
     std::unique_ptr<OffscreenTarget> target;
     try {
@@ -160,18 +159,17 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
 int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, const std::string& screenshot,
               bool alwaysRedraw) {
     WindowContext win(w, h, "medialoop explorer", vsync, msaa);
-    g_app = &app;
     glfwSetMouseButtonCallback(win.window(), cbMouseButton);
     glfwSetCursorPosCallback(win.window(), cbCursor);
     glfwSetScrollCallback(win.window(), cbScroll);
     glfwSetKeyCallback(win.window(), cbKey);
     glfwSetCharCallback(win.window(), cbChar);
     glfwSetWindowFocusCallback(win.window(), cbFocus);
-    glfwSetCursorEnterCallback(win.window(), cbFocus);
+    glfwSetCursorEnterCallback(win.window(), cbCursorEnter);
     glfwSetWindowSizeCallback(win.window(), cbWindowSize);
     glfwSetFramebufferSizeCallback(win.window(), cbWindowSize);
     glfwSetWindowRefreshCallback(win.window(), cbAnyInput);
-    imguiInit(win.window());  // chains to the callbacks above
+    imguiInit(win.window());  // installs no callbacks: input comes through g_input
     app.initGl();
     if (app.opt.printFrameTimes) std::printf("medialoop-explorer: %s\n", win.glInfo().c_str());
     if (!app.opt.meshPath.empty()) app.runPipeline(false);
@@ -181,7 +179,8 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
     auto lastPrint = std::chrono::steady_clock::now();
     int frame = 0, framesWanted = kFramesAfterInput;
     while (!win.shouldClose()) {
-        const bool drawAnyway = alwaysRedraw || maxFrames > 0 || framesWanted > 0 || app.animating();
+        // Queued input left over from a slow frame is the next frames' (InputQueue::takeFrame).
+        const bool drawAnyway = alwaysRedraw || maxFrames > 0 || framesWanted > 0 || app.animating() || !g_input.empty();
         if (drawAnyway)
             glfwPollEvents();
         else
@@ -199,13 +198,26 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
             glfwWaitEvents();
             continue;
         }
+        // This frame's input, first to ImGui (its frame decides whether a press is the panel's),
+        // then to the 3D view.
+        const std::vector<InputEvent> events = g_input.takeFrame();
+        const bool imgui = app.needsImGui();
+        if (imgui) imguiNewFrame(win.window(), fw, fh, 0, &g_input.state(), &events);
+        {
+            int ww, wh;
+            glfwGetWindowSize(win.window(), &ww, &wh);
+            const float sx = ww > 0 ? float(fw) / float(ww) : 1.0f, sy = wh > 0 ? float(fh) / float(wh) : 1.0f;
+            const bool uiMouse = imgui && ImGui::GetIO().WantCaptureMouse;
+            const bool uiKeys = imgui && ImGui::GetIO().WantCaptureKeyboard;
+            for (const InputEvent& e : events) app.handleInput(e, uiMouse, uiKeys, sx, sy, fw, fh);
+        }
         app.renderScene(fw, fh);
-        if (app.showUi || app.slice.open || app.splitView() || app.readout) {
-            imguiNewFrame(win.window(), fw, fh, 0);
+        if (imgui) {
             if (app.showUi) app.drawPanel(fw, fh);
             app.drawSliceView(fw, fh);
             app.drawViewLabels(fw, fh);
             app.drawReadout(fw, fh);
+            app.drawLegend(fw, fh);
             imguiRender();
         }
         ++frame;
@@ -297,6 +309,14 @@ int main(int argc, char** argv) {
     cli.add_option("--overlay", overlay,
                    "Mesh file (OBJ, OFF, PLY, STL) to show as the overlay layer, e.g. a remesh, rates or sample "
                    "output; layer 'overlay' (with edges) or 'overlay-shaded'");
+    bool legendFlag = false;
+    cli.add_flag("--legend", legendFlag,
+                 "Headless: draw the visible layers' legends (colour bars with units, marker swatches) into the "
+                 "picture (the window shows them unless unticked in the panel)");
+    cli.add_option("--balls-b", opt.ballsB,
+                   "Side by side: run B's ball count when it is to differ from A's (--balls); the panel then edits "
+                   "one run at a time")
+        ->check(CLI::Range(1, 2000));
     bool readout = false;
     cli.add_flag("--readout", readout,
                  "Draw the picked sphere's readout (foot, patch, u, v, radii, lfs) as a text box in the 3D view");
@@ -400,6 +420,7 @@ int main(int argc, char** argv) {
             app.scene.find("eps-replay")->setReplay(epsPatch, epsStep);
         }
         app.readout = readout;
+        app.legend = legendFlag || !headless;  // the window draws them; pictures when asked
         if (!overlay.empty()) {
             // Headless, a bad file is an error like any bad input; the window opens anyway and
             // the layer's row says what is wrong with the file.

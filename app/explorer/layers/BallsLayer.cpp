@@ -28,10 +28,20 @@ public:
     using Layer::Layer;
 
     // Before a GL context exists (the command line): the mesh is built by the next build().
+    // With a context and spheres the mesh is rebuilt at once, else by the next build().
     bool setCount(int n) override {
-        count_ = std::clamp(n, 1, kMaxBalls);
+        n = std::clamp(n, 1, kMaxBalls);
+        if (n == count_ && !dirty_) return true;
+        count_ = n;
         dirty_ = true;
+        if (spheres_ && glAlive()) rebuildMesh();
         return true;
+    }
+
+    int count() const override { return count_; }
+    void copyChoices(const Layer& other) override {
+        const int n = other.count();
+        if (n > 0) setCount(n);
     }
 
     void build(const PipelineResult& r, const Scene&) override {
@@ -65,7 +75,6 @@ public:
         // Logarithmic: 1, 10, 100 and 1000 balls each get a readable stretch of the slider.
         if (ImGui::SliderInt("balls", &n, 1, kMaxBalls, "%d", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp) && n != count_) {
             setCount(n);
-            rebuildMesh();
         }
         if (spheres_)
             textWrapped(format("%d of %d ordered inner balls (converged; largest first, centres outside the "

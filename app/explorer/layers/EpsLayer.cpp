@@ -84,7 +84,8 @@ public:
 
     // One swatch per recursion depth, in the layer's colours, labelled with the depth.
     void panelRow(PanelContext&) override {
-        if (!visible || samples_ <= 0 || maxDepth_ < 0) return;
+        // Also while unticked: the rows below keep their place under the mouse.
+        if (samples_ <= 0 || maxDepth_ < 0) return;
         ImGui::PushID(this);
         int mode = zebra_ ? 1 : 0;
         const char* modes[] = {"recursion depth", "zebra (reflection lines)"};

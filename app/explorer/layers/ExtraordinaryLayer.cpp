@@ -11,6 +11,7 @@
 #include "layers/Scene.h"
 
 #include "Colormap.h"
+#include "EvTable.h"
 
 #include "medialoop/medial/MedialSpheres.h"
 #include "medialoop/medial/SphereStatistics.h"
@@ -97,6 +98,18 @@ public:
         available = !pts.empty();
     }
 
+    // The markers' colours by the valences this mesh has.
+    std::vector<Legend> legends() const override {
+        std::map<int, int> byValence;
+        for (const ExtraordinaryVertex& ev : evs_) ++byValence[ev.eigen.valence];
+        if (byValence.empty()) return {};
+        Legend l;
+        l.title = "extraordinary vertices by valence";
+        for (const auto& [n, count] : byValence)
+            l.swatches.emplace_back(valenceColor(n), "valence " + std::to_string(n) + ": " + std::to_string(count));
+        return {l};
+    }
+
     void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
         if (pass != DrawPass::Features) return;
         LineStyle s;
@@ -142,8 +155,11 @@ public:
                            here, r->params.approxLevelSmooth, there.c_str());
         legendLine();
         if (!other) ImGui::TextDisabled("in*/out*: turn on the comparison run");
+        const std::vector<EvRow> evRows = tableRows(r, other);
+        filterControls(evRows);
         const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersV |
-                                      ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollX;
+                                      ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollX |
+                                      ImGuiTableFlags_Sortable | ImGuiTableFlags_SortTristate;
         const int columns = other ? 8 : 6;
         ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(3.0f, 1.0f));
         // Up to 16 rows visible (header included), the rest scrolls (meshes have ~100 EVs).
@@ -153,18 +169,29 @@ public:
         ImGui::PopStyleVar();
         if (!table) return;
         ImGui::TableSetupScrollFreeze(0, 1);
-        ImGui::TableSetupColumn("v");
-        ImGui::TableSetupColumn("n");
-        ImGui::TableSetupColumn("curv");
-        ImGui::TableSetupColumn("alpha");
-        ImGui::TableSetupColumn("in");
-        ImGui::TableSetupColumn("out");
+        // Click a header to sort by it (again: descending, a third time: by vertex).
+        ImGui::TableSetupColumn("v", ImGuiTableColumnFlags_DefaultSort, 0.0f, ImGuiID(EvColumn::Vertex));
+        ImGui::TableSetupColumn("n", 0, 0.0f, ImGuiID(EvColumn::Valence));
+        ImGui::TableSetupColumn("curv", 0, 0.0f, ImGuiID(EvColumn::Curvature));
+        ImGui::TableSetupColumn("alpha", 0, 0.0f, ImGuiID(EvColumn::Alpha));
+        ImGui::TableSetupColumn("in", 0, 0.0f, ImGuiID(EvColumn::Inner));
+        ImGui::TableSetupColumn("out", 0, 0.0f, ImGuiID(EvColumn::Outer));
         if (other) {
-            ImGui::TableSetupColumn("in*");
-            ImGui::TableSetupColumn("out*");
+            ImGui::TableSetupColumn("in*", 0, 0.0f, ImGuiID(EvColumn::InnerB));
+            ImGui::TableSetupColumn("out*", 0, 0.0f, ImGuiID(EvColumn::OuterB));
         }
         ImGui::TableHeadersRow();
-        for (const ExtraordinaryVertex& ev : evs_) {
+        if (ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs()) {
+            if (specs->SpecsCount > 0) {
+                sort_.column = EvColumn(specs->Specs[0].ColumnUserID);
+                sort_.ascending = specs->Specs[0].SortDirection != ImGuiSortDirection_Descending;
+            } else {
+                sort_ = EvSort{};
+            }
+            specs->SpecsDirty = false;
+        }
+        for (int index : evTableOrder(evRows, filter_, sort_)) {
+            const ExtraordinaryVertex& ev = evs_[std::size_t(index)];
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             char id[16];
@@ -197,6 +224,57 @@ public:
     }
 
 private:
+    // The table's rows: every EV with both runs' radii (in D) and statuses.
+    std::vector<EvRow> tableRows(const PipelineResult* r, const PipelineResult* other) const {
+        std::vector<EvRow> rows;
+        const double D = r->mesh->stats.diameter;
+        for (const ExtraordinaryVertex& ev : evs_) {
+            EvRow row;
+            row.vertex = ev.vertex;
+            row.valence = ev.eigen.valence;
+            row.unbounded = ev.singular();
+            row.alpha = ev.eigen.alpha;
+            const MedialSphere* s[4] = {sphereAt(r, ev.vertex, true), sphereAt(r, ev.vertex, false),
+                                        sphereAt(other, ev.vertex, true), sphereAt(other, ev.vertex, false)};
+            for (int k = 0; k < 4; ++k) {
+                row.radius[k] = !s[k] ? std::nan("")
+                                : s[k]->status == SphereStatus::Unbounded ? HUGE_VAL
+                                                                          : s[k]->radius / D;
+                row.status[k] = s[k] ? int(s[k]->status) : -1;
+            }
+            rows.push_back(row);
+        }
+        return rows;
+    }
+
+    // Valence, curvature and status filters, and how many rows pass.
+    void filterControls(const std::vector<EvRow>& rows) {
+        const std::vector<int> valences = evValences(rows);
+        const std::string current = filter_.valence > 0 ? std::to_string(filter_.valence) : "all";
+        ImGui::SetNextItemWidth(70.0f);
+        if (ImGui::BeginCombo("valence##evf", current.c_str())) {
+            if (ImGui::Selectable("all", filter_.valence == 0)) filter_.valence = 0;
+            for (int n : valences)
+                if (ImGui::Selectable(std::to_string(n).c_str(), filter_.valence == n)) filter_.valence = n;
+            ImGui::EndCombo();
+        }
+        ImGui::SameLine();
+        int c = int(filter_.curvature);
+        const char* curvatures[] = {"any", "bounded", "unbounded"};
+        ImGui::SetNextItemWidth(90.0f);
+        if (ImGui::Combo("curv##evf", &c, curvatures, 3)) filter_.curvature = EvFilter::Curvature(c);
+        // The statuses worth narrowing to: focal, iteration cap, singular (SphereStatus values).
+        const int statuses[] = {-1, int(SphereStatus::Focal), int(SphereStatus::IterationCap), int(SphereStatus::Singular)};
+        const char* statusNames[] = {"any status", "focal", "iteration cap", "singular"};
+        int s = 0;
+        for (int i = 0; i < 4; ++i)
+            if (statuses[i] == filter_.status) s = i;
+        ImGui::SetNextItemWidth(110.0f);
+        if (ImGui::Combo("spheres##evf", &s, statusNames, 4)) filter_.status = statuses[s];
+        const std::size_t shown = evTableOrder(rows, filter_, EvSort{}).size();
+        if (shown != rows.size()) ImGui::TextDisabled("%zu of %zu EVs pass the filter", shown, rows.size());
+    }
+
     static void legendLine() {
         const glm::vec3 f = sphereStatusColor(int(SphereStatus::Focal)), s = sphereStatusColor(int(SphereStatus::Singular)),
                         i = sphereStatusColor(int(SphereStatus::IterationCap));
@@ -283,6 +361,8 @@ private:
     std::vector<ExtraordinaryVertex> evs_;
     int selected_ = -1;
     bool openSection_ = false;
+    EvFilter filter_;
+    EvSort sort_;
 };
 
 }  // namespace

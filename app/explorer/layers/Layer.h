@@ -5,6 +5,7 @@
 // line in the registry table (layers/Registry.cpp), which fixes the --layers keys, the
 // panel's order, the defaults and the draw order within each pass.
 #include "GpuMesh.h"
+#include "Legend.h"
 
 #include "medialoop/pipeline/Pipeline.h"
 
@@ -131,10 +132,24 @@ public:
     virtual bool playing() const { return false; }
     virtual void tick() {}
 
-    // Side by side (Scene::copySettingsFrom): take OTHER's settings, a layer of the same kind
-    // in the other half's scene, so that both halves draw alike (colourings, colour ranges);
-    // visibility, colour and opacity are copied by the scene.
-    virtual void copySettings(const Layer& /*other*/) {}
+    // A layer that shows N of something: that N, -1 if the layer has no count.
+    virtual int count() const { return -1; }
+
+    // Side by side: each run's scene owns its layers' state (what its run computed: approx
+    // level, Gregory footprint, lfs, picks, and the user's choices). Two hooks copy between the
+    // two scenes' layers of the same kind (OTHER):
+    // copyChoices: the user's choices (colouring, stripes, ball count, ...), when the panel's
+    // edits apply to both runs (Scene::copyChoicesFrom); visibility, colour and opacity are
+    // copied by the scene. Never anything computed from a run.
+    virtual void copyChoices(const Layer& /*other*/) {}
+    // shareRanges: the colour ranges only (lfs range and log, difference and curvature ranges),
+    // every frame from A to B, so that equal colours mean equal values in both halves.
+    virtual void shareRanges(const Layer& /*other*/) {}
+
+    // What the layer's colours mean, for a legend drawn in the 3D view and in pictures
+    // (LegendOverlay.h), also without the panel: a colour bar with its range and units, or
+    // marker swatches. Empty when the layer shows no mapped colour.
+    virtual std::vector<Legend> legends() const { return {}; }
 
     // --- data -----------------------------------------------------------------------
     // Called with every new snapshot, in registry order: rebuild what depends on changed

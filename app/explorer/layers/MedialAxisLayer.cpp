@@ -41,11 +41,34 @@ public:
         colouring_ = name.size() > 7 && name.compare(name.size() - 7, 7, "-radius") == 0 ? Colouring::Radius : Colouring::Status;
     }
 
-    void copySettings(const Layer& other) override {
+    void copyChoices(const Layer& other) override {
         const auto* o = dynamic_cast<const MedialAxisLayer*>(&other);
         if (!o || o->colouring_ == colouring_) return;
         colouring_ = o->colouring_;
         if (axis_) rebuild();  // the colours are the vertices'
+    }
+
+    std::vector<Legend> legends() const override {
+        Legend l;
+        if (colouring_ == Colouring::Status && vertexIsFootPoint_) {
+            l.title = std::string(name()) + " MA: sphere status";
+            const char* names[] = {"converged", "unbounded", "focal (marker)", "iteration cap", "singular (marker)"};
+            for (int i = 0; i < kSphereStatusCount; ++i) {
+                if (i == 1) continue;  // unbounded spheres have no soup vertex
+                const glm::vec3 c = i == 0 ? 0.55f * color + 0.3f : sphereStatusColor(i);
+                l.swatches.emplace_back(c, format("%s: %d", names[i], status_[std::size_t(i)]));
+            }
+            return {l};
+        }
+        if (colouring_ == Colouring::Radius && logHi_ > logLo_) {
+            l.title = std::string(name()) + " medial radius (log)";
+            l.units = "D";
+            l.map = viridis;
+            auto label = [](double lg) { return format("%.2g", std::pow(10.0, lg)); };
+            l.lo = label(logLo_), l.mid = label(0.5 * (logLo_ + logHi_)), l.hi = label(logHi_);
+            return {l};
+        }
+        return {};
     }
 
     void build(const PipelineResult& r, const Scene&) override {
@@ -98,9 +121,10 @@ public:
 
     bool hasOpacitySlider() const override { return true; }
 
+    // Also while unticked (greyed): the rows below keep their place under the mouse.
     void panelRow(PanelContext&) override {
-        if (!visible) return;
         ImGui::Indent();
+        if (!visible) ImGui::PushStyleVar(ImGuiStyleVar_Alpha, 0.5f);
         int c = int(colouring_);
         ImGui::RadioButton("plain", &c, 0);
         ImGui::SameLine();
@@ -116,14 +140,19 @@ public:
             colourBar(viridis, label(logLo_), label(0.5 * (logLo_ + logHi_)) + " D (log)", label(logHi_));
         }
         if (colouring_ == Colouring::Status) {
-            const char* names[] = {"conv", "unb", "focal", "cap", "sing"};
+            // On a line of its own under the radio buttons: after them it ran past the panel's
+            // edge ("conv f").
+            const char* names[] = {"converged", "unb", "focal", "cap", "singular"};
+            bool first = true;
             for (int i = 0; i < kSphereStatusCount; ++i) {
                 if (i == 1) continue;  // unbounded spheres have no soup vertex
-                const glm::vec3 c = sphereStatusColor(i);
-                ImGui::SameLine();
+                const glm::vec3 c = i == 0 ? 0.55f * color + 0.3f : sphereStatusColor(i);
+                if (!first) ImGui::SameLine();
+                first = false;
                 ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1.0f), "%s", names[i]);
             }
         }
+        if (!visible) ImGui::PopStyleVar();
         ImGui::Unindent();
     }
 

@@ -95,15 +95,33 @@ bool matches(const PipelineResult& r, const PipelineResult& c) {
 }
 }  // namespace
 
-void Scene::copySettingsFrom(const Scene& other) {
+void Scene::copyChoicesFrom(const Scene& other) {
     for (std::size_t i = 0; i < layers_.size() && i < other.layers_.size(); ++i) {
         Layer& l = *layers_[i];
         const Layer& o = *other.layers_[i];
         l.visible = o.visible;
         l.color = o.color;
         l.opacity = o.opacity;
-        l.copySettings(o);
+        l.copyChoices(o);
     }
+}
+
+void Scene::shareRangesFrom(const Scene& other) {
+    for (std::size_t i = 0; i < layers_.size() && i < other.layers_.size(); ++i) layers_[i]->shareRanges(*other.layers_[i]);
+}
+
+std::vector<Legend> Scene::legends() const {
+    std::vector<Legend> out;
+    for (const auto& l : layers_)
+        if (l->visible && l->available)
+            for (Legend& g : l->legends()) out.push_back(std::move(g));
+    return out;
+}
+
+void Scene::rebuild(std::shared_ptr<const PipelineResult> result, std::shared_ptr<const PipelineResult> comparison) {
+    if (!result) return;
+    result_ = std::move(result);
+    rebuild(*result_, std::move(comparison));
 }
 
 void Scene::rebuild(const PipelineResult& r, std::shared_ptr<const PipelineResult> comparison) {
@@ -123,6 +141,7 @@ void Scene::rebuild(const PipelineResult& r, std::shared_ptr<const PipelineResul
         picked_ = loc ? vertexAt(*r.foot, *loc, anchor_) : -1;
     }
     if (r.foot) lastFoot_ = r.foot;
+    builtWith_ = comparison.get();
     comparison_ = comparison && matches(r, *comparison) ? std::move(comparison) : nullptr;
     for (auto& l : layers_) l->build(r, *this);
     glm::vec3 blo(std::numeric_limits<float>::max()), bhi(-std::numeric_limits<float>::max());

@@ -40,6 +40,9 @@ public:
     // COMPARISON (may be null): the run with the other evaluator, kept for the layers.
     void rebuild(const medialoop::PipelineResult& r,
                  std::shared_ptr<const medialoop::PipelineResult> comparison = nullptr);
+    // The same, and R is kept as result().
+    void rebuild(std::shared_ptr<const medialoop::PipelineResult> r,
+                 std::shared_ptr<const medialoop::PipelineResult> comparison);
     // The comparison run of the last rebuild() if it is of the same control mesh and
     // display level as the shown one and differs only in what ComparisonSpec.h may change,
     // else null.
@@ -47,9 +50,24 @@ public:
     // The slice view whose section the slice-3d layer draws (null: none, B's half).
     const SliceView* slice() const { return slice_; }
     void setSlice(const SliceView* s) { slice_ = s; }
-    // Side by side: every layer as OTHER's (same registry): visibility, colour, opacity and
-    // its own settings (Layer::copySettings: colourings, colour ranges).
-    void copySettingsFrom(const Scene& other);
+    // Side by side: each run has its own scene and its layers their own state. The user's
+    // choices in OTHER's layers (visibility, colour, opacity, colourings, counts:
+    // Layer::copyChoices) when the panel's edits apply to both runs; never what a run computed.
+    void copyChoicesFrom(const Scene& other);
+    // Every frame from A to B: the colour ranges only (Layer::shareRanges).
+    void shareRangesFrom(const Scene& other);
+    // The visible layers' legends (Layer::legends), in registry order.
+    std::vector<Legend> legends() const;
+    // B's scene of a side-by-side view (its lfs-diff is lfs(A) - lfs(B) like A's, not B - A).
+    bool isRunB() const { return runB_; }
+    void setRunB(bool b) { runB_ = b; }
+    // Why comparison() is null, for the layers that show it ("comparison run B is off").
+    std::string comparisonWhy;
+    // The result of the last rebuild() (null before the first): which run this scene shows.
+    const medialoop::PipelineResult* result() const { return result_.get(); }
+    std::shared_ptr<const medialoop::PipelineResult> resultPtr() const { return result_; }
+    // The comparison argument of the last rebuild() (before the check comparison() makes).
+    const medialoop::PipelineResult* rebuiltWith() const { return builtWith_; }
     // Some layer plays by itself (Layer::playing); tick() advances every layer once a frame.
     bool playing() const;
     void tick();
@@ -95,6 +113,9 @@ private:
     std::shared_ptr<const medialoop::ValidatedMesh> lastMesh_;
     std::shared_ptr<const medialoop::Tessellation> lastFoot_;  // the foot tessellation anchor_ was last mapped to
     std::shared_ptr<const medialoop::PipelineResult> comparison_;
+    std::shared_ptr<const medialoop::PipelineResult> result_;
+    bool runB_ = false;
+    const medialoop::PipelineResult* builtWith_ = nullptr;
     struct CachedLocator {
         std::shared_ptr<const medialoop::Tessellation> tessellation;
         std::unique_ptr<medialoop::TessellationLocator> locator;

@@ -35,7 +35,8 @@ public:
     }
 
     void panelRow(PanelContext&) override {
-        if (visible) textWrapped("the clipping plane's section, discs as set in the slice view");
+        // Also while unticked: the rows below keep their place under the mouse.
+        textWrapped("the clipping plane's section, discs as set in the slice view");
     }
 
 private:

@@ -64,27 +64,81 @@ public:
     bool wantsComparison() const override { return coloring_ == Coloring::LfsDiff; }
     bool wantsRates() const override { return coloring_ == Coloring::Rates; }
 
-    void copySettings(const Layer& other) override {
+    void copyChoices(const Layer& other) override {
+        const auto* o = dynamic_cast<const SurfaceLayer*>(&other);
+        if (!o) return;
+        stripes_ = o->stripes_;
+        if (coloring_ != o->coloring_) setColoring(o->coloring_);
+    }
+
+    void shareRanges(const Layer& other) override {
         const auto* o = dynamic_cast<const SurfaceLayer*>(&other);
         if (!o) return;
         // lfs is drawn from the range in the shader: the other half's range, for equal colours.
-        stripes_ = o->stripes_;
         lfsLog_ = o->lfsLog_;
         lfsMin_ = o->lfsMin_, lfsMax_ = o->lfsMax_;
-        const bool recolour = coloring_ != o->coloring_ || curvRange_ != o->curvRange_ || curvLog_ != o->curvLog_ ||
-                              diffRange_ != o->diffRange_;
-        coloring_ = o->coloring_;
+        const bool recolour = curvRange_ != o->curvRange_ || curvLog_ != o->curvLog_ || diffRange_ != o->diffRange_;
         curvRange_ = o->curvRange_, curvLog_ = o->curvLog_, diffRange_ = o->diffRange_;
         if (recolour) uploadColors();
+    }
+
+    std::vector<Legend> legends() const override {
+        Legend l;
+        if (coloring_ == Coloring::Lfs && hasLfs_) {
+            // In units of D, as every other length the explorer shows.
+            const float D = float(diameter_ > 0 ? diameter_ : 1.0);
+            auto value = [&](float t) {
+                return lfsLog_ ? std::exp(std::log(lfsMin_) + t * (std::log(lfsMax_) - std::log(lfsMin_)))
+                               : lfsMin_ + t * (lfsMax_ - lfsMin_);
+            };
+            l.title = lfsLog_ ? "lfs (log)" : "lfs";
+            l.units = "D";
+            l.map = viridis;
+            l.lo = number("%.3g", value(0.0f) / D), l.mid = number("%.3g", value(0.5f) / D),
+            l.hi = number("%.3g", value(1.0f) / D);
+        } else if (coloring_ == Coloring::LfsDiff) {
+            l.title = "lfs(" + diff_.minuend + ") - lfs(" + diff_.subtrahend + ")";
+            l.units = "D";
+            if (diff_.perVertex.empty()) l.note = diff_.why;
+            l.map = [](float t) { return diverging(2.0f * t - 1.0f); };
+            l.lo = number("%.2e", -diffRange_), l.mid = "0", l.hi = number("%.2e", diffRange_);
+        } else if (coloring_ == Coloring::Rates) {
+            l.title = "Bfr inner rate per patch (log2)";
+            if (patchRate_.empty()) l.note = "tessellation rates: computing...";
+            l.map = viridis;
+            const double mid = std::exp2(0.5 * (std::log2(double(rateMin_)) + std::log2(double(rateMax_))));
+            l.lo = std::to_string(rateMin_), l.mid = number("%.0f", float(mid)), l.hi = std::to_string(rateMax_);
+        } else if (isCurvature(coloring_)) {
+            l.title = curvatureLabel(curvatureKind(coloring_));
+            if (curvLog_) l.title += " (signed log)";
+            if (curv_.perVertex.empty()) l.note = "no display tessellation yet";
+            l.map = [](float t) { return diverging(2.0f * t - 1.0f); };
+            l.lo = number("%.3g", curvatureAtFraction(-1.0f, curvRange_, curvLog_));
+            l.mid = number("%.3g", curvatureAtFraction(0.0f, curvRange_, curvLog_));
+            l.hi = number("%.3g", curvatureAtFraction(1.0f, curvRange_, curvLog_));
+        } else if (coloring_ == Coloring::LfsSource) {
+            l.title = "lfs set by";
+            l.swatches = {{sideColor_[0], "inner MA"}, {sideColor_[1], "outer MA"}};
+        } else {
+            return {};
+        }
+        return {l};
     }
 
     void build(const PipelineResult& r, const Scene& scene) override {
         const PipelineResult* other = scene.comparison();
         const auto otherLfs = other ? other->displayLfs : nullptr;
-        const bool diffChanged = otherLfs != otherLfs_ || r.displayLfs != lfs_ || r.display != display_;
+        const bool diffChanged = otherLfs != otherLfs_ || r.displayLfs != lfs_ || r.display != display_ ||
+                                 other != otherRun_ || scene.comparisonWhy != otherWhy_;
         otherLfs_ = otherLfs;
+        otherRun_ = other;
+        otherWhy_ = scene.comparisonWhy;
         if (diffChanged) {
-            diff_ = lfsDifference(r, other);
+            // Both halves of a side-by-side view show the one difference lfs(A) - lfs(B) (or
+            // exact - Bfr), each on its own run's display tessellation (they list the same
+            // vertices): one legend, the same colours for the same values.
+            diff_ = scene.isRunB() && other ? lfsDifference(*other, &r) : lfsDifference(r, other);
+            if (!other && !scene.comparisonWhy.empty()) diff_.why = scene.comparisonWhy;
             diffRange_ = defaultDiffRange(diff_);
         }
         const bool geomChanged = r.display != display_ || r.surface != surface_;
@@ -500,6 +554,8 @@ private:
     LfsDifference diff_;
     float diffRange_ = 1e-6f;
     std::shared_ptr<const std::vector<double>> otherLfs_;
+    const PipelineResult* otherRun_ = nullptr;
+    std::string otherWhy_;
     std::shared_ptr<const Tessellation> display_;
     std::shared_ptr<const LimitSurface> surface_;
     std::shared_ptr<const std::vector<double>> lfs_;

@@ -1,0 +1,45 @@
+#pragma once
+// The EV panel's table as data (no ImGui): one row per extraordinary vertex, a filter
+// (valence, bounded/unbounded curvature, sphere status) and a sort by any column, so that a
+// mesh's 150 EVs can be narrowed to, say, the valence-9 ones with singular spheres, largest
+// radius first. ExtraordinaryLayer fills the rows and draws the order this returns.
+#include <string>
+#include <vector>
+
+namespace explorer {
+
+// The table's columns, in its order.
+enum class EvColumn { Vertex, Valence, Curvature, Alpha, Inner, Outer, InnerB, OuterB };
+
+struct EvRow {
+    int vertex = 0;
+    int valence = 0;
+    bool unbounded = false;  // unbounded curvature (valence 3 or >= 7: a singular EV)
+    double alpha = 0;
+    // Radii in units of D per run (A: in/out, B: in*/out*); NaN: none, +inf: unbounded sphere.
+    double radius[4] = {0, 0, 0, 0};
+    // medialoop::SphereStatus as int per radius (-1: none).
+    int status[4] = {-1, -1, -1, -1};
+};
+
+struct EvFilter {
+    int valence = 0;  // 0: every valence; else only this one
+    enum class Curvature { Any, Bounded, Unbounded } curvature = Curvature::Any;
+    // Only rows with a sphere (of either run) of this status (-1: any), e.g. focal or singular.
+    int status = -1;
+    bool accepts(const EvRow& row) const;
+};
+
+struct EvSort {
+    EvColumn column = EvColumn::Vertex;
+    bool ascending = true;
+};
+
+// Indices into ROWS that pass FILTER, in SORT's order; ties by vertex (a stable table). Rows
+// without the sorted value (NaN radius) go last in either direction.
+std::vector<int> evTableOrder(const std::vector<EvRow>& rows, const EvFilter& filter, const EvSort& sort);
+
+// The valences present, ascending (for the filter's combo).
+std::vector<int> evValences(const std::vector<EvRow>& rows);
+
+}  // namespace explorer
