@@ -1,0 +1,77 @@
+// The EV table's filter and sort (EvTable.h), as the panel's valence/curvature/status combos and
+// its sortable headers use them.
+#include "EvTable.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace explorer;
+
+namespace {
+
+EvRow row(int vertex, int valence, double inner, int innerStatus = 0, double innerB = std::nan("")) {
+    EvRow r;
+    r.vertex = vertex;
+    r.valence = valence;
+    r.unbounded = valence == 3 || valence >= 7;
+    r.alpha = 1.0 + 0.1 * valence;
+    r.radius[0] = inner;
+    r.status[0] = innerStatus;
+    r.radius[2] = innerB;
+    r.status[2] = std::isnan(innerB) ? -1 : 0;
+    return r;
+}
+
+const int kFocal = 2, kSingular = 4;  // medialoop::SphereStatus
+
+std::vector<EvRow> rows() {
+    return {row(0, 4, 0.06), row(1, 8, 0.14, kSingular, 0.15), row(2, 4, 0.05, kFocal), row(3, 9, 0.02, kSingular),
+            row(4, 8, 0.13, 0, 0.14), row(5, 3, HUGE_VAL), row(6, 5, std::nan(""))};
+}
+
+}  // namespace
+
+TEST(EvTable, UnfilteredAndUnsortedIsByVertex) {
+    EXPECT_EQ(evTableOrder(rows(), EvFilter{}, EvSort{}), (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+}
+
+TEST(EvTable, FilterByValence) {
+    EvFilter f;
+    f.valence = 8;
+    EXPECT_EQ(evTableOrder(rows(), f, EvSort{}), (std::vector<int>{1, 4}));
+    f.valence = 7;
+    EXPECT_TRUE(evTableOrder(rows(), f, EvSort{}).empty());
+    EXPECT_EQ(evValences(rows()), (std::vector<int>{3, 4, 5, 8, 9}));
+}
+
+TEST(EvTable, FilterByCurvatureAndStatus) {
+    EvFilter f;
+    f.curvature = EvFilter::Curvature::Unbounded;
+    EXPECT_EQ(evTableOrder(rows(), f, EvSort{}), (std::vector<int>{1, 3, 4, 5}));
+    f.curvature = EvFilter::Curvature::Bounded;
+    EXPECT_EQ(evTableOrder(rows(), f, EvSort{}), (std::vector<int>{0, 2, 6}));
+    f = EvFilter{};
+    f.status = kSingular;
+    EXPECT_EQ(evTableOrder(rows(), f, EvSort{}), (std::vector<int>{1, 3}));
+    f.valence = 9;  // filters combine
+    EXPECT_EQ(evTableOrder(rows(), f, EvSort{}), (std::vector<int>{3}));
+}
+
+TEST(EvTable, SortByRadiusEitherWayNoValueLast) {
+    EvSort s;
+    s.column = EvColumn::Inner;
+    // inf (unbounded) is the largest value; NaN (no sphere) last in both directions.
+    EXPECT_EQ(evTableOrder(rows(), EvFilter{}, s), (std::vector<int>{3, 2, 0, 4, 1, 5, 6}));
+    s.ascending = false;
+    EXPECT_EQ(evTableOrder(rows(), EvFilter{}, s), (std::vector<int>{5, 1, 4, 0, 2, 3, 6}));
+    s.column = EvColumn::InnerB;  // B's radii: only two rows have them
+    EXPECT_EQ(evTableOrder(rows(), EvFilter{}, s), (std::vector<int>{1, 4, 0, 2, 3, 5, 6}));
+}
+
+TEST(EvTable, SortByValenceTiesByVertex) {
+    EvSort s;
+    s.column = EvColumn::Valence;
+    s.ascending = false;
+    EXPECT_EQ(evTableOrder(rows(), EvFilter{}, s), (std::vector<int>{3, 1, 4, 6, 0, 2, 5}));
+}
