@@ -1235,3 +1235,86 @@ TEST_F(ExplorerScreenshots, SliceIn3dDrawsTheSectionInThePlane) {
 }
 
 }  // namespace
+
+// --- issue 23: one scene per run, legends in the picture ----------------------------------
+
+namespace {
+// Green Gregory-cap outline, violet balls: fractions of a half of a 640 x 320 side-by-side
+// picture below its labels.
+double halfHue(const Image& im, int half, float h0, float h1, float sMin, float vMin) {
+    return hueFraction(crop(im, half * 322, 24, 318, im.h - 24), h0, h1, sMin, vMin);
+}
+}  // namespace
+
+// Side by side with differing evaluators and approx levels: A (Bfr, a = 2) has its large cap
+// outlines, B (exact, a = 5) only the small ones of its own level (B's half drew A's state).
+TEST_F(ExplorerScreenshots, SideBySideEachHalfShowsItsOwnEvaluatorAndCaps) {
+    const Image im = render("sbs-caps", "--mesh bipyramid8.obj --camera cam-bipyramid.json --layers surface,gregory "
+                                        "--approx-level 2 --compare-with evaluator=exact,approx-level=5 --side-by-side",
+                            640, 320);
+    const double a = halfHue(im, 0, 130, 150, 0.6f, 0.5f), b = halfHue(im, 1, 130, 150, 0.6f, 0.5f);
+    EXPECT_GT(a, 0.002) << "A's caps at a = 2";
+    EXPECT_GT(a, 4 * b) << "B's caps at a = 5 are much smaller: left " << a << ", right " << b;
+    EXPECT_GT(1.0 - backgroundFraction(crop(im, 322, 24, 318, 296)), 0.3) << "B's surface is drawn";
+}
+
+// lfs A - B with differing approx levels: the one difference on both halves, the same signs in
+// the same places (B's half showed B - A, or nearly white against an old A).
+TEST_F(ExplorerScreenshots, SideBySideLfsDifferenceIsTheSameOnBothHalves) {
+    const Image im = render("sbs-lfs-diff", "--mesh bipyramid8.obj --camera cam-bipyramid.json --layers lfs-diff "
+                                            "--approx-level 2 --compare-with approx-level=6 --side-by-side",
+                            640, 320);
+    const double redA = halfHue(im, 0, 340, 10, 0.5f, 0.3f), redB = halfHue(im, 1, 340, 10, 0.5f, 0.3f);
+    const double blueA = halfHue(im, 0, 205, 245, 0.12f, 0.3f), blueB = halfHue(im, 1, 205, 245, 0.12f, 0.3f);
+    EXPECT_GT(redA, 0.01);
+    EXPECT_GT(blueA, 0.002);
+    EXPECT_NEAR(redB, redA, 0.3 * redA) << "B's half has A's red (lfs(A) larger)";
+    EXPECT_NEAR(blueB, blueA, 0.3 * blueA) << "and A's blue";
+}
+
+// Ball counts per run: --balls 3 for A, --balls-b 300 for B (the slider changed A only; now each
+// run has its own count, or both follow it when linked).
+TEST_F(ExplorerScreenshots, SideBySideEachHalfHasItsOwnBallCount) {
+    const std::string common = "--mesh torus.obj --camera cam-torus.json --layers balls --compare-with level=6 "
+                               "--side-by-side --balls 3";
+    const Image own = render("sbs-balls", common + " --balls-b 300", 640, 320);
+    const double a = halfHue(own, 0, 250, 290, 0.2f, 0.2f), b = halfHue(own, 1, 250, 290, 0.2f, 0.2f);
+    EXPECT_GT(a, 0.02) << "A's three balls";
+    EXPECT_GT(b, 2.5 * a) << "B's 300 balls fill the torus: left " << a << ", right " << b;
+    const Image linked = render("sbs-balls-linked", common, 640, 320);
+    const double la = halfHue(linked, 0, 250, 290, 0.2f, 0.2f), lb = halfHue(linked, 1, 250, 290, 0.2f, 0.2f);
+    EXPECT_NEAR(lb, la, 0.5 * la) << "linked: both halves three balls";
+}
+
+// --legend: the visible layers' colour bar (lfs in D), marker and status legends in the picture
+// without the panel, in a box at the top right; nothing else differs from the render without.
+TEST_F(ExplorerScreenshots, LegendInThePictureWithoutThePanel) {
+    const std::string args = "--mesh bipyramid8.obj --camera cam-bipyramid-far.json --layers lfs,extraordinary";
+    const Image with = render("legend", args + " --legend", 640, 400);
+    const Image without = render("legend-none", args, 640, 400);
+    const int boxX = 640 - 260, boxH = 150;
+    EXPECT_LT(differingFraction(crop(with, 0, boxH, 640, 400 - boxH), crop(without, 0, boxH, 640, 400 - boxH)), 0.001)
+        << "below the box the picture is unchanged";
+    EXPECT_LT(differingFraction(crop(with, 0, 0, boxX, boxH), crop(without, 0, 0, boxX, boxH)), 0.001)
+        << "left of the box the picture is unchanged";
+    const Image box = crop(with, boxX, 0, 260, boxH);
+    EXPECT_GT(differingFraction(box, crop(without, boxX, 0, 260, boxH)), 0.08) << "the legend box is there";
+    EXPECT_GE(hueBins(box, 0.002), 4) << "the viridis bar and the valence swatches";
+    long dark = 0;
+    for (int i = 0; i < box.pixels(); ++i) dark += box.at(i)[0] < 60 && box.at(i)[1] < 60 && box.at(i)[2] < 60;
+    EXPECT_GT(dark, 150) << "the legend's text (titles, units, range)";
+}
+
+// The slice view's SVG: a legend and a scale bar in units of D (the exported figure had none).
+TEST_F(ExplorerScreenshots, SliceSvgHasALegendAndAScaleBar) {
+    const fs::path svg = out() / "slice-legend.svg";
+    fs::remove(svg);
+    render("slice-legend", "--mesh cuboid.obj --camera cam-cuboid.json --clip 0,90,0.1 --slice --slice-svg '" +
+                               svg.string() + "'");
+    const std::string text = readText(svg);
+    EXPECT_NE(text.find("<g id=\"legend\""), std::string::npos);
+    EXPECT_NE(text.find("inner MA</text>"), std::string::npos);
+    EXPECT_NE(text.find("limit surface</text>"), std::string::npos);
+    EXPECT_NE(text.find("<g id=\"scale-bar\""), std::string::npos);
+    EXPECT_NE(text.find(" D</text>"), std::string::npos) << "the scale bar's length in units of D";
+}
