@@ -120,9 +120,13 @@ void Explorer::comparisonControls() {
 
 void Explorer::drawPanel(int w, int h) {
     (void)w;
+    // The panel spans the window's height every frame: clamped once by a small window, it
+    // stayed short after the window grew again and hid Run (the size was set at first use only).
+    const float displayH = ImGui::GetIO().DisplaySize.y > 0 ? ImGui::GetIO().DisplaySize.y : float(h);
+    const float panelH = std::max(100.0f, displayH - 16.0f);
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(340, 100), ImVec2(360, float(h) - 16.0f));
-    ImGui::SetNextWindowSize(ImVec2(350, float(h) - 16.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(340, panelH), ImVec2(360, panelH));
+    ImGui::SetNextWindowSize(ImVec2(350, panelH), ImGuiCond_FirstUseEver);
     ImGui::Begin("medialoop explorer", nullptr, ImGuiWindowFlags_NoMove);
     ImGui::PushItemWidth(-150.0f);
 
