@@ -352,19 +352,20 @@ std::string SliceView::svgText(const SliceStyle& style) const {
         return std::string(b);
     };
     // Under the figure a band for the legend (two rows of three entries, as in the window) and
-    // the scale bar: a figure without them was of no known size or meaning.
-    const float fullW = ext.x + 2 * pad.x, band = 0.16f * std::max(fullW, 1e-12f);
+    // the scale bar: a figure without them was of no known size or meaning. Their text is set in
+    // output pixels (a group scaled by PX, world units per pixel of the 800-pixel-wide picture):
+    // fonts a few hundredths of a unit high render badly.
+    const float fullW = ext.x + 2 * pad.x, px = std::max(fullW, 1e-12f) / 800.0f, band = 70.0f * px;
     const float top = -hi_.y - pad.y, figH = ext.y + 2 * pad.y, fullH = figH + band;
     f << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << lo_.x - pad.x << ' ' << top << ' ' << fullW << ' '
-      << fullH << "\" width=\"800\" height=\"" << int(800 * fullH / fullW) << "\">\n"
+      << fullH << "\" width=\"800\" height=\"" << int(std::lround(fullH / px)) << "\">\n"
       << "<!-- medialoop-explorer slice view: plane " << style.planeLabel << "; D = " << style.diameter << " -->\n"
       << "<rect x=\"" << lo_.x - pad.x << "\" y=\"" << top << "\" width=\"" << fullW << "\" height=\"" << fullH
       << "\" fill=\"white\"/>\n";
     {
-        const float x0 = lo_.x - pad.x, y0 = top + figH, font = 0.022f * fullW, row = 0.05f * fullW;
-        f << "<g id=\"legend\" font-family=\"sans-serif\" font-size=\"" << font << "\">\n"
-          << "<line x1=\"" << x0 << "\" y1=\"" << y0 << "\" x2=\"" << x0 + fullW << "\" y2=\"" << y0
-          << "\" stroke=\"#c8c8c8\" stroke-width=\"" << stroke * 0.5f << "\"/>\n";
+        f << "<g id=\"legend\" transform=\"translate(" << lo_.x - pad.x << ' ' << top + figH << ") scale(" << px
+          << ")\" font-family=\"sans-serif\" font-size=\"13\" fill=\"#141414\">\n"
+          << "<line x1=\"0\" y1=\"0\" x2=\"800\" y2=\"0\" stroke=\"#c8c8c8\" stroke-width=\"1\"/>\n";
         struct Entry {
             const char* label;
             glm::vec3 c;
@@ -375,30 +376,31 @@ std::string SliceView::svgText(const SliceStyle& style) const {
                                  {"outer discs", style.outer, 1},      {"picked foot point", kPickColour, 2}};
         for (int i = 0; i < 6; ++i) {
             const Entry& e = entries[i];
-            const float ax = x0 + 0.02f * fullW + fullW / 3.0f * float(i % 3), ay = y0 + row * (0.7f + float(i / 3));
+            const int ax = 16 + 262 * (i % 3), ay = 22 + 26 * (i / 3);
             if (e.kind == 0)
-                f << "<line x1=\"" << ax << "\" y1=\"" << ay << "\" x2=\"" << ax + 0.05f * fullW << "\" y2=\"" << ay
-                  << "\" stroke=\"" << hex(e.c) << "\" stroke-width=\"" << 2 * stroke << "\"/>\n";
+                f << "<line x1=\"" << ax << "\" y1=\"" << ay << "\" x2=\"" << ax + 32 << "\" y2=\"" << ay
+                  << "\" stroke=\"" << hex(e.c) << "\" stroke-width=\"3\"/>\n";
             else
-                f << "<circle cx=\"" << ax + 0.025f * fullW << "\" cy=\"" << ay << "\" r=\"" << 0.012f * fullW
-                  << "\" fill=\"" << (e.kind == 2 ? hex(e.c) : "none") << "\" stroke=\"" << hex(e.c)
-                  << "\" stroke-width=\"" << stroke << "\"/>\n";
-            f << "<text x=\"" << ax + 0.065f * fullW << "\" y=\"" << ay + 0.35f * font << "\">" << e.label << "</text>\n";
+                f << "<circle cx=\"" << ax + 16 << "\" cy=\"" << ay << "\" r=\"7\" fill=\""
+                  << (e.kind == 2 ? hex(e.c) : "none") << "\" stroke=\"" << hex(e.c) << "\" stroke-width=\"1.5\"/>\n";
+            f << "<text x=\"" << ax + 42 << "\" y=\"" << ay + 5 << "\">" << e.label << "</text>\n";
         }
         f << "</g>\n";
     }
     if (style.diameter > 0) {
         // A round multiple of D near a fifth of the figure's width, at its top left.
         const double len = niceBelow(0.2 * double(fullW) / style.diameter);
-        const float px = float(len * style.diameter), ax = lo_.x - pad.x + 0.03f * fullW, ay = top + 0.05f * fullW;
-        const float tick = 0.012f * fullW, font = 0.022f * fullW;
-        f << "<g id=\"scale-bar\" stroke=\"#141414\" stroke-width=\"" << stroke << "\">\n"
-          << "<line x1=\"" << ax << "\" y1=\"" << ay << "\" x2=\"" << ax + px << "\" y2=\"" << ay << "\"/>\n"
-          << "<line x1=\"" << ax << "\" y1=\"" << ay - tick << "\" x2=\"" << ax << "\" y2=\"" << ay + tick << "\"/>\n"
-          << "<line x1=\"" << ax + px << "\" y1=\"" << ay - tick << "\" x2=\"" << ax + px << "\" y2=\"" << ay + tick
-          << "\"/>\n"
-          << "<text x=\"" << ax + px + tick << "\" y=\"" << ay + 0.35f * font << "\" stroke=\"none\" fill=\"#141414\" "
-          << "font-family=\"sans-serif\" font-size=\"" << font << "\">" << len << " D</text>\n</g>\n";
+        const float barW = float(len * style.diameter), ax = lo_.x - pad.x + 16 * px, ay = top + 22 * px;
+        char label[32];
+        std::snprintf(label, sizeof label, "%g D", len);
+        f << "<g id=\"scale-bar\" stroke=\"#141414\" stroke-width=\"" << 2 * px << "\">\n"
+          << "<line x1=\"" << ax << "\" y1=\"" << ay << "\" x2=\"" << ax + barW << "\" y2=\"" << ay << "\"/>\n"
+          << "<line x1=\"" << ax << "\" y1=\"" << ay - 5 * px << "\" x2=\"" << ax << "\" y2=\"" << ay + 5 * px << "\"/>\n"
+          << "<line x1=\"" << ax + barW << "\" y1=\"" << ay - 5 * px << "\" x2=\"" << ax + barW << "\" y2=\""
+          << ay + 5 * px << "\"/>\n"
+          << "<text transform=\"translate(" << ax + barW + 8 * px << ' ' << ay + 5 * px << ") scale(" << px
+          << ")\" stroke=\"none\" fill=\"#141414\" font-family=\"sans-serif\" font-size=\"13\">" << label
+          << "</text>\n</g>\n";
     }
     auto circle = [&](const glm::vec2& c, float r, const glm::vec3& col, float width, float alpha) {
         f << "<circle cx=\"" << c.x << "\" cy=\"" << -c.y << "\" r=\"" << r << "\" fill=\"none\" stroke=\"" << hex(col)

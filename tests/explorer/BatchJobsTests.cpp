@@ -133,3 +133,21 @@ TEST(BatchJobs, TwoJobsWritingOnePngAreRefusedBeforeAnyRender) {
 }
 
 }  // namespace
+
+// Issue 23: legends in the picture and B's own ball count, optional per job.
+TEST(BatchJobs, LegendAndBallsOfRunB) {
+    const BatchFile f = parseBatchJobs(R"({"defaults": {"legend": true}, "jobs": [
+        {"mesh": "a.off", "name": "j1", "side_by_side": true, "balls": 3, "balls_b": 300},
+        {"mesh": "a.off", "name": "j2", "legend": false},
+        {"mesh": "a.off", "name": "j3", "legend": "yes"},
+        {"mesh": "a.off", "name": "j4", "balls_b": 0}]})",
+                                       "/d");
+    ASSERT_EQ(f.jobs.size(), 4u);
+    EXPECT_TRUE(f.jobs[0].error.empty()) << f.jobs[0].error;
+    EXPECT_TRUE(f.jobs[0].legend) << "from the defaults";
+    EXPECT_EQ(f.jobs[0].balls, 3);
+    EXPECT_EQ(f.jobs[0].ballsB, 300);
+    EXPECT_FALSE(f.jobs[1].legend);
+    EXPECT_NE(f.jobs[2].error.find("legend"), std::string::npos) << f.jobs[2].error;
+    EXPECT_NE(f.jobs[3].error.find("balls_b"), std::string::npos) << f.jobs[3].error;
+}
