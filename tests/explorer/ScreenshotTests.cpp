@@ -1318,3 +1318,14 @@ TEST_F(ExplorerScreenshots, SliceSvgHasALegendAndAScaleBar) {
     EXPECT_NE(text.find("<g id=\"scale-bar\""), std::string::npos);
     EXPECT_NE(text.find(" D</text>"), std::string::npos) << "the scale bar's length in units of D";
 }
+
+// The sphere-status legend in the MA layer's row fits the panel: it followed the radio buttons on
+// their line and was cut at the panel's edge ("conv f"), the singular (magenta) entry not shown.
+TEST_F(ExplorerScreenshots, SphereStatusLegendFitsThePanel) {
+    const Image im = render("status-legend-panel", "--mesh bipyramid8.obj --camera cam-bipyramid.json "
+                                                   "--layers ma-inner-status --ui --no-timings --assets-dir .",
+                            1024, 1100);
+    // The panel only (the 3D view has magenta markers), left of its scroll bar.
+    const Image panel = crop(im, 0, 0, 340, 1100);
+    EXPECT_GT(hueFraction(panel, 290, 310, 0.6f, 0.6f), 0.00005) << "the magenta 'singular' entry inside the panel";
+}
