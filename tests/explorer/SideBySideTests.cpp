@@ -249,3 +249,30 @@ TEST(SideBySide, LfsDifferenceAfterALevelChangeAndRunInBothHalves) {
     EXPECT_LT(std::abs(rl - rr) + std::abs(bl - br), std::abs(rl - br) + std::abs(bl - rr))
         << "B's half has A's signs, not swapped ones";
 }
+
+// Picks are each run's own: a pick in A is, in B's scene, B's foot vertex nearest to A's foot
+// point (another foot tessellation at another level), not A's vertex index.
+TEST(SideBySide, EachRunPicksItsOwnFootPoint) {
+    explorer::HeadlessContext gl(16, 16);
+    explorer::ExplorerOptions o = cuboidRun();
+    o.sideBySide = o.compare = true;
+    o.compareWith = explorer::parseComparisonSpec("level=5");
+    explorer::Explorer app(o);
+    app.initGl();
+    app.runPipeline(true);
+    app.syncWithModel();
+    renderFrame(app);
+    ASSERT_TRUE(app.splitView());
+    const auto& footA = *app.shown->foot;
+    const auto& footB = *app.sceneB.result()->foot;
+    ASSERT_NE(footA.vertices.size(), footB.vertices.size()) << "two foot tessellations";
+    const int v = int(footA.vertices.size()) - 7;
+    app.pickVertex(v);
+    const int w = app.sceneB.pickedVertex();
+    ASSERT_GE(w, 0);
+    const double d = (footB.vertices[std::size_t(w)].geom.p - footA.vertices[std::size_t(v)].geom.p).norm();
+    double nearest = 1e300;
+    for (const auto& s : footB.vertices) nearest = std::min(nearest, (s.geom.p - footA.vertices[std::size_t(v)].geom.p).norm());
+    EXPECT_DOUBLE_EQ(d, nearest) << "B's pick is its own foot point nearest to A's";
+    EXPECT_EQ(app.scene.pickedVertex(), v) << "A keeps its own";
+}
