@@ -351,12 +351,57 @@ std::string SliceView::svgText(const SliceStyle& style) const {
                       int(std::lround(c.b * 255)));
         return std::string(b);
     };
-    f << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << lo_.x - pad.x << ' ' << -hi_.y - pad.y << ' '
-      << ext.x + 2 * pad.x << ' ' << ext.y + 2 * pad.y << "\" width=\"800\" height=\""
-      << int(800 * (ext.y + 2 * pad.y) / (ext.x + 2 * pad.x)) << "\">\n"
+    // Under the figure a band for the legend (two rows of three entries, as in the window) and
+    // the scale bar: a figure without them was of no known size or meaning. Their text is set in
+    // output pixels (a group scaled by PX, world units per pixel of the 800-pixel-wide picture):
+    // fonts a few hundredths of a unit high render badly.
+    const float fullW = ext.x + 2 * pad.x, px = std::max(fullW, 1e-12f) / 800.0f, band = 70.0f * px;
+    const float top = -hi_.y - pad.y, figH = ext.y + 2 * pad.y, fullH = figH + band;
+    f << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << lo_.x - pad.x << ' ' << top << ' ' << fullW << ' '
+      << fullH << "\" width=\"800\" height=\"" << int(std::lround(fullH / px)) << "\">\n"
       << "<!-- medialoop-explorer slice view: plane " << style.planeLabel << "; D = " << style.diameter << " -->\n"
-      << "<rect x=\"" << lo_.x - pad.x << "\" y=\"" << -hi_.y - pad.y << "\" width=\"" << ext.x + 2 * pad.x
-      << "\" height=\"" << ext.y + 2 * pad.y << "\" fill=\"white\"/>\n";
+      << "<rect x=\"" << lo_.x - pad.x << "\" y=\"" << top << "\" width=\"" << fullW << "\" height=\"" << fullH
+      << "\" fill=\"white\"/>\n";
+    {
+        f << "<g id=\"legend\" transform=\"translate(" << lo_.x - pad.x << ' ' << top + figH << ") scale(" << px
+          << ")\" font-family=\"sans-serif\" font-size=\"13\" fill=\"#141414\">\n"
+          << "<line x1=\"0\" y1=\"0\" x2=\"800\" y2=\"0\" stroke=\"#c8c8c8\" stroke-width=\"1\"/>\n";
+        struct Entry {
+            const char* label;
+            glm::vec3 c;
+            int kind;  // 0 line, 1 ring, 2 dot
+        };
+        const Entry entries[] = {{"limit surface", kSurfaceColour, 0}, {"inner MA", style.inner, 0},
+                                 {"outer MA", style.outer, 0},         {"inner discs", style.inner, 1},
+                                 {"outer discs", style.outer, 1},      {"picked foot point", kPickColour, 2}};
+        for (int i = 0; i < 6; ++i) {
+            const Entry& e = entries[i];
+            const int ax = 16 + 262 * (i % 3), ay = 22 + 26 * (i / 3);
+            if (e.kind == 0)
+                f << "<line x1=\"" << ax << "\" y1=\"" << ay << "\" x2=\"" << ax + 32 << "\" y2=\"" << ay
+                  << "\" stroke=\"" << hex(e.c) << "\" stroke-width=\"3\"/>\n";
+            else
+                f << "<circle cx=\"" << ax + 16 << "\" cy=\"" << ay << "\" r=\"7\" fill=\""
+                  << (e.kind == 2 ? hex(e.c) : "none") << "\" stroke=\"" << hex(e.c) << "\" stroke-width=\"1.5\"/>\n";
+            f << "<text x=\"" << ax + 42 << "\" y=\"" << ay + 5 << "\">" << e.label << "</text>\n";
+        }
+        f << "</g>\n";
+    }
+    if (style.diameter > 0) {
+        // A round multiple of D near a fifth of the figure's width, at its top left.
+        const double len = niceBelow(0.2 * double(fullW) / style.diameter);
+        const float barW = float(len * style.diameter), ax = lo_.x - pad.x + 16 * px, ay = top + 22 * px;
+        char label[32];
+        std::snprintf(label, sizeof label, "%g D", len);
+        f << "<g id=\"scale-bar\" stroke=\"#141414\" stroke-width=\"" << 2 * px << "\">\n"
+          << "<line x1=\"" << ax << "\" y1=\"" << ay << "\" x2=\"" << ax + barW << "\" y2=\"" << ay << "\"/>\n"
+          << "<line x1=\"" << ax << "\" y1=\"" << ay - 5 * px << "\" x2=\"" << ax << "\" y2=\"" << ay + 5 * px << "\"/>\n"
+          << "<line x1=\"" << ax + barW << "\" y1=\"" << ay - 5 * px << "\" x2=\"" << ax + barW << "\" y2=\""
+          << ay + 5 * px << "\"/>\n"
+          << "<text transform=\"translate(" << ax + barW + 8 * px << ' ' << ay + 5 * px << ") scale(" << px
+          << ")\" stroke=\"none\" fill=\"#141414\" font-family=\"sans-serif\" font-size=\"13\">" << label
+          << "</text>\n</g>\n";
+    }
     auto circle = [&](const glm::vec2& c, float r, const glm::vec3& col, float width, float alpha) {
         f << "<circle cx=\"" << c.x << "\" cy=\"" << -c.y << "\" r=\"" << r << "\" fill=\"none\" stroke=\"" << hex(col)
           << "\" stroke-opacity=\"" << alpha << "\" stroke-width=\"" << width << "\"/>\n";
