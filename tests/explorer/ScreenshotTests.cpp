@@ -1329,3 +1329,23 @@ TEST_F(ExplorerScreenshots, SphereStatusLegendFitsThePanel) {
     const Image panel = crop(im, 0, 0, 340, 1100);
     EXPECT_GT(hueFraction(panel, 290, 310, 0.6f, 0.6f), 0.00005) << "the magenta 'singular' entry inside the panel";
 }
+
+// The EV markers sit on the limit surface (its points at the control vertices), not at the
+// control vertices, which lie off it: on the hand, many were drawn beside the silhouette.
+// Every marker pixel of the markers alone must fall on the surface's own silhouette, up to
+// the markers on the silhouette (half out) and the point size.
+TEST_F(ExplorerScreenshots, ExtraordinaryVertexMarkersAreOnTheLimitSurface) {
+    const std::string hand = (fs::path(SCREENSHOT_DIR).parent_path() / "assets" / "hand480.off").string();
+    const Image surface = render("ev-markers-surface", "--mesh '" + hand + "' --layers surface");
+    const Image markers = render("ev-markers-alone", "--mesh '" + hand + "' --layers extraordinary");
+    ASSERT_EQ(surface.pixels(), markers.pixels());
+    auto isBackground = [](const unsigned char* p) { return p[0] >= 250 && p[1] >= 250 && p[2] >= 250; };
+    long marker = 0, outside = 0;
+    for (int i = 0; i < markers.pixels(); ++i) {
+        if (isBackground(markers.at(i))) continue;
+        ++marker;
+        outside += isBackground(surface.at(i));
+    }
+    ASSERT_GT(marker, 300) << "the hand's 150 EV markers";
+    EXPECT_LT(double(outside) / double(marker), 0.08) << outside << " of " << marker << " marker pixels off the surface";
+}

@@ -78,11 +78,12 @@ public:
     void build(const PipelineResult& r, const Scene& scene) override {
         countStatuses(&r, shownCounts_);
         countStatuses(scene.comparison(), otherCounts_);
-        if (r.mesh == last_) return;
+        if (r.mesh == last_ && r.foot == lastFoot_) return;
+        if (r.mesh != last_) selected_ = -1;  // a new foot tessellation only moves the markers
         last_ = r.mesh;
+        lastFoot_ = r.foot;
         points_.clear();
         evs_.clear();
-        selected_ = -1;
         available = false;
         if (!r.mesh) return;
         const TriMesh& m = r.mesh->mesh;
@@ -90,7 +91,10 @@ public:
         std::vector<Vertex> pts;
         for (const ExtraordinaryVertex& ev : evs_) {
             Vertex v;
-            v.pos = toGlm(m.points[std::size_t(ev.vertex)]);
+            // On the limit surface: foot vertex i < V is control vertex i's limit point
+            // (Tessellation.h); the control point lies off the surface, beside it.
+            const std::size_t i = std::size_t(ev.vertex);
+            v.pos = toGlm(r.foot && i < r.foot->vertices.size() ? r.foot->vertices[i].geom.p : m.points[i]);
             v.color = glm::vec4(valenceColor(ev.eigen.valence), 1.0f);
             pts.push_back(v);
         }
@@ -357,6 +361,7 @@ private:
 
     Counts shownCounts_, otherCounts_;
     std::shared_ptr<const ValidatedMesh> last_;
+    std::shared_ptr<const Tessellation> lastFoot_;
     GpuMesh points_;
     std::vector<ExtraordinaryVertex> evs_;
     int selected_ = -1;
