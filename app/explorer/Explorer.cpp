@@ -120,6 +120,13 @@ void Explorer::runPipeline(bool synchronous) {
     opt.params.displayLevel = opt.displayLevel;
     opt.params.computeRates = scene.wantsRates();
     opt.params.computeSampling = scene.wantsSampling();
+    // Refused before it starts: the last good result stays on screen, the reason beside Run.
+    try {
+        checkPipelineParams(opt.params);
+    } catch (const medialoop::InputError& e) {
+        notify(std::string("not run: ") + e.what(), true);
+        return;
+    }
     requested = std::make_unique<PipelineParams>(opt.params);
     // In the window the pipeline leaves a core to the renderer (llvmpipe draws on the CPU), so
     // that frames keep coming while it computes; headless runs use every core.

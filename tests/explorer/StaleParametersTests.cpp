@@ -138,3 +138,34 @@ TEST(StaleParameters, TheEpsLayerHasTheWorkerRunTheSampling) {
     app.opt.params.eps = 0.5;
     EXPECT_TRUE(app.parametersStale()) << "eps edited while the eps layer shows";
 }
+
+// Issue 23: a value outside core's ranges (a typed eps of -11e9 reached the pipeline, which
+// wiped the scene) is refused before the run: the last good result stays, the reason is in the
+// status line as an error, and the view is marked out of date against the edited value.
+TEST(StaleParameters, AnOutOfRangeValueIsRefusedAndTheLastGoodResultStays) {
+    explorer::HeadlessContext gl(64, 64);
+    explorer::Explorer app(smallRun("", false));
+    app.runPipeline(true);
+    app.syncWithModel();
+    ASSERT_TRUE(app.shown && app.shown->error.empty());
+    const auto good = app.shown;
+    struct Edit { const char* what; double value; const char* message; };
+    for (const Edit& edit : {Edit{"eps", -11e9, "eps must be in (0, 1], got -1.1e+10"},
+                             Edit{"level", 0, "level l must be in [1, 128], got 0"},
+                             Edit{"tol", 99, "m must be in [1, 15], got 99"}}) {
+        SCOPED_TRACE(edit.what);
+        const explorer::ExplorerOptions before = app.opt;
+        if (std::string(edit.what) == "eps") app.opt.params.eps = edit.value;
+        if (std::string(edit.what) == "level") app.opt.params.level = int(edit.value);
+        if (std::string(edit.what) == "tol") app.opt.params.tolExp = int(edit.value);
+        app.runPipeline(true);
+        app.syncWithModel();
+        EXPECT_EQ(app.shown, good) << "the last good result is still shown";
+        EXPECT_TRUE(app.statusIsError);
+        EXPECT_EQ(app.status.rfind("not run: ", 0), 0u) << app.status;
+        EXPECT_NE(app.status.find(edit.message), std::string::npos) << app.status;
+        // eps does not change a run without a sampling: only the others make the view stale.
+        if (std::string(edit.what) != "eps") EXPECT_TRUE(app.parametersStale());
+        app.opt = before;
+    }
+}

@@ -22,7 +22,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void checkParams(const PipelineParams& p) {
+}  // namespace
+
+void checkPipelineParams(const PipelineParams& p) {
     checkRange(kFootLevel, p.level);
     checkRange(kSingularRings, p.singularRings);
     checkRange(kStartLevel, p.startLevel);
@@ -34,8 +36,6 @@ void checkParams(const PipelineParams& p) {
     if (!(p.nearFocalAccuracy >= 0 && p.nearFocalAccuracy < 1))
         throw InputError("the near-focal accuracy must be in [0, 1), got " + formatNumber(p.nearFocalAccuracy));
 }
-
-}  // namespace
 
 bool lfsErrorEstimated(const PipelineParams& p) {
     return p.lfsErrorTarget > 0 && p.level >= 2 && p.method == MedialMethod::Smooth;
@@ -89,7 +89,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
         publish();
     };
     try {
-        checkParams(params);
+        checkPipelineParams(params);
         const PipelineParams* pp = prev ? &prev->params : nullptr;
         const bool sameSurface = pp && prev->surface && pp->meshPath == params.meshPath &&
                                  pp->approxLevelSmooth == params.approxLevelSmooth && pp->evaluator == params.evaluator;

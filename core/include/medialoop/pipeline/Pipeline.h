@@ -104,6 +104,10 @@ struct PipelineResult {
     bool finished = false;    // all requested stages done (or failed)
 };
 
+// Throws InputError naming the first parameter of P outside core's ranges (what runPipeline
+// checks first), so that a viewer can refuse a run and keep its last good result.
+void checkPipelineParams(const PipelineParams& p);
+
 // Whether runPipeline estimates (and refines to) PARAMS.lfsErrorTarget.
 bool lfsErrorEstimated(const PipelineParams& params);
 
