@@ -165,7 +165,9 @@ TEST(StaleParameters, AnOutOfRangeValueIsRefusedAndTheLastGoodResultStays) {
         EXPECT_EQ(app.status.rfind("not run: ", 0), 0u) << app.status;
         EXPECT_NE(app.status.find(edit.message), std::string::npos) << app.status;
         // eps does not change a run without a sampling: only the others make the view stale.
-        if (std::string(edit.what) != "eps") EXPECT_TRUE(app.parametersStale());
+        if (std::string(edit.what) != "eps") {
+            EXPECT_TRUE(app.parametersStale());
+        }
         app.opt = before;
     }
 }
