@@ -49,6 +49,7 @@ medialoop_layer(medial
           src/medial/SliceDiscs.cpp src/medial/RadiusSensitivity.cpp src/medial/ConvergenceStudy.cpp
           src/medial/TorusStudy.cpp src/medial/ShrinkingCircle2d.cpp src/medial/SphereEmptiness.cpp
           src/medial/BallSelection.cpp src/medial/ReferenceMedialAxis.cpp src/medial/NearFootBound.cpp src/medial/LfsRefinement.cpp
+          src/medial/MedialMesh.cpp src/medial/MedialMeshCheck.cpp
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
 
 medialoop_layer(sampling
@@ -63,7 +64,7 @@ medialoop_layer(pipeline
   PUBLIC medialoop_sampling)
 
 medialoop_layer(io
-  SOURCES src/io/ResultIO.cpp
+  SOURCES src/io/ResultIO.cpp src/io/MedialMeshIO.cpp
   PUBLIC medialoop_sampling)
 
 # What the apps and tests link: every layer.

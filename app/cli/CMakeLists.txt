@@ -9,6 +9,7 @@ add_executable(medialoop
   PipelineOptions.cpp
   SizeGuard.cpp
   CommandAxis.cpp
+  CommandMedialMesh.cpp
   CommandSample.cpp
   CommandStudy.cpp
   CommandRates.cpp

@@ -89,6 +89,7 @@ void registerMeshOps(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerTessellate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerBench(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerAxis(CLI::App& app, const GlobalOptions& g, Commands& cmds);
+void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerSample(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerAnalyze(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds);

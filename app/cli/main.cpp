@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     cli::registerMeshOps(app, g, cmds);
     cli::registerTessellate(app, g, cmds);
     cli::registerAxis(app, g, cmds);
+    cli::registerMedialMesh(app, g, cmds);
     cli::registerSample(app, g, cmds);
     cli::registerAnalyze(app, g, cmds);
     cli::registerBench(app, g, cmds);
