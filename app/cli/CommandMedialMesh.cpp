@@ -1,6 +1,12 @@
 #include "PipelineOptions.h"
 #include "medialoop/io/MedialMeshIO.h"
+#include "medialoop/medial/MedialEnvelope.h"
 #include "medialoop/medial/MedialMeshCheck.h"
+#include "medialoop/medial/MedialMeshSimplification.h"
+#include "SizeGuard.h"
+#include "medialoop/surface/Tessellation.h"
+
+#include "medialoop/base/OutputFolder.h"
 
 #include <cstdio>
 
@@ -13,11 +19,50 @@ nlohmann::json topologyJson(const MedialMeshTopology& t) {
             {"rim_edges", t.rimEdges},         {"non_manifold_edges", t.nonManifoldEdges},
             {"lone_edges", t.loneEdges}};
 }
+void writeMedialMeshFiles(StagedOutputFolder& staged, const std::string& base, const MedialMesh& mesh) {
+    writeMedialMeshMa(staged.path(base + ".ma"), mesh);
+    writeMedialMeshPly(staged.path(base + ".ply"), mesh);
+    writeMedialMeshObj(staged.path(base + ".obj"), mesh);
+}
+
+// Topology, crossings and (inner side) the envelope's error, as JSON and one line of TEXT.
+nlohmann::json measured(const MedialMesh& mesh, MedialSide side, const LimitSurface& surface, int sampleLevel,
+                        const char* name, std::string& text) {
+    const MedialMeshTopology topology = medialMeshTopology(mesh);
+    const long crossings = medialMeshSelfIntersections(mesh, &interruptToken());
+    nlohmann::json j = {{"topology", topologyJson(topology)}, {"self_intersections", crossings}};
+    char buf[600];
+    std::snprintf(buf, sizeof buf,
+                  "  %s: %d vertices, %d edges, %d triangles, %d tetrahedra; chi = %d, %d component%s, %d junction edges, "
+                  "%ld self-intersections",
+                  name, topology.vertices, topology.edges, topology.triangles, topology.tetrahedra,
+                  topology.eulerCharacteristic, topology.components, topology.components == 1 ? "" : "s",
+                  topology.nonManifoldEdges, crossings);
+    text += buf;
+    // The outer side's spheres miss the convex parts (unbounded there): no envelope to measure.
+    if (side == MedialSide::Inner) {
+        const EnvelopeError e = medialEnvelopeError(mesh, surface, sampleLevel, side, &interruptToken());
+        j["envelope"] = {{"hausdorff_D", e.hausdorff},
+                         {"surface_to_envelope_D", e.surfaceToEnvelope},
+                         {"mean_surface_to_envelope_D", e.meanSurfaceToEnvelope},
+                         {"envelope_outside_D", e.envelopeOutside},
+                         {"surface_samples", e.surfaceSamples},
+                         {"sample_level", sampleLevel},
+                         {"envelope_balls", e.envelopeBalls}};
+        std::snprintf(buf, sizeof buf, "; envelope Hausdorff %.3g D (surface to envelope %.3g, outside %.3g)", e.hausdorff,
+                      e.surfaceToEnvelope, e.envelopeOutside);
+        text += buf;
+    }
+    text += "\n";
+    return j;
+}
 }  // namespace
 
 void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto a = std::make_shared<PipelineArgs>();
     auto side = std::make_shared<std::string>("inner");
+    auto envelopeLevel = std::make_shared<int>(0);
+    auto target = std::make_shared<int>(0);
     auto* sub = app.add_subcommand(
         "medial-mesh",
         "Write a clean medial mesh per side (vertices = medial spheres; the dual complex of the union of the "
@@ -26,10 +71,22 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("--side", *side, "Which medial axis: inner, outer or both")
         ->check(CLI::IsMember({"inner", "outer", "both"}))
         ->capture_default_str();
+    sub->add_option("--envelope-level", *envelopeLevel,
+                    "Tessellation level of the surface samples the inner envelope's Hausdorff error is measured on "
+                    "(0: 2 l, at least 8)")
+        ->check(rangeOf(kTessellationLevel));
+    sub->add_option("--spheres", *target,
+                    "Also a simplified medial mesh of N spheres per side (Q-MAT's sphere quadric error, topology kept): "
+                    "medial_SIDE_simplified.{ma,ply,obj}")
+        ->check(CLI::Range(1, 100000000));
     cmds.add(sub, [=, &g] {
         a->params.computeSampling = false;
         checkOutDir(a->outDir);
+        const int sampleLevel = *envelopeLevel > 0 ? *envelopeLevel : std::clamp(2 * a->params.level, 8, 64);
         auto r = runWithProgress(*a, g);
+        checkCountLimit("--envelope-level", std::to_string(sampleLevel),
+                        uniformTessellationVertices(double(r->mesh->mesh.points.size()), double(r->mesh->mesh.faces.size()), sampleLevel),
+                        "samples", a->force);
         StagedOutputFolder staged = stageOutDir(a->outDir);
         nlohmann::json sides = nlohmann::json::object();
         std::string text = "medial mesh of " + a->params.meshPath + " at l=" + std::to_string(a->params.level) + " (" +
@@ -40,27 +97,27 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             ProgressBar bar(!g.quiet);
             MedialMeshStatistics stats;
             const MedialMesh mesh = buildMedialMesh(*r->spheres, which, &stats, bar.callback(), &interruptToken());
-            const MedialMeshTopology topology = medialMeshTopology(mesh);
-            const long crossings = medialMeshSelfIntersections(mesh, &interruptToken());
-            bar.done();
             const std::string base = std::string("medial_") + name;
-            writeMedialMeshMa(staged.path(base + ".ma"), mesh);
-            writeMedialMeshPly(staged.path(base + ".ply"), mesh);
-            writeMedialMeshObj(staged.path(base + ".obj"), mesh);
-            sides[name] = {{"topology", topologyJson(topology)},
-                           {"self_intersections", crossings},
-                           {"bounded_spheres", stats.spheres},
-                           {"hidden_spheres", stats.hiddenSpheres},
-                           {"power_shape", {{"tetrahedra", stats.complexTetrahedra}, {"triangles", stats.complexTriangles}}},
-                           {"collapsed", {{"tetrahedra", stats.collapsedTetrahedra}, {"triangles", stats.collapsedTriangles}}}};
-            char line[400];
-            std::snprintf(line, sizeof line,
-                          "  %s: %d vertices, %d edges, %d triangles, %d tetrahedra; chi = %d, %d component%s, "
-                          "%d junction edges, %ld self-intersections\n",
-                          name, topology.vertices, topology.edges, topology.triangles, topology.tetrahedra,
-                          topology.eulerCharacteristic, topology.components, topology.components == 1 ? "" : "s",
-                          topology.nonManifoldEdges, crossings);
-            text += line;
+            nlohmann::json& out = sides[name];
+            out = measured(mesh, which, *r->surface, sampleLevel, name, text);
+            out["bounded_spheres"] = stats.spheres;
+            out["hidden_spheres"] = stats.hiddenSpheres;
+            out["power_shape"] = {{"tetrahedra", stats.complexTetrahedra}, {"triangles", stats.complexTriangles}};
+            out["collapsed"] = {{"tetrahedra", stats.collapsedTetrahedra}, {"triangles", stats.collapsedTriangles}};
+            writeMedialMeshFiles(staged, base, mesh);
+            if (*target > 0) {
+                MedialSimplificationOptions o;
+                o.targetVertices = *target;
+                MedialSimplificationStatistics ss;
+                const MedialMesh simple = simplifyMedialMesh(mesh, o, &ss, &interruptToken());
+                nlohmann::json& so = out["simplified"];
+                so = measured(simple, which, *r->surface, sampleLevel, (std::string(name) + " simplified").c_str(), text);
+                so["target_vertices"] = *target;
+                so["reached_target"] = ss.reachedTarget;
+                so["contractions"] = ss.contractions;
+                writeMedialMeshFiles(staged, base + "_simplified", simple);
+            }
+            bar.done();
         }
         nlohmann::json j = {{"parameters", paramsJson(r->params)},
                             {"control_mesh", controlMeshJson(*r->mesh)},

@@ -205,6 +205,19 @@ std::shared_ptr<const PipelineResult> runPipeline(
             const double margin = res->lfsRefinement ? 1 + res->lfsRefinement->eta : 1.0;
             timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis, margin); });
         }
+        if (params.computeMedialMesh && res->spheres) {
+            if (prev && prev->medialMeshInner && prev->spheres == res->spheres) {
+                res->medialMeshInner = prev->medialMeshInner;
+                res->medialMeshOuter = prev->medialMeshOuter;
+            } else {
+                timed("medial mesh", [&] {
+                    res->medialMeshInner = std::make_shared<const MedialMesh>(
+                        buildMedialMesh(*res->spheres, MedialSide::Inner, nullptr, progress, cancel));
+                    res->medialMeshOuter = std::make_shared<const MedialMesh>(
+                        buildMedialMesh(*res->spheres, MedialSide::Outer, nullptr, progress, cancel));
+                });
+            }
+        }
         if (res->display) {
             if (prev && prev->displayLfs && prev->display == res->display && prev->lfs == res->lfs) {
                 res->displayLfs = prev->displayLfs;

@@ -4,6 +4,7 @@
 // stage whose inputs did not change. PipelineWorker.h runs it in a background thread.
 #include "medialoop/medial/LfsOracle.h"
 #include "medialoop/medial/LfsRefinement.h"
+#include "medialoop/medial/MedialMesh.h"
 #include "medialoop/mesh/MeshValidation.h"
 #include "medialoop/sampling/EpsSampling.h"
 #include "medialoop/sampling/TessellationRates.h"
@@ -45,6 +46,8 @@ struct PipelineParams {
     // Also the per-patch tessellation rates at eps (TessellationRates.h, from the minimum lfs,
     // certified), for viewers that colour the surface by rate.
     bool computeRates = false;
+    // Also both sides' clean medial meshes (medial/MedialMesh.h), for viewers.
+    bool computeMedialMesh = false;
     bool useCache = true;
     // Also the patch BVH when the spheres come from the cache (or a baseline), so that a
     // viewer can trace one sphere's search (SphereGrowthTrace) on any run.
@@ -88,6 +91,7 @@ struct PipelineResult {
     std::shared_ptr<const LfsRefinement> lfsRefinement;  // PipelineParams::lfsErrorTarget > 0
     std::shared_ptr<const EpsSampling> eps;
     std::shared_ptr<const TessellationRates> rates;  // PipelineParams::computeRates
+    std::shared_ptr<const MedialMesh> medialMeshInner, medialMeshOuter;  // PipelineParams::computeMedialMesh
     // For viewers (PipelineParams::displayLevel): computed here so that no UI thread waits.
     std::shared_ptr<const Tessellation> display;
     std::shared_ptr<const std::vector<double>> displayLfs;  // per display vertex, with lfs
