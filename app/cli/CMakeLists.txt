@@ -10,6 +10,8 @@ add_executable(medialoop
   SizeGuard.cpp
   CommandAxis.cpp
   CommandMedialMesh.cpp
+  MedialMeshReport.cpp
+  CommandStudyMat.cpp
   CommandSample.cpp
   CommandStudy.cpp
   CommandRates.cpp
@@ -30,5 +32,6 @@ target_compile_definitions(medialoop PRIVATE MEDIALOOP_PLOT_SCRIPT="${PROJECT_SO
   MEDIALOOP_COMPARE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_compare.py"
   MEDIALOOP_CONVERGENCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_convergence.py"
   MEDIALOOP_TOLERANCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_tolerance.py"
-  MEDIALOOP_TORUS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_torus.py")
+  MEDIALOOP_TORUS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_torus.py"
+  MEDIALOOP_MAT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_mat.py")
 set_target_properties(medialoop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -99,6 +99,7 @@ void registerStudyCompare(CLI::App* study, const GlobalOptions& g, Commands& cmd
 void registerStudyConvergence(CLI::App* study, const GlobalOptions& g, Commands& cmds);  // under `study`
 void registerStudyTolerance(CLI::App* study, const GlobalOptions& g, Commands& cmds);    // under `study`
 void registerStudyTorus(CLI::App* study, const GlobalOptions& g, Commands& cmds);        // under `study`
+void registerStudyMat(CLI::App* study, const GlobalOptions& g, Commands& cmds);          // under `study`
 void registerEvaluate(CLI::App& app, const GlobalOptions& g, Commands& cmds);
 
 }  // namespace medialoop::cli

@@ -258,6 +258,7 @@ void registerStudy(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     registerStudyCompare(study, g, cmds);
     registerStudyConvergence(study, g, cmds);
     registerStudyTolerance(study, g, cmds);
+    registerStudyMat(study, g, cmds);
     registerStudyTorus(study, g, cmds);
 }
 

@@ -83,3 +83,24 @@ TEST(MedialMeshCli, BadParametersFailWithOneLineAndWriteNothing) {
         EXPECT_FALSE(fs::exists(t.path / "o")) << args;
     }
 }
+
+TEST(StudyMatCli, WritesTheCurveWithTheTopologyKept) {
+    TempDir t;
+    ASSERT_EQ(runQuiet("study mat " + kTorusGenus2 + " -l 3 --spheres 60,300 --no-plots" + t.cache() + " -o " + t.str("o")), 0);
+    const std::vector<std::string> csv = lines(slurp(t.path / "o" / "mat.csv"));
+    ASSERT_EQ(csv.size(), 4u);  // header, the full mesh, two counts
+    const nlohmann::json j = nlohmann::json::parse(slurp(t.path / "o" / "summary.json"));
+    const auto& rows = j.at("rows");
+    ASSERT_EQ(rows.size(), 3u);
+    for (const auto& r : rows) {
+        EXPECT_EQ(r.at("topology").at("euler_characteristic").get<int>(), -1) << r.dump();
+        EXPECT_EQ(r.at("self_intersections").get<long>(), 0) << r.dump();
+    }
+    EXPECT_EQ(rows[2].at("topology").at("vertices").get<int>(), 300);
+    // Fewer spheres, a coarser envelope.
+    EXPECT_LT(rows[0].at("envelope").at("hausdorff_D").get<double>(), rows[1].at("envelope").at("hausdorff_D").get<double>());
+    const fs::path err = t.path / "err.txt";
+    EXPECT_EQ(runQuiet("study mat " + kTorusGenus2 + " -l 3 --spheres 300,60" + t.cache() + " -o " + t.str("p"), err), 2);
+    EXPECT_EQ(lines(slurp(err)).size(), 1u);
+    EXPECT_FALSE(fs::exists(t.path / "p"));
+}

@@ -1,5 +1,6 @@
 // Medial-mesh simplification (medial/MedialMeshSimplification.h) against what it promises: the
-// topology of the full mesh (Euler characteristic, components) at every target, a cycle that
+// topology of the full mesh (Euler characteristic, components) and no crossing triangles at
+// every target, a cycle that
 // no contraction may close, and Q-MAT's quadric, whose optimum on a flat slab of equal spheres
 // is any sphere of that slab: the simplified spheres must stay on it.
 #include "AxisTestUtil.h"
@@ -46,6 +47,8 @@ TEST(MedialMeshSimplification, KeepsTheTopologyOfTheSolid) {
                 EXPECT_TRUE(stats.reachedTarget) << shape << " " << target;
             }
             for (double r : simple.radii) ASSERT_GT(r, 0) << shape;
+            // Before contractions were tested against the grid, bunny440 at 1,000 had 103 pairs.
+            EXPECT_EQ(medialMeshSelfIntersections(simple), 0) << shape << " " << target;
         }
     }
 }

@@ -1,4 +1,5 @@
 #include "medialoop/medial/MedialMeshCheck.h"
+#include "medial/TriangleCrossing.h"
 #include "base/CgalKernel.h"
 #include "medialoop/base/Errors.h"
 
@@ -73,14 +74,27 @@ bool cross(const std::array<Point, 3>& a, const std::array<Point, 3>& b, int sha
 }
 }  // namespace
 
+bool trianglesCross(const Tri& ia, const std::array<Vec3, 3>& pa, const Tri& ib, const std::array<Vec3, 3>& pb) {
+    int shared = 0, sa[3], sb[3];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (ia[std::size_t(i)] == ib[std::size_t(j)]) {
+                sa[shared] = i;
+                sb[shared] = j;
+                ++shared;
+            }
+    const std::array<Point, 3> a{cgal::toPoint(pa[0]), cgal::toPoint(pa[1]), cgal::toPoint(pa[2])};
+    const std::array<Point, 3> b{cgal::toPoint(pb[0]), cgal::toPoint(pb[1]), cgal::toPoint(pb[2])};
+    return cross(a, b, shared, sa, sb);
+}
+
 long medialMeshSelfIntersections(const MedialMesh& mesh, const CancelToken* cancel) {
     using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
-    std::vector<Point> points;
-    for (const Vec3& c : mesh.centres) points.push_back(cgal::toPoint(c));
     std::vector<Box> boxes;
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
         const Tri& t = mesh.triangles[f];
-        const auto box = points[std::size_t(t[0])].bbox() + points[std::size_t(t[1])].bbox() + points[std::size_t(t[2])].bbox();
+        auto at = [&](int k) { return cgal::toPoint(mesh.centres[std::size_t(t[std::size_t(k)])]).bbox(); };
+        const auto box = at(0) + at(1) + at(2);
         boxes.emplace_back(box, f);
     }
     long crossings = 0;
@@ -89,17 +103,10 @@ long medialMeshSelfIntersections(const MedialMesh& mesh, const CancelToken* canc
         if (cancel && (++tested & 4095) == 0 && cancel->cancelled()) throw Cancelled();
         const Tri& ta = mesh.triangles[x.info()];
         const Tri& tb = mesh.triangles[y.info()];
-        int shared = 0, sa[3], sb[3];
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-                if (ta[std::size_t(i)] == tb[std::size_t(j)]) {
-                    sa[shared] = i;
-                    sb[shared] = j;
-                    ++shared;
-                }
-        const std::array<Point, 3> a{points[std::size_t(ta[0])], points[std::size_t(ta[1])], points[std::size_t(ta[2])]};
-        const std::array<Point, 3> b{points[std::size_t(tb[0])], points[std::size_t(tb[1])], points[std::size_t(tb[2])]};
-        crossings += cross(a, b, shared, sa, sb);
+        auto corners = [&](const Tri& t) {
+            return std::array<Vec3, 3>{mesh.centres[std::size_t(t[0])], mesh.centres[std::size_t(t[1])], mesh.centres[std::size_t(t[2])]};
+        };
+        crossings += trianglesCross(ta, corners(ta), tb, corners(tb));
     };
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
     return crossings;

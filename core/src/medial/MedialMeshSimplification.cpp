@@ -1,5 +1,6 @@
 #include "medialoop/medial/MedialMeshSimplification.h"
 #include "medialoop/base/Errors.h"
+#include "medial/TriangleCrossing.h"
 
 #include <Eigen/Dense>
 
@@ -8,6 +9,7 @@
 #include <queue>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 namespace medialoop {
 namespace {
@@ -61,6 +63,37 @@ std::vector<std::pair<Vec4, double>> tangentPlanes(const MedialMesh& m, const Tr
     return planes;
 }
 
+// Triangles by the cells of a uniform grid their bounding boxes overlap: the candidates a
+// moved triangle may cross. A triangle is added again when it moves; entries of cells it left
+// stay and only cost a test.
+class TriangleGrid {
+public:
+    explicit TriangleGrid(double cell) : cell_(cell) {}
+    void insert(int f, const Vec3& lo, const Vec3& hi) {
+        forCells(lo, hi, [&](std::uint64_t key) { cells_[key].push_back(f); });
+    }
+    template <class F>
+    void candidates(const Vec3& lo, const Vec3& hi, F&& f) const {
+        forCells(lo, hi, [&](std::uint64_t key) {
+            if (auto it = cells_.find(key); it != cells_.end())
+                for (int t : it->second) f(t);
+        });
+    }
+
+private:
+    template <class F>
+    void forCells(const Vec3& lo, const Vec3& hi, F&& f) const {
+        const Eigen::Array3i a = (lo.array() / cell_).floor().cast<int>(), b = (hi.array() / cell_).floor().cast<int>();
+        for (int i = a.x(); i <= b.x(); ++i)
+            for (int j = a.y(); j <= b.y(); ++j)
+                for (int k = a.z(); k <= b.z(); ++k)
+                    f((std::uint64_t(std::uint32_t(i) & 0x1fffff) << 42) | (std::uint64_t(std::uint32_t(j) & 0x1fffff) << 21) |
+                      std::uint64_t(std::uint32_t(k) & 0x1fffff));
+    }
+    double cell_;
+    std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+};
+
 struct Candidate {
     double cost;
     int a, b;
@@ -75,7 +108,8 @@ public:
     Simplifier(const MedialMesh& mesh, const MedialSimplificationOptions& o)
         : mesh_(mesh), sphere_(mesh.centres.size()), quadric_(mesh.centres.size()), neighbours_(mesh.centres.size()),
           trianglesOf_(mesh.centres.size()), version_(mesh.centres.size(), 0), alive_(mesh.centres.size(), 1),
-          triangles_(mesh.triangles), triangleAlive_(mesh.triangles.size(), 1) {
+          triangles_(mesh.triangles), triangleAlive_(mesh.triangles.size(), 1), mark_(mesh.triangles.size(), 0),
+          grid_(gridCell(mesh)) {
         for (std::size_t v = 0; v < sphere_.size(); ++v) sphere_[v] = sphereOf(mesh, int(v));
         for (const auto& e : mesh.edges) {
             neighbours_[std::size_t(e[0])].insert(e[1]);
@@ -102,6 +136,7 @@ public:
             for (int x : neighbours_[v])
                 if (int(v) < x) push(int(v), x);
         aliveCount_ = int(sphere_.size());
+        for (std::size_t f = 0; f < triangles_.size(); ++f) addToGrid(int(f));
     }
 
     MedialMesh run(int target, MedialSimplificationStatistics& stats, const CancelToken* cancel) {
@@ -116,7 +151,12 @@ public:
                 ++stats.refusedByLink;
                 continue;  // back in the queue when a contraction nearby changes either link
             }
-            contract(c.a, c.b);
+            const Vec4 sphere = optimum(c.a, c.b).first;
+            if (wouldCross(c.a, c.b, sphere)) {
+                ++stats.refusedByCrossing;
+                continue;  // as a refused link: retried when the neighbourhood changes
+            }
+            contract(c.a, c.b, sphere);
             ++stats.contractions;
         }
         stats.reachedTarget = aliveCount_ <= target;
@@ -173,9 +213,56 @@ private:
         return true;
     }
 
-    // B goes into A.
-    void contract(int a, int b) {
-        sphere_[std::size_t(a)] = optimum(a, b).first;
+    static double gridCell(const MedialMesh& m) {
+        Eigen::AlignedBox3d box;
+        for (const Vec3& c : m.centres) box.extend(c);
+        return std::max(box.isEmpty() ? 1.0 : box.diagonal().norm(), 1e-300) / 48;
+    }
+
+    Vec3 at(int v) const { return sphere_[std::size_t(v)].head<3>(); }
+
+    void addToGrid(int f) {
+        const Tri& t = triangles_[std::size_t(f)];
+        const Vec3 lo = at(t[0]).cwiseMin(at(t[1])).cwiseMin(at(t[2])), hi = at(t[0]).cwiseMax(at(t[1])).cwiseMax(at(t[2]));
+        grid_.insert(f, lo, hi);
+    }
+
+    // Whether contracting B into A at SPHERE makes a triangle around A cross another.
+    bool wouldCross(int a, int b, const Vec4& sphere) {
+        const Vec3 moved = sphere.head<3>();
+        auto pos = [&](int v) { return v == a || v == b ? moved : at(v); };
+        std::vector<std::pair<Tri, int>> around;  // the triangles around A after the contraction
+        std::set<int> touched;
+        for (int v : {a, b})
+            for (int f : trianglesOf_[std::size_t(v)]) {
+                touched.insert(f);
+                Tri t = triangles_[std::size_t(f)];
+                if (std::count(t.begin(), t.end(), a) && std::count(t.begin(), t.end(), b)) continue;
+                std::replace(t.begin(), t.end(), b, a);
+                around.emplace_back(t, f);
+            }
+        auto corners = [&](const Tri& t) { return std::array<Vec3, 3>{pos(t[0]), pos(t[1]), pos(t[2])}; };
+        for (std::size_t i = 0; i < around.size(); ++i) {
+            const Tri& t = around[i].first;
+            const auto ct = corners(t);
+            for (std::size_t j = i + 1; j < around.size(); ++j)
+                if (trianglesCross(t, ct, around[j].first, corners(around[j].first))) return true;
+            ++stamp_;
+            bool crosses = false;
+            grid_.candidates(ct[0].cwiseMin(ct[1]).cwiseMin(ct[2]), ct[0].cwiseMax(ct[1]).cwiseMax(ct[2]), [&](int u) {
+                if (crosses || !triangleAlive_[std::size_t(u)] || mark_[std::size_t(u)] == stamp_ || touched.count(u)) return;
+                mark_[std::size_t(u)] = stamp_;
+                const Tri& tu = triangles_[std::size_t(u)];
+                crosses = trianglesCross(t, ct, tu, corners(tu));
+            });
+            if (crosses) return true;
+        }
+        return false;
+    }
+
+    // B goes into A, at SPHERE.
+    void contract(int a, int b, const Vec4& sphere) {
+        sphere_[std::size_t(a)] = sphere;
         quadric_[std::size_t(a)] += quadric_[std::size_t(b)];
         for (int f : std::vector<int>(trianglesOf_[std::size_t(b)].begin(), trianglesOf_[std::size_t(b)].end())) {
             Tri& t = triangles_[std::size_t(f)];
@@ -204,6 +291,7 @@ private:
         for (int x : neighbours_[std::size_t(a)]) ++version_[std::size_t(x)];
         for (int x : neighbours_[std::size_t(a)])
             for (int y : neighbours_[std::size_t(x)]) push(x, y);
+        for (int f : trianglesOf_[std::size_t(a)]) addToGrid(f);
     }
 
     MedialMesh result() const {
@@ -241,6 +329,9 @@ private:
     std::vector<char> alive_;
     std::vector<Tri> triangles_;
     std::vector<char> triangleAlive_;
+    std::vector<unsigned> mark_;  // wouldCross: triangles tested for the current one
+    unsigned stamp_ = 0;
+    TriangleGrid grid_;
     std::priority_queue<Candidate> queue_;
     int aliveCount_ = 0;
 };

@@ -9,6 +9,8 @@
 // Guha and Nekhayev (every common neighbour x of a and b spans a triangle abx, and no edge xy has
 // both axy and bxy), which keeps the homotopy type of a simplicial complex (Attali, Lieutier and
 // Salinas 2011): the simplified mesh has the full mesh's Euler characteristic and components.
+// No contraction makes two triangles cross (exact test against the triangles nearby, in a grid),
+// so a mesh without crossings stays without.
 // Rims and junction curves (edges in one or in three or more triangles) weigh boundaryWeight
 // times more in the quadrics, so the contractions follow them rather than cut across them.
 #include "medialoop/medial/MedialMesh.h"
@@ -25,7 +27,8 @@ struct MedialSimplificationOptions {
 
 struct MedialSimplificationStatistics {
     int contractions = 0;
-    int refusedByLink = 0;  // contractions the link condition refused (each later retried)
+    int refusedByLink = 0;      // contractions the link condition refused (each later retried)
+    int refusedByCrossing = 0;  // contractions that would have made two triangles cross
     bool reachedTarget = false;  // false: every remaining edge fails the link condition
 };
 
