@@ -30,7 +30,7 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("--spheres", *target,
                     "Also a simplified medial mesh of N spheres per side (Q-MAT's sphere quadric error, topology kept): "
                     "medial_SIDE_simplified.{ma,ply,obj}")
-        ->check(CLI::Range(1, 100000000));
+        ->check(rangeOf(kMedialMeshSpheres));
     cmds.add(sub, [=, &g] {
         a->params.computeSampling = false;
         checkOutDir(a->outDir);

@@ -23,7 +23,7 @@
 namespace medialoop::cli {
 namespace {
 
-constexpr IntRange kSphereCount{"sphere count", 1, 100000000};
+constexpr IntRange kSphereCount{"sphere count", 1, kMedialMeshSpheres.hi};
 
 void runStudyMat(PipelineArgs& a, const std::string& counts, int envelopeLevel, bool noPlots, const GlobalOptions& g) {
     using Clock = std::chrono::steady_clock;

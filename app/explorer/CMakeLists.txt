@@ -58,6 +58,7 @@ add_library(medialoop_explorer_lib STATIC
   layers/GregoryLayer.cpp
   layers/MedialAxisLayer.cpp
   layers/BallsLayer.cpp
+  layers/MedialMeshLayer.cpp
   layers/EpsLayer.cpp
   layers/OverlayLayer.cpp
   layers/SliceLayer.cpp

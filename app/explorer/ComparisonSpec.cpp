@@ -139,6 +139,8 @@ bool isComparisonOf(const PipelineParams& a, const PipelineParams& b) {
     x.criterion = a.criterion;
     x.computeSampling = a.computeSampling;
     x.computeRates = a.computeRates;
+    x.computeMedialMesh = a.computeMedialMesh;
+    x.medialMeshSpheres = a.medialMeshSpheres;
     return sameRun(a, x) && a.meshPath == b.meshPath && a.displayLevel == b.displayLevel;
 }
 

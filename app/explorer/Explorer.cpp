@@ -50,6 +50,9 @@ PipelineParams Explorer::editedParams() const {
     p.displayLevel = opt.displayLevel;
     p.computeRates = scene.wantsRates();
     p.computeSampling = scene.wantsSampling();
+    p.computeMedialMesh = false;
+    p.medialMeshSpheres = 0;
+    scene.requestMedialMesh(p);
     return p;
 }
 
@@ -61,6 +64,8 @@ bool Explorer::parametersStale() const {
     PipelineParams shownParams = shown->params;
     if (!edited.computeRates) shownParams.computeRates = false;
     if (!edited.computeSampling) shownParams.computeSampling = false;
+    if (!edited.computeMedialMesh) shownParams.computeMedialMesh = false;
+    if (edited.medialMeshSpheres == 0) shownParams.medialMeshSpheres = 0;
     return !sameRun(edited, shownParams);
 }
 
@@ -96,13 +101,19 @@ void Explorer::ensureOnDemandStages() {
     if (!shown || !shown->finished || !shown->error.empty()) return;
     const bool rates = scene.wantsRates() && !shown->params.computeRates;
     const bool sampling = scene.wantsSampling() && !shown->params.computeSampling;
-    if (!rates && !sampling) return;
-    if (requested && (!rates || requested->computeRates) && (!sampling || requested->computeSampling)) return;  // asked for
+    PipelineParams withMesh = shown->params;
+    scene.requestMedialMesh(withMesh);
+    const bool medialMesh = !sameRun(withMesh, shown->params);
+    if (!rates && !sampling && !medialMesh) return;
+    if (requested && (!rates || requested->computeRates) && (!sampling || requested->computeSampling) &&
+        (!medialMesh || (requested->computeMedialMesh && requested->medialMeshSpheres >= withMesh.medialMeshSpheres)))
+        return;  // asked for
     // The shown run's parameters, not the panel's edited ones: every stage is reused and only
     // the rates or the sampling are computed (in the worker).
     PipelineParams p = shown->params;
     p.computeRates = p.computeRates || rates;
     p.computeSampling = p.computeSampling || sampling;
+    scene.requestMedialMesh(p);
     requested = std::make_unique<PipelineParams>(p);
     model.run(p);
 }
@@ -120,6 +131,9 @@ void Explorer::runPipeline(bool synchronous) {
     opt.params.displayLevel = opt.displayLevel;
     opt.params.computeRates = scene.wantsRates();
     opt.params.computeSampling = scene.wantsSampling();
+    opt.params.computeMedialMesh = false;
+    opt.params.medialMeshSpheres = 0;
+    scene.requestMedialMesh(opt.params);
     // Refused before it starts: the last good result stays on screen, the reason beside Run.
     try {
         checkPipelineParams(opt.params);
@@ -176,6 +190,7 @@ void Explorer::setDisplayLevel(int level) {
     p.displayLevel = level;
     p.computeRates = p.computeRates || scene.wantsRates();
     p.computeSampling = p.computeSampling || scene.wantsSampling();
+    scene.requestMedialMesh(p);
     requested = std::make_unique<PipelineParams>(p);
     model.run(p);
     if (comparisonWanted()) startComparison(p, false);

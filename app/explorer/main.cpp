@@ -332,6 +332,10 @@ int main(int argc, char** argv) {
     int balls = 0;
     cli.add_option("--balls", balls, "Layer 'balls': show this many inner medial balls (the union of balls)")
         ->check(CLI::Range(1, 2000));
+    int matSpheres = 0;
+    cli.add_option("--mat-spheres", matSpheres,
+                   "Layer 'medial-mesh' as 'mat': the inner medial mesh simplified to this many spheres, with its envelope")
+        ->check(CLI::Range(10, 5000));
     bool slice = false;
     int sliceDiscs = SliceView{}.discCount;
     cli.add_flag("--slice", slice, "Open the slice view: the section by the clipping plane (set by --clip), in 2D");
@@ -404,6 +408,7 @@ int main(int argc, char** argv) {
         app.settings.outerBoxScale = outerBox;
         if (!layerList.empty()) app.scene.applyLayerList(layerList);  // before --opacity
         if (balls > 0) app.scene.find("balls")->setCount(balls);
+        if (matSpheres > 0) app.scene.find("medial-mesh")->setCount(matSpheres);
         // The replays (growth, eps-replay layers): checked against the trace once it is computed.
         if (growthSideOpt->count() > 0 || growthStepOpt->count() > 0) {
             if (growthSideOpt->count() > 0 && growthSide != "inner" && growthSide != "outer")

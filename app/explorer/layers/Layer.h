@@ -115,6 +115,10 @@ public:
     // True while the layer shows the eps-sampling (PipelineResult::eps): the worker runs the
     // sampling only then (PipelineParams::computeSampling), the costliest stage on most meshes.
     virtual bool wantsSampling() const { return false; }
+    // While the layer shows the medial mesh (PipelineResult::medialMeshInner...): the sphere
+    // count it is simplified to (PipelineParams::medialMeshSpheres), 0 for the full mesh alone;
+    // -1 (not shown) otherwise.
+    virtual int wantsMedialMesh() const { return -1; }
     // A layer that shows a file (the overlay): reads PATH and shows it; the error line, or
     // empty on success. Needs no GL context (the upload waits for the next build or frame).
     virtual std::string openFile(const std::string& path) { return std::string("layer '") + key_ + "' shows no file: " + path; }

@@ -19,6 +19,7 @@ namespace explorer {
     X(makeGregoryLayer,         "gregory",       "Gregory cap footprint",     false, (0.0f, 0.9f, 0.35f),   1.0f,   1.0f)  \
     X(makeInnerMedialAxisLayer, "ma-inner",      "Inner medial axis",         true,  (0.86f, 0.22f, 0.18f), 1.0f,   1.0f)  \
     X(makeOuterMedialAxisLayer, "ma-outer",      "Outer medial axis",         false, (0.18f, 0.42f, 0.92f), 1.0f,   1.0f)  \
+    X(makeMedialMeshLayer,      "medial-mesh",   "Medial mesh (clean)",       false, (0.86f, 0.55f, 0.2f),  1.0f,   1.0f)  \
     X(makeBallsLayer,           "balls",         "Medial balls (union)",      false, (0.58f, 0.40f, 0.86f), 1.0f,   1.0f)  \
     X(makeEpsLayer,             "eps",           "eps-sampled mesh (depth)",  false, (0.9f, 0.9f, 0.9f),    1.0f,   1.0f)  \
     X(makeOverlayLayer,         "overlay",       "Mesh file (overlay)",       false, (0.93f, 0.72f, 0.45f), 1.0f,   1.0f)  \

@@ -80,6 +80,19 @@ bool Scene::wantsSampling() const {
     return false;
 }
 
+int Scene::wantsMedialMesh() const {
+    int want = -1;
+    for (const auto& l : layers_)
+        if (l->visible) want = std::max(want, l->wantsMedialMesh());
+    return want;
+}
+
+void Scene::requestMedialMesh(PipelineParams& params) const {
+    const int want = wantsMedialMesh();
+    params.computeMedialMesh = params.computeMedialMesh || want >= 0;
+    params.medialMeshSpheres = std::max(params.medialMeshSpheres, want);
+}
+
 bool Scene::wantsRates() const {
     for (const auto& l : layers_)
         if (l->visible && l->wantsRates()) return true;

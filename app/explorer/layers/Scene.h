@@ -77,6 +77,10 @@ public:
     bool wantsRates() const;
     // Some visible layer shows the eps-sampling (PipelineParams::computeSampling).
     bool wantsSampling() const;
+    // The largest Layer::wantsMedialMesh of the visible layers (-1: none shows it).
+    int wantsMedialMesh() const;
+    // PARAMS asking for what the visible layers show of the medial mesh.
+    void requestMedialMesh(medialoop::PipelineParams& params) const;
     double rebuildSeconds = 0;
 
     // Scene box: union of the layers' bounds (control mesh, display tessellation).

@@ -1,6 +1,8 @@
 #include "medialoop/medial/MedialEnvelope.h"
 #include "base/CgalTriangleTree.h"
 #include "medialoop/base/Errors.h"
+#include "medialoop/mesh/ShapeGenerators.h"
+#include "medial/SlabPlanes.h"
 
 #include <CGAL/box_intersection_d.h>
 #include <tbb/parallel_for.h>
@@ -51,6 +53,68 @@ std::vector<Ball> envelopeBalls(const MedialMesh& m) {
 }
 
 }  // namespace
+
+std::vector<SlabPlane> slabPlanes(const MedialMesh& m, const Tri& t) {
+    const Vec3 c0 = m.centres[std::size_t(t[0])];
+    const double r0 = m.radii[std::size_t(t[0])];
+    const Vec3 e1 = m.centres[std::size_t(t[1])] - c0, e2 = m.centres[std::size_t(t[2])] - c0;
+    const Vec3 normal = e1.cross(e2);
+    if (!(normal.norm() > 1e-14 * e1.squaredNorm())) return {};
+    // The normal's part in the triangle's plane fixes the radii's slope: n . e_i = r0 - r_i.
+    Eigen::Matrix2d g;
+    g << e1.dot(e1), e1.dot(e2), e1.dot(e2), e2.dot(e2);
+    const Eigen::Vector2d xy = g.ldlt().solve(Eigen::Vector2d(r0 - m.radii[std::size_t(t[1])], r0 - m.radii[std::size_t(t[2])]));
+    const Vec3 inPlane = xy.x() * e1 + xy.y() * e2;
+    const double across2 = 1 - inPlane.squaredNorm();
+    if (!(across2 > 0)) return {};
+    std::vector<SlabPlane> planes;
+    for (double sign : {1.0, -1.0}) {
+        const Vec3 n = inPlane + sign * std::sqrt(across2) * normal.normalized();
+        planes.push_back({n, n.dot(c0) + r0});
+    }
+    return planes;
+}
+
+TriMesh medialEnvelopeMesh(const MedialMesh& m, int sphereLevel, int coneSegments) {
+    TriMesh out;
+    const TriMesh unit = makeIcosphere(sphereLevel);
+    for (std::size_t v = 0; v < m.centres.size(); ++v) {
+        const int base = int(out.points.size());
+        for (const Vec3& p : unit.points) out.points.push_back(m.centres[v] + m.radii[v] * p.normalized());
+        for (const Tri& t : unit.faces) out.faces.push_back({t[0] + base, t[1] + base, t[2] + base});
+    }
+    // A cone touches both spheres along circles: at angle alpha off the plane normal to the axis,
+    // sin alpha = (r1 - r2) / d, on sphere i at c_i + r_i sin(alpha) u, of radius r_i cos(alpha).
+    const int k = std::max(3, coneSegments);
+    for (const auto& e : m.edges) {
+        const Vec3 c1 = m.centres[std::size_t(e[0])], c2 = m.centres[std::size_t(e[1])];
+        const double r1 = m.radii[std::size_t(e[0])], r2 = m.radii[std::size_t(e[1])];
+        const double d = (c2 - c1).norm();
+        if (!(d > std::abs(r1 - r2))) continue;  // one ball holds the other: no cone
+        const Vec3 u = (c2 - c1) / d;
+        const double s = (r1 - r2) / d, c = std::sqrt(1 - s * s);
+        const Vec3 a = u.unitOrthogonal(), b = u.cross(a);
+        const int base = int(out.points.size());
+        for (int i = 0; i < k; ++i) {
+            const double phi = 2 * M_PI * i / k;
+            const Vec3 dir = std::cos(phi) * a + std::sin(phi) * b;
+            out.points.push_back(c1 + r1 * (s * u + c * dir));
+            out.points.push_back(c2 + r2 * (s * u + c * dir));
+        }
+        for (int i = 0; i < k; ++i) {
+            const int j = (i + 1) % k;
+            out.faces.push_back({base + 2 * i, base + 2 * j, base + 2 * i + 1});
+            out.faces.push_back({base + 2 * j, base + 2 * j + 1, base + 2 * i + 1});
+        }
+    }
+    for (const Tri& t : m.triangles)
+        for (const SlabPlane& plane : slabPlanes(m, t)) {
+            const int base = int(out.points.size());
+            for (int v : t) out.points.push_back(m.centres[std::size_t(v)] + m.radii[std::size_t(v)] * plane.normal);
+            out.faces.push_back({base, base + 1, base + 2});
+        }
+    return out;
+}
 
 EnvelopeError medialEnvelopeError(const MedialMesh& mesh, const LimitSurface& surface, int sampleLevel, MedialSide side,
                                   const CancelToken* cancel) {

@@ -1,5 +1,6 @@
 #include "medialoop/medial/MedialMeshSimplification.h"
 #include "medialoop/base/Errors.h"
+#include "medial/SlabPlanes.h"
 #include "medial/TriangleCrossing.h"
 
 #include <Eigen/Dense>
@@ -39,28 +40,6 @@ struct SphereQuadric {
 Vec4 sphereOf(const MedialMesh& m, int v) {
     const Vec3& c = m.centres[std::size_t(v)];
     return {c.x(), c.y(), c.z(), m.radii[std::size_t(v)]};
-}
-
-// The slab's two planes tangent to the spheres of triangle T from inside: unit n and h with
-// n . c_i + r_i = h, as (n, 1) and h. None when a sphere holds the others' tangent cone.
-std::vector<std::pair<Vec4, double>> tangentPlanes(const MedialMesh& m, const Tri& t) {
-    const Vec3 c0 = m.centres[std::size_t(t[0])];
-    const double r0 = m.radii[std::size_t(t[0])];
-    const Vec3 e1 = m.centres[std::size_t(t[1])] - c0, e2 = m.centres[std::size_t(t[2])] - c0;
-    const Vec3 normal = e1.cross(e2);
-    if (!(normal.norm() > 1e-14 * e1.squaredNorm())) return {};
-    Eigen::Matrix2d g;
-    g << e1.dot(e1), e1.dot(e2), e1.dot(e2), e2.dot(e2);
-    const Eigen::Vector2d xy = g.ldlt().solve(Eigen::Vector2d(r0 - m.radii[std::size_t(t[1])], r0 - m.radii[std::size_t(t[2])]));
-    const Vec3 inPlane = xy.x() * e1 + xy.y() * e2;
-    const double across2 = 1 - inPlane.squaredNorm();
-    if (!(across2 > 0)) return {};
-    std::vector<std::pair<Vec4, double>> planes;
-    for (double sign : {1.0, -1.0}) {
-        const Vec3 n = inPlane + sign * std::sqrt(across2) * normal.normalized();
-        planes.emplace_back(Vec4(n.x(), n.y(), n.z(), 1.0), n.dot(c0) + r0);
-    }
-    return planes;
 }
 
 // Triangles by the cells of a uniform grid their bounding boxes overlap: the candidates a
@@ -126,8 +105,10 @@ public:
             double w = 1;
             for (int k = 0; k < 3; ++k)
                 if (trianglesAtEdge[edge(t[std::size_t(k)], t[std::size_t((k + 1) % 3)])] != 2) w = o.boundaryWeight;
-            for (const auto& [q, h] : tangentPlanes(mesh, t))
-                for (int v : t) quadric_[std::size_t(v)].addPlane(q, h, w);
+            for (const SlabPlane& plane : slabPlanes(mesh, t)) {
+                const Vec4 q(plane.normal.x(), plane.normal.y(), plane.normal.z(), 1.0);
+                for (int v : t) quadric_[std::size_t(v)].addPlane(q, plane.offset, w);
+            }
         }
         // |s - s0|^2 as four planes e_i . s = s0_i; the planes' terms are squared lengths too.
         for (std::size_t v = 0; v < sphere_.size(); ++v)

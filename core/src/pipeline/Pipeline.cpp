@@ -1,4 +1,6 @@
 #include "medialoop/pipeline/Pipeline.h"
+#include "medialoop/medial/MedialEnvelope.h"
+#include "medialoop/medial/MedialMeshSimplification.h"
 #include "medialoop/base/Parameters.h"
 #include "medialoop/base/Geometry.h"
 #include "medialoop/sampling/EpsSampling.h"
@@ -31,6 +33,7 @@ void checkPipelineParams(const PipelineParams& p) {
     checkRange(kTolExp, p.tolExp);
     checkEps(p.eps);
     checkRange(kApproxLevel, p.approxLevelSmooth);
+    checkRange(kMedialMeshSpheres, p.medialMeshSpheres);
     if (!(p.lfsErrorTarget >= 0 && p.lfsErrorTarget < 1))
         throw InputError("the lfs error target must be in [0, 1), got " + formatNumber(p.lfsErrorTarget));
     if (!(p.nearFocalAccuracy >= 0 && p.nearFocalAccuracy < 1))
@@ -216,6 +219,21 @@ std::shared_ptr<const PipelineResult> runPipeline(
                     res->medialMeshOuter = std::make_shared<const MedialMesh>(
                         buildMedialMesh(*res->spheres, MedialSide::Outer, nullptr, progress, cancel));
                 });
+            }
+            if (params.medialMeshSpheres > 0) {
+                if (prev && prev->medialMeshSimplified && prev->medialMeshInner == res->medialMeshInner &&
+                    pp->medialMeshSpheres == params.medialMeshSpheres) {
+                    res->medialMeshSimplified = prev->medialMeshSimplified;
+                    res->medialEnvelope = prev->medialEnvelope;
+                } else {
+                    timed("medial mesh simplification", [&] {
+                        MedialSimplificationOptions o;
+                        o.targetVertices = params.medialMeshSpheres;
+                        res->medialMeshSimplified = std::make_shared<const MedialMesh>(
+                            simplifyMedialMesh(*res->medialMeshInner, o, nullptr, cancel));
+                        res->medialEnvelope = std::make_shared<const TriMesh>(medialEnvelopeMesh(*res->medialMeshSimplified));
+                    });
+                }
             }
         }
         if (res->display) {

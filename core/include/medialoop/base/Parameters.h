@@ -19,6 +19,7 @@ inline constexpr IntRange kTolExp{"tolerance exponent m", 1, 15};
 inline constexpr IntRange kApproxLevel{"Bfr approximation level", 1, 10};
 inline constexpr IntRange kSingularRings{"number of foot-point rings toward singular EVs", 0, 20};
 inline constexpr IntRange kRefineTimes{"number of Loop refinement steps", 0, 6};
+inline constexpr IntRange kMedialMeshSpheres{"number of medial-mesh spheres (0: not simplified)", 0, 1 << 30};
 inline constexpr IntRange kDecimateFaces{"target face count", 4, 1 << 30};
 
 // Throws InputError "<what> must be in [lo, hi], got X".

@@ -30,4 +30,9 @@ struct EnvelopeError {
 EnvelopeError medialEnvelopeError(const MedialMesh& mesh, const LimitSurface& surface, int sampleLevel,
                                   MedialSide side, const CancelToken* cancel = nullptr);
 
+// The envelope's surfaces to look at (a soup, not the union's boundary): an icosphere of
+// SPHERE_LEVEL per vertex, the cone touching both spheres of each edge in CONE_SEGMENTS
+// quads, and the two flat sides of each triangle's slab.
+TriMesh medialEnvelopeMesh(const MedialMesh& mesh, int sphereLevel = 2, int coneSegments = 16);
+
 }  // namespace medialoop

@@ -46,8 +46,10 @@ struct PipelineParams {
     // Also the per-patch tessellation rates at eps (TessellationRates.h, from the minimum lfs,
     // certified), for viewers that colour the surface by rate.
     bool computeRates = false;
-    // Also both sides' clean medial meshes (medial/MedialMesh.h), for viewers.
+    // Also both sides' clean medial meshes (medial/MedialMesh.h), for viewers; with
+    // medialMeshSpheres > 0 also the inner one simplified to that many spheres and its envelope.
     bool computeMedialMesh = false;
+    int medialMeshSpheres = 0;
     bool useCache = true;
     // Also the patch BVH when the spheres come from the cache (or a baseline), so that a
     // viewer can trace one sphere's search (SphereGrowthTrace) on any run.
@@ -92,6 +94,8 @@ struct PipelineResult {
     std::shared_ptr<const EpsSampling> eps;
     std::shared_ptr<const TessellationRates> rates;  // PipelineParams::computeRates
     std::shared_ptr<const MedialMesh> medialMeshInner, medialMeshOuter;  // PipelineParams::computeMedialMesh
+    std::shared_ptr<const MedialMesh> medialMeshSimplified;  // PipelineParams::medialMeshSpheres
+    std::shared_ptr<const TriMesh> medialEnvelope;  // its spheres, cones and slabs (medialEnvelopeMesh)
     // For viewers (PipelineParams::displayLevel): computed here so that no UI thread waits.
     std::shared_ptr<const Tessellation> display;
     std::shared_ptr<const std::vector<double>> displayLfs;  // per display vertex, with lfs
