@@ -49,7 +49,7 @@ medialoop_layer(medial
           src/medial/SliceDiscs.cpp src/medial/RadiusSensitivity.cpp src/medial/ConvergenceStudy.cpp
           src/medial/TorusStudy.cpp src/medial/ShrinkingCircle2d.cpp src/medial/SphereEmptiness.cpp
           src/medial/BallSelection.cpp src/medial/ReferenceMedialAxis.cpp src/medial/NearFootBound.cpp src/medial/LfsRefinement.cpp
-          src/medial/MedialMesh.cpp src/medial/MedialMeshCheck.cpp src/medial/MedialEnvelope.cpp src/medial/MedialMeshSimplification.cpp
+          src/medial/MedialMesh.cpp src/medial/MedialMeshCheck.cpp src/medial/MedialEnvelope.cpp src/medial/MedialMeshSimplification.cpp src/medial/MedialMeshPruning.cpp
   PUBLIC medialoop_surface PRIVATE CGAL::CGAL)
 
 medialoop_layer(sampling

@@ -1,5 +1,6 @@
 #include "PipelineOptions.h"
 #include "MedialMeshReport.h"
+#include "medialoop/medial/MedialMeshPruning.h"
 #include "medialoop/medial/MedialMeshSimplification.h"
 #include "SizeGuard.h"
 #include "medialoop/surface/Tessellation.h"
@@ -15,6 +16,7 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto side = std::make_shared<std::string>("inner");
     auto envelopeLevel = std::make_shared<int>(0);
     auto target = std::make_shared<int>(0);
+    auto prune = std::make_shared<double>(PipelineParams{}.medialMeshPrune);
     auto* sub = app.add_subcommand(
         "medial-mesh",
         "Write a clean medial mesh per side (vertices = medial spheres; the dual complex of the union of the "
@@ -31,6 +33,11 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                     "Also a simplified medial mesh of N spheres per side (Q-MAT's sphere quadric error, topology kept): "
                     "medial_SIDE_simplified.{ma,ply,obj}")
         ->check(rangeOf(kMedialMeshSpheres));
+    sub->add_option("--prune", *prune,
+                    "Prune to the lambda-medial axis, lambda = this many mean foot spacings (spikes and fins of features "
+                    "the foot points do not resolve; homotopy kept); 0: the full complex")
+        ->check(CLI::Range(0.0, 100.0))
+        ->capture_default_str();
     cmds.add(sub, [=, &g] {
         a->params.computeSampling = false;
         checkOutDir(a->outDir);
@@ -48,7 +55,9 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             const MedialSide which = std::string(name) == "inner" ? MedialSide::Inner : MedialSide::Outer;
             ProgressBar bar(!g.quiet);
             MedialMeshStatistics stats;
-            const MedialMesh mesh = buildMedialMesh(*r->spheres, which, &stats, bar.callback(), &interruptToken());
+            MedialPruningStatistics pruned;
+            const MedialMesh mesh = buildPrunedMedialMesh(*r->foot, *r->spheres, which, *prune, &stats, &pruned,
+                                                          bar.callback(), &interruptToken());
             const std::string base = std::string("medial_") + name;
             nlohmann::json& out = sides[name];
             out = measureMedialMesh(mesh, which, *r->surface, sampleLevel, name, text);
@@ -56,6 +65,11 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             out["hidden_spheres"] = stats.hiddenSpheres;
             out["power_shape"] = {{"tetrahedra", stats.complexTetrahedra}, {"triangles", stats.complexTriangles}};
             out["collapsed"] = {{"tetrahedra", stats.collapsedTetrahedra}, {"triangles", stats.collapsedTriangles}};
+            out["pruned"] = {{"lambda_D", *prune * meanFootSpacing(*r->foot) / r->surface->diameter()},
+                             {"lambda_foot_spacings", *prune},
+                             {"triangles", pruned.triangles},
+                             {"edges", pruned.edges},
+                             {"vertices", pruned.vertices}};
             writeMedialMeshFiles(staged, base, mesh);
             if (*target > 0) {
                 MedialSimplificationOptions o;

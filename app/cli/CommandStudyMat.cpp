@@ -8,6 +8,7 @@
 #include "SizeGuard.h"
 #include "StudyLists.h"
 #include "medialoop/base/AtomicFile.h"
+#include "medialoop/medial/MedialMeshPruning.h"
 #include "medialoop/medial/MedialMeshSimplification.h"
 #include "medialoop/surface/Tessellation.h"
 
@@ -36,7 +37,8 @@ void runStudyMat(PipelineArgs& a, const std::string& counts, int envelopeLevel, 
                     uniformTessellationVertices(double(r->mesh->mesh.points.size()), double(r->mesh->mesh.faces.size()), sampleLevel),
                     "samples", a.force);
     ProgressBar bar(!g.quiet);
-    const MedialMesh full = buildMedialMesh(*r->spheres, MedialSide::Inner, nullptr, bar.callback(), &interruptToken());
+    const MedialMesh full = buildPrunedMedialMesh(*r->foot, *r->spheres, MedialSide::Inner, a.params.medialMeshPrune, nullptr,
+                                                  nullptr, bar.callback(), &interruptToken());
     std::string text = "study mat of " + a.params.meshPath + " at l=" + std::to_string(a.params.level) + "\n";
     nlohmann::json rows = nlohmann::json::array();
     std::ostringstream csv;
@@ -101,6 +103,10 @@ void registerStudyMat(CLI::App* study, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("--envelope-level", *envelopeLevel,
                     "Tessellation level of the surface samples the error is measured on (0: 2 l, at least 8)")
         ->check(rangeOf(kTessellationLevel));
+    sub->add_option("--prune", a->params.medialMeshPrune,
+                    "Prune the full mesh to the lambda-medial axis, lambda = this many mean foot spacings (0: not)")
+        ->check(CLI::Range(0.0, 100.0))
+        ->capture_default_str();
     sub->add_flag("--no-plots", *noPlots, "Write the CSV and summary only");
     cmds.add(sub, [=, &g] { runStudyMat(*a, *counts, *envelopeLevel, *noPlots, g); });
 }

@@ -7,6 +7,7 @@
 
 #include "medialoop/medial/MedialMesh.h"
 #include "medialoop/medial/MedialMeshCheck.h"
+#include "medialoop/medial/MedialMeshPruning.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -20,6 +21,11 @@ using namespace medialoop;
 using namespace axistest;
 
 namespace {
+
+Tri sortedTri(Tri t) {
+    std::sort(t.begin(), t.end());
+    return t;
+}
 
 struct Case {
     const char* shape;
@@ -151,4 +157,37 @@ TEST(MedialMeshSelfIntersections, SeesCrossingsAndNotSharedFaces) {
     EXPECT_EQ(t.eulerCharacteristic, 5 - 7 + 3);
 }
 
+}  // namespace
+
+namespace {
+TEST(MedialMeshPruning, RemovesOnlyShortChordsAndKeepsTheTopology) {
+    for (const char* shape : {"hand480", "eight400"}) {
+        const AxisRun& run = sharedAxis(shape, 3);
+        const MedialMesh full = buildMedialMesh(run.spheres, MedialSide::Inner);
+        const std::vector<double> chord = medialChords(full, run.foot, run.spheres, MedialSide::Inner);
+        const double lambda = 2 * meanFootSpacing(run.foot);
+        MedialPruningStatistics stats;
+        const MedialMesh pruned = pruneMedialMesh(full, chord, lambda, &stats);
+        const MedialMeshTopology before = medialMeshTopology(full), after = medialMeshTopology(pruned);
+        EXPECT_EQ(after.eulerCharacteristic, before.eulerCharacteristic) << shape;
+        EXPECT_EQ(after.components, before.components) << shape;
+        EXPECT_GT(stats.triangles, 0) << shape;
+        EXPECT_LT(after.rimEdges, before.rimEdges) << shape;  // the fins go
+        // Every vertex, edge and triangle with a chord of lambda or more stays.
+        std::set<int> kept(pruned.foot.begin(), pruned.foot.end());
+        std::set<Tri> keptTriangles;
+        for (const Tri& t : pruned.triangles)
+            keptTriangles.insert(sortedTri({pruned.foot[std::size_t(t[0])], pruned.foot[std::size_t(t[1])], pruned.foot[std::size_t(t[2])]}));
+        for (std::size_t v = 0; v < full.centres.size(); ++v)
+            if (chord[v] >= lambda) {
+                ASSERT_TRUE(kept.count(full.foot[v])) << shape;
+            }
+        for (const Tri& t : full.triangles) {
+            if (chord[std::size_t(t[0])] < lambda && chord[std::size_t(t[1])] < lambda && chord[std::size_t(t[2])] < lambda) continue;
+            ASSERT_TRUE(keptTriangles.count(
+                sortedTri({full.foot[std::size_t(t[0])], full.foot[std::size_t(t[1])], full.foot[std::size_t(t[2])]})))
+                << shape;
+        }
+    }
+}
 }  // namespace

@@ -1349,3 +1349,44 @@ TEST_F(ExplorerScreenshots, ExtraordinaryVertexMarkersAreOnTheLimitSurface) {
     ASSERT_GT(marker, 300) << "the hand's 150 EV markers";
     EXPECT_LT(double(outside) / double(marker), 0.08) << outside << " of " << marker << " marker pixels off the surface";
 }
+
+// The clean medial mesh (issue 25) of the cross prism: its sheets in the radius's viridis, all
+// inside the shape's silhouette (rendered apart), with junction curves in red where the
+// prism's four arms meet.
+TEST_F(ExplorerScreenshots, MedialMeshInsideTheShape) {
+    const std::string common = "--mesh cross.obj --camera cam-cross-close.json";
+    const Image mesh = render("medial-mesh", common + " --layers medial-mesh");
+    const Image surface = render("medial-mesh-surface", common + " --layers surface");
+    compare("medial-mesh", mesh, [](const Image& im) {
+        EXPECT_GT(1.0 - backgroundFraction(im), 0.05) << "the sheets";
+        EXPECT_GT(hueFraction(im, 45, 200, 0.3f, 0.3f), 0.03) << "viridis of the radius";
+        EXPECT_GT(hueFraction(im, 345, 360, 0.6f, 0.4f) + hueFraction(im, 0, 12, 0.6f, 0.4f), 0.0002) << "junction edges";
+    });
+    long inShape = 0, meshPixels = 0;
+    for (int i = 0; i < mesh.pixels(); ++i) {
+        if (isBackground(mesh.at(i))) continue;
+        ++meshPixels;
+        inShape += !isBackground(surface.at(i));
+    }
+    ASSERT_GT(meshPixels, 0);
+    EXPECT_GT(double(inShape) / double(meshPixels), 0.995) << "the medial mesh lies inside the surface";
+}
+
+// The simplified MAT with its envelope (spheres, cones, slabs): the envelope fills the torus's
+// silhouette and stays inside it, as the union of the medial balls does. Checked on the render
+// alone (the envelope is translucent, and transparency may be drawn differently in time).
+TEST_F(ExplorerScreenshots, MatEnvelopeFillsTheShape) {
+    const std::string common = "--mesh torus.obj --camera cam-torus.json --level 3";
+    const Image mat = render("mat-envelope", common + " --layers mat --mat-spheres 60 --opacity medial-mesh=1");
+    const Image surface = render("mat-surface", common + " --layers surface");
+    long shape = 0, covered = 0, outside = 0;
+    for (int i = 0; i < surface.pixels(); ++i) {
+        const bool inShape = !isBackground(surface.at(i)), envelope = !isBackground(mat.at(i));
+        shape += inShape;
+        covered += inShape && envelope;
+        outside += envelope && !inShape;
+    }
+    ASSERT_GT(shape, surface.pixels() / 10);
+    EXPECT_GT(double(covered) / double(shape), 0.9) << "the envelope of 60 spheres fills the torus";
+    EXPECT_LT(double(outside) / double(shape), 0.02) << "the envelope pokes out of the surface";
+}

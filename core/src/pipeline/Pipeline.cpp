@@ -1,5 +1,6 @@
 #include "medialoop/pipeline/Pipeline.h"
 #include "medialoop/medial/MedialEnvelope.h"
+#include "medialoop/medial/MedialMeshPruning.h"
 #include "medialoop/medial/MedialMeshSimplification.h"
 #include "medialoop/base/Parameters.h"
 #include "medialoop/base/Geometry.h"
@@ -34,6 +35,8 @@ void checkPipelineParams(const PipelineParams& p) {
     checkEps(p.eps);
     checkRange(kApproxLevel, p.approxLevelSmooth);
     checkRange(kMedialMeshSpheres, p.medialMeshSpheres);
+    if (!(p.medialMeshPrune >= 0 && p.medialMeshPrune <= 100))
+        throw InputError("the medial mesh's pruning must be in [0, 100] foot spacings, got " + formatNumber(p.medialMeshPrune));
     if (!(p.lfsErrorTarget >= 0 && p.lfsErrorTarget < 1))
         throw InputError("the lfs error target must be in [0, 1), got " + formatNumber(p.lfsErrorTarget));
     if (!(p.nearFocalAccuracy >= 0 && p.nearFocalAccuracy < 1))
@@ -209,15 +212,15 @@ std::shared_ptr<const PipelineResult> runPipeline(
             timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis, margin); });
         }
         if (params.computeMedialMesh && res->spheres) {
-            if (prev && prev->medialMeshInner && prev->spheres == res->spheres) {
+            if (prev && prev->medialMeshInner && prev->spheres == res->spheres && pp->medialMeshPrune == params.medialMeshPrune) {
                 res->medialMeshInner = prev->medialMeshInner;
                 res->medialMeshOuter = prev->medialMeshOuter;
             } else {
                 timed("medial mesh", [&] {
-                    res->medialMeshInner = std::make_shared<const MedialMesh>(
-                        buildMedialMesh(*res->spheres, MedialSide::Inner, nullptr, progress, cancel));
-                    res->medialMeshOuter = std::make_shared<const MedialMesh>(
-                        buildMedialMesh(*res->spheres, MedialSide::Outer, nullptr, progress, cancel));
+                    for (const MedialSide side : {MedialSide::Inner, MedialSide::Outer})
+                        (side == MedialSide::Inner ? res->medialMeshInner : res->medialMeshOuter) =
+                            std::make_shared<const MedialMesh>(buildPrunedMedialMesh(
+                                *res->foot, *res->spheres, side, params.medialMeshPrune, nullptr, nullptr, progress, cancel));
                 });
             }
             if (params.medialMeshSpheres > 0) {

@@ -50,6 +50,8 @@ struct PipelineParams {
     // medialMeshSpheres > 0 also the inner one simplified to that many spheres and its envelope.
     bool computeMedialMesh = false;
     int medialMeshSpheres = 0;
+    // Pruned to the lambda-medial axis at this many mean foot spacings (MedialMeshPruning.h).
+    double medialMeshPrune = 2.0;
     bool useCache = true;
     // Also the patch BVH when the spheres come from the cache (or a baseline), so that a
     // viewer can trace one sphere's search (SphereGrowthTrace) on any run.

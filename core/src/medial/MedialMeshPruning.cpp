@@ -1,0 +1,131 @@
+#include "medialoop/medial/MedialMeshPruning.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+
+namespace medialoop {
+
+std::vector<double> medialChords(const MedialMesh& mesh, const Tessellation& foot, const MedialSpheres& spheres,
+                                 MedialSide side) {
+    const std::vector<MedialSphere>& list = side == MedialSide::Inner ? spheres.inner : spheres.outer;
+    std::vector<double> chord(mesh.centres.size(), 0.0);
+    for (std::size_t v = 0; v < chord.size(); ++v) {
+        const std::size_t f = std::size_t(mesh.foot[v]);
+        const MedialSphere& s = list[f];
+        if (s.status == SphereStatus::Converged || s.status == SphereStatus::IterationCap)
+            chord[v] = (s.touch - foot.vertices[f].geom.p).norm();
+    }
+    return chord;
+}
+
+double meanFootSpacing(const Tessellation& foot) {
+    double sum = 0;
+    long n = 0;
+    for (const Tri& t : foot.triangles)
+        for (int k = 0; k < 3; ++k) {
+            sum += (foot.vertices[std::size_t(t[k])].geom.p - foot.vertices[std::size_t(t[(k + 1) % 3])].geom.p).norm();
+            ++n;
+        }
+    return n ? sum / double(n) : 0.0;
+}
+
+MedialMesh pruneMedialMesh(const MedialMesh& mesh, const std::vector<double>& chord, double lambda,
+                           MedialPruningStatistics* statistics) {
+    using Edge = std::array<int, 2>;
+    MedialPruningStatistics stats;
+    if (!mesh.tetrahedra.empty() || !(lambda > 0)) {  // a tetrahedron's faces are not free to go
+        if (statistics) *statistics = stats;
+        return mesh;
+    }
+    std::map<Edge, int> edgeId;
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e) edgeId.emplace(mesh.edges[e], int(e));
+    auto edgesOf = [](const Tri& t) { return std::array<Edge, 3>{Edge{t[0], t[1]}, Edge{t[0], t[2]}, Edge{t[1], t[2]}}; };
+    std::vector<std::vector<int>> trianglesOfEdge(mesh.edges.size()), edgesOfVertex(mesh.centres.size());
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+        for (const Edge& e : edgesOf(mesh.triangles[f])) trianglesOfEdge[std::size_t(edgeId.at(e))].push_back(int(f));
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e)
+        for (int v : mesh.edges[e]) edgesOfVertex[std::size_t(v)].push_back(int(e));
+    std::vector<int> triangleCount(mesh.edges.size()), edgeCount(mesh.centres.size());
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e) triangleCount[e] = int(trianglesOfEdge[e].size());
+    for (std::size_t v = 0; v < mesh.centres.size(); ++v) edgeCount[v] = int(edgesOfVertex[v].size());
+    std::vector<char> triangleAlive(mesh.triangles.size(), 1), edgeAlive(mesh.edges.size(), 1), vertexAlive(mesh.centres.size(), 1);
+    auto small = [&](int v) { return chord[std::size_t(v)] < lambda; };
+
+    // Edges to look at, in index order first: a free edge whose triangle is all small goes with
+    // it; a lone edge with a free small end goes with that end.
+    std::deque<int> queue;
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e) queue.push_back(int(e));
+    while (!queue.empty()) {
+        const int e = queue.front();
+        queue.pop_front();
+        if (!edgeAlive[std::size_t(e)]) continue;
+        const Edge& ends = mesh.edges[std::size_t(e)];
+        if (triangleCount[std::size_t(e)] == 1) {
+            int face = -1;
+            for (int f : trianglesOfEdge[std::size_t(e)])
+                if (triangleAlive[std::size_t(f)]) face = f;
+            const Tri& t = mesh.triangles[std::size_t(face)];
+            if (!small(t[0]) || !small(t[1]) || !small(t[2])) continue;
+            triangleAlive[std::size_t(face)] = 0;
+            edgeAlive[std::size_t(e)] = 0;
+            ++stats.triangles, ++stats.edges;
+            for (int v : ends) --edgeCount[std::size_t(v)];
+            for (const Edge& other : edgesOf(t)) {
+                const int id = edgeId.at(other);
+                --triangleCount[std::size_t(id)];
+                queue.push_back(id);
+            }
+            for (int v : ends)
+                for (int other : edgesOfVertex[std::size_t(v)]) queue.push_back(other);
+        } else if (triangleCount[std::size_t(e)] == 0) {
+            for (int k = 0; k < 2; ++k) {
+                const int v = ends[std::size_t(k)];
+                if (edgeCount[std::size_t(v)] != 1 || !small(v)) continue;
+                edgeAlive[std::size_t(e)] = 0;
+                vertexAlive[std::size_t(v)] = 0;
+                ++stats.edges, ++stats.vertices;
+                const int w = ends[std::size_t(1 - k)];
+                --edgeCount[std::size_t(v)], --edgeCount[std::size_t(w)];
+                for (int other : edgesOfVertex[std::size_t(w)]) queue.push_back(other);
+                break;
+            }
+        }
+    }
+
+    MedialMesh out;
+    std::vector<int> index(mesh.centres.size(), -1);
+    for (std::size_t v = 0; v < mesh.centres.size(); ++v) {
+        if (!vertexAlive[v]) continue;
+        index[v] = int(out.centres.size());
+        out.centres.push_back(mesh.centres[v]);
+        out.radii.push_back(mesh.radii[v]);
+        out.foot.push_back(mesh.foot[v]);
+        out.status.push_back(mesh.status[v]);
+    }
+    // Indices only drop out, so sorted tuples and lists stay sorted.
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e)
+        if (edgeAlive[e]) out.edges.push_back({index[std::size_t(mesh.edges[e][0])], index[std::size_t(mesh.edges[e][1])]});
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+        if (triangleAlive[f]) {
+            const Tri& t = mesh.triangles[f];
+            out.triangles.push_back({index[std::size_t(t[0])], index[std::size_t(t[1])], index[std::size_t(t[2])]});
+        }
+    for (const auto& t : mesh.tetrahedra)
+        out.tetrahedra.push_back({index[std::size_t(t[0])], index[std::size_t(t[1])], index[std::size_t(t[2])], index[std::size_t(t[3])]});
+    if (statistics) *statistics = stats;
+    return out;
+}
+
+MedialMesh buildPrunedMedialMesh(const Tessellation& foot, const MedialSpheres& spheres, MedialSide side, double pruneFactor,
+                                 MedialMeshStatistics* statistics, MedialPruningStatistics* pruning,
+                                 const ProgressCallback& progress, const CancelToken* cancel) {
+    const MedialMesh full = buildMedialMesh(spheres, side, statistics, progress, cancel);
+    if (!(pruneFactor > 0)) {
+        if (pruning) *pruning = {};
+        return full;
+    }
+    return pruneMedialMesh(full, medialChords(full, foot, spheres, side), pruneFactor * meanFootSpacing(foot), pruning);
+}
+
+}  // namespace medialoop
