@@ -31,7 +31,7 @@ endif()
 
 # NO_EXTRAS: no LTO or stripping, so the module is built like the CLI from the same objects.
 pybind11_add_module(medialoop_python MODULE NO_EXTRAS
-  src/module.cpp src/mesh_bindings.cpp src/surface_bindings.cpp src/axis_bindings.cpp src/sampling_bindings.cpp
+  src/module.cpp src/mesh_bindings.cpp src/surface_bindings.cpp src/axis_bindings.cpp src/medial_mesh_bindings.cpp src/sampling_bindings.cpp
   src/run.cpp)
 set_target_properties(medialoop_python PROPERTIES
   OUTPUT_NAME medialoop

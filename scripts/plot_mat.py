@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Plot of `medialoop study mat`: the envelope's error to the limit surface over the number of
-spheres of the simplified inner medial mesh (Q-MAT's curve), the full mesh as a line.
+spheres of the simplified inner medial mesh (Q-MAT's curve), the full mesh as a line, and
+Q-MAT's own simplification of the same mesh when qmat.csv is there.
 
     python3 scripts/plot_mat.py DIR   # reads DIR/mat.csv; writes DIR/mat.png
 
@@ -30,6 +31,12 @@ def main(folder):
                               ("mean_surface_to_envelope_D", "surface to envelope (mean)", "^:"),
                               ("envelope_outside_D", "envelope outside the surface (max)", "v-.")]:
         ax.plot(n, [float(r[key]) for r in simple], style, label=label)
+    qpath = os.path.join(folder, "qmat.csv")
+    if os.path.exists(qpath):
+        q = [r for r in csv.DictReader(open(qpath, newline="")) if int(r["target"]) > 0]
+        if q:
+            ax.plot([int(r["vertices"]) for r in q], [float(r["hausdorff_D"]) for r in q], "kx--",
+                    label="Q-MAT on the same mesh: Hausdorff")
     if full:
         f = full[0]
         ax.axhline(float(f["hausdorff_D"]), color="grey", lw=0.8,

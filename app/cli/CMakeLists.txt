@@ -12,6 +12,7 @@ add_executable(medialoop
   CommandMedialMesh.cpp
   MedialMeshReport.cpp
   CommandStudyMat.cpp
+  ExternalProgram.cpp
   CommandSample.cpp
   CommandStudy.cpp
   CommandRates.cpp

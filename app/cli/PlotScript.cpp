@@ -1,8 +1,6 @@
 #include "PlotScript.h"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "ExternalProgram.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -16,23 +14,15 @@ bool runPlotScript(const std::string& builtIn, const char* envOverride, const st
         why = "plot script not found: " + script;
         return false;
     }
-    const pid_t pid = ::fork();
-    if (pid < 0) {
+    const ProgramRun run = runProgram({"/usr/bin/python3", script, dir});
+    if (!run.started) {
         why = "cannot start python3";
         return false;
     }
-    if (pid == 0) {
-        const int devnull = ::open("/dev/null", O_WRONLY);
-        if (devnull >= 0) ::dup2(devnull, 1), ::dup2(devnull, 2);
-        ::execl("/usr/bin/python3", "python3", script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
-        ::_exit(127);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 3)
+    if (run.exitCode == 0) return true;
+    if (run.exitCode == 3)
         why = "python3-matplotlib not found (apt-get install python3-matplotlib)";
-    else if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    else if (run.exitCode == 127)
         why = "/usr/bin/python3 not found (apt-get install python3)";
     else
         why = "the plot script failed: " + script;

@@ -107,5 +107,6 @@ void bindMesh(py::module_& m);
 void bindSurface(py::module_& m);
 void bindAxis(py::module_& m);
 void bindSampling(py::module_& m);
+void bindMedialMesh(py::module_& m);  // after bindAxis: a method of MedialAxis
 
 }  // namespace medialoop::python

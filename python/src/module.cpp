@@ -46,5 +46,6 @@ the callback stops the running stage and is re-raised. threads=N limits the work
     python::bindMesh(m);
     python::bindSurface(m);
     python::bindAxis(m);
+    python::bindMedialMesh(m);
     python::bindSampling(m);
 }

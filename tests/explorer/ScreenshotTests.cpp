@@ -663,7 +663,8 @@ TEST_F(ExplorerScreenshots, UnknownLayerListsTheRegistry) {
     EXPECT_NE(text.find("medialoop-explorer: error: unknown layer 'nope' (known: control, extraordinary, ev-panel, "
                         "surface, patches, ev-patches, lfs, lfs-diff, rates, curvature-gaussian, curvature-mean, "
                         "curvature-min, curvature-max, zebra, isophotes, lfs-source, tess-wire, gregory, ma-inner, "
-                        "ma-inner-status, ma-inner-radius, ma-outer, ma-outer-status, ma-outer-radius, balls, eps, "
+                        "ma-inner-status, ma-inner-radius, ma-outer, ma-outer-status, ma-outer-radius, medial-mesh, "
+                        "medial-mesh-outer, mat, mat-envelope, balls, eps, "
                         "eps-zebra, overlay, overlay-shaded, overlay-zebra, slice-3d, spheres, growth, eps-replay)"),
               std::string::npos)
         << text;
@@ -1377,7 +1378,7 @@ TEST_F(ExplorerScreenshots, MedialMeshInsideTheShape) {
 // alone (the envelope is translucent, and transparency may be drawn differently in time).
 TEST_F(ExplorerScreenshots, MatEnvelopeFillsTheShape) {
     const std::string common = "--mesh torus.obj --camera cam-torus.json --level 3";
-    const Image mat = render("mat-envelope", common + " --layers mat --mat-spheres 60 --opacity medial-mesh=1");
+    const Image mat = render("mat-envelope", common + " --layers mat-envelope --mat-spheres 60 --opacity medial-mesh=1");
     const Image surface = render("mat-surface", common + " --layers surface");
     long shape = 0, covered = 0, outside = 0;
     for (int i = 0; i < surface.pixels(); ++i) {

@@ -3,7 +3,7 @@
 if(NOT MEDIALOOP_PYTHON)
   return()
 endif()
-foreach(area mesh surface axis sampling budget)
+foreach(area mesh surface axis medial_mesh sampling budget)
   add_test(NAME python_${area}
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp_${area}
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${area}.py)

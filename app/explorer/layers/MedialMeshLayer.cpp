@@ -3,9 +3,9 @@
 // medial radius (viridis, log scale), its junction curves (edges of three or more sheets) in
 // red, its rims (edges of one triangle) dark and its curve-like parts (edges of none) blue.
 // Alias "medial-mesh-outer" shows the outer side's; "mat" the inner mesh simplified to N
-// spheres (the count slider or --mat-spheres N; Q-MAT's sphere quadric error, topology kept)
-// with its envelope, the spheres, cones and slabs whose union reconstructs the surface,
-// translucent over it.
+// spheres (the count slider or --mat-spheres N; Q-MAT's sphere quadric error, topology kept);
+// "mat-envelope" that with its envelope, the spheres, cones and slabs whose union reconstructs
+// the surface, translucent over it.
 #include "layers/Layer.h"
 #include "PanelText.h"
 
@@ -35,9 +35,10 @@ class MedialMeshLayer final : public Layer {
 public:
     using Layer::Layer;
 
-    std::vector<std::string> aliases() const override { return {"medial-mesh-outer", "mat"}; }
+    std::vector<std::string> aliases() const override { return {"medial-mesh-outer", "mat", "mat-envelope"}; }
     void applyAlias(const std::string& name) override {
-        shown_ = name == "mat" ? Shown::Simplified : Shown::Outer;
+        shown_ = name == "medial-mesh-outer" ? Shown::Outer : Shown::Simplified;
+        envelope_ = name == "mat-envelope";
     }
     int wantsMedialMesh() const override { return shown_ == Shown::Simplified ? spheres_ : 0; }
 
@@ -79,7 +80,7 @@ public:
             if (envelope_ && !envelopeMesh_.empty()) {
                 MeshStyle e;
                 e.flat = true;
-                ctx.mesh(envelopeMesh_, glm::vec3(0.55f, 0.7f, 0.95f), std::min(opacity, 0.15f), e);
+                ctx.mesh(envelopeMesh_, glm::vec3(0.55f, 0.7f, 0.95f), std::min(opacity, 0.1f), e);
             }
         } else if (pass == DrawPass::Features) {
             LineStyle s;
@@ -229,7 +230,7 @@ private:
 
     Shown shown_ = Shown::Inner;
     int spheres_ = 200;
-    bool envelope_ = true;
+    bool envelope_ = false;
     const MedialMesh* builtMesh_ = nullptr;
     const TriMesh* builtEnvelope_ = nullptr;
     std::shared_ptr<const MedialMesh> owner_;

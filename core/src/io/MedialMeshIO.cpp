@@ -1,6 +1,11 @@
 #include "medialoop/io/MedialMeshIO.h"
 #include "medialoop/base/AtomicFile.h"
+#include "medialoop/base/Errors.h"
 #include "medialoop/base/NumberText.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include <algorithm>
 #include <set>
@@ -27,6 +32,71 @@ void writeMedialMeshMa(const std::string& path, const MedialMesh& mesh) {
     for (const auto& e : mesh.edges) o << "e " << e[0] << ' ' << e[1] << '\n';
     for (const Tri& t : mesh.triangles) o << "f " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
     writeTextFile(path, o.text);
+}
+
+MedialMesh readMedialMeshMa(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError("cannot read medial mesh file: " + path);
+    auto fail = [&](const std::string& why) { throw InputError("corrupt .ma file " + path + ": " + why); };
+    std::string line;
+    long nv = -1, ne = -1, nf = -1;
+    if (!std::getline(in, line) || !(std::istringstream(line) >> nv >> ne >> nf) || nv < 0 || ne < 0 || nf < 0)
+        fail("the first line is not 'nv ne nf'");
+    // Each line is at least 8 bytes: counts beyond the file's size are a lie, not a reason to
+    // reserve gigabytes.
+    in.seekg(0, std::ios::end);
+    const long long bytes = in.tellg();
+    in.seekg(0);
+    std::getline(in, line);
+    if (double(nv) + double(ne) + double(nf) > double(bytes) / 4 + 1) fail("the counts exceed what the file can hold");
+    MedialMesh m;
+    std::set<std::array<int, 2>> edges;
+    long lineNo = 1;
+    auto next = [&](const char* tag) {
+        ++lineNo;
+        if (!std::getline(in, line)) fail("it ends before line " + std::to_string(lineNo));
+        std::istringstream ls(line);
+        std::string t;
+        if (!(ls >> t) || t != tag) fail("line " + std::to_string(lineNo) + " is not a '" + tag + "' line");
+        return ls;
+    };
+    auto index = [&](long long i) {
+        if (i < 0 || i >= nv) fail("line " + std::to_string(lineNo) + ": vertex index " + std::to_string(i) + " out of range");
+        return int(i);
+    };
+    for (long i = 0; i < nv; ++i) {
+        std::istringstream ls = next("v");
+        double x, y, z, r;
+        if (!(ls >> x >> y >> z >> r) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !(r > 0) ||
+            !std::isfinite(r))
+            fail("line " + std::to_string(lineNo) + ": not 'v x y z r' with finite numbers and r > 0");
+        m.centres.emplace_back(x, y, z);
+        m.radii.push_back(r);
+    }
+    for (long i = 0; i < ne; ++i) {
+        std::istringstream ls = next("e");
+        long long a, b;
+        if (!(ls >> a >> b)) fail("line " + std::to_string(lineNo) + ": not 'e i j'");
+        const int ia = index(a), ib = index(b);
+        if (ia == ib) fail("line " + std::to_string(lineNo) + ": an edge from a vertex to itself");
+        edges.insert({std::min(ia, ib), std::max(ia, ib)});
+    }
+    std::set<Tri> triangles;
+    for (long i = 0; i < nf; ++i) {
+        std::istringstream ls = next("f");
+        long long a, b, c;
+        if (!(ls >> a >> b >> c)) fail("line " + std::to_string(lineNo) + ": not 'f i j k'");
+        Tri t{index(a), index(b), index(c)};
+        std::sort(t.begin(), t.end());
+        if (t[0] == t[1] || t[1] == t[2]) fail("line " + std::to_string(lineNo) + ": a triangle with a repeated vertex");
+        triangles.insert(t);
+        for (int k = 0; k < 3; ++k) edges.insert({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+    }
+    m.foot.assign(m.centres.size(), -1);
+    m.status.assign(m.centres.size(), SphereStatus::Converged);
+    m.edges.assign(edges.begin(), edges.end());
+    m.triangles.assign(triangles.begin(), triangles.end());
+    return m;
 }
 
 void writeMedialMeshPly(const std::string& path, const MedialMesh& mesh) {

@@ -11,6 +11,11 @@
 namespace medialoop {
 
 void writeMedialMeshMa(const std::string& path, const MedialMesh& mesh);
+// A .ma file in that layout (another tool's output, e.g. Q-MAT's): throws InputError naming the
+// first problem (counts, a line's tag or numbers, an index out of range, a radius <= 0). Its
+// vertices have no foot point (-1); edges and triangles come sorted; an edge of a triangle
+// missing from the "e" lines is added.
+MedialMesh readMedialMeshMa(const std::string& path);
 void writeMedialMeshPly(const std::string& path, const MedialMesh& mesh);
 void writeMedialMeshObj(const std::string& path, const MedialMesh& mesh);
 
