@@ -1,4 +1,5 @@
 #include "BatchJobs.h"
+#include "EvTable.h"
 #include "UntrustedJson.h"
 
 #include "medialoop/base/Errors.h"
@@ -27,7 +28,8 @@ const std::set<std::string> kFields = {
     "name", "mesh", "layers", "camera", "yaw_deg", "pitch_deg", "zoom", "size", "turntable", "msaa",
     "transparent", "ui", "opacity", "clip", "overlay", "pick_vertex", "focus_vertex", "level",
     "display_level", "approx_level", "singular_rings", "eps", "evaluator", "criterion", "method",
-    "compare_with", "side_by_side", "frame_pick", "balls", "readout", "legend", "balls_b"};
+    "compare_with", "side_by_side", "frame_pick", "balls", "readout", "legend", "balls_b",
+    "ev_table", "ev_table_csv"};
 
 struct BadField : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -141,6 +143,17 @@ void readJob(const json& e, const std::string& baseDir, BatchJob& job) {
     if (e.contains("readout")) job.readout = boolField(e, "readout");
     if (e.contains("legend")) job.legend = boolField(e, "legend");
     if (e.contains("balls_b")) job.ballsB = intField(e, "balls_b", 1, 1 << 20);
+    if (e.contains("ev_table")) {
+        job.evTable = stringField(e.at("ev_table"), "ev_table");
+        EvFilter f;
+        EvSort o;
+        try {
+            parseEvTableSpec(job.evTable, f, o);
+        } catch (const std::exception& x) {
+            throw BadField(x.what());
+        }
+    }
+    if (e.contains("ev_table_csv")) job.evTableCsv = boolField(e, "ev_table_csv");
 }
 
 }  // namespace
@@ -257,5 +270,7 @@ std::string batchPngName(const BatchJob& job, int frame) {
     std::snprintf(n, sizeof n, "-%03d", frame);
     return job.name + n + ".png";
 }
+
+std::string batchCsvName(const BatchJob& job) { return job.name + ".csv"; }
 
 }  // namespace explorer

@@ -40,6 +40,8 @@ struct BatchJob {
     bool readout = false;  // --readout
     bool legend = false;   // --legend: the layers' legends in the picture
     int ballsB = 0;        // --balls-b: side by side, B's ball count (0: as A's)
+    std::string evTable;   // --ev-table: the EV panel's filter and sort (EvTable.h), checked here
+    bool evTableCsv = false;  // also write that table as <name>.csv (--ev-table-csv)
     std::string error;  // non-empty: the entry is bad; reported and skipped
 };
 
@@ -56,5 +58,7 @@ BatchFile loadBatchJobs(const std::string& path);  // throws InputError if unrea
 
 // Output PNG of frame FRAME of JOB (FRAME < 0: no turntable).
 std::string batchPngName(const BatchJob& job, int frame);
+// Output CSV of JOB's EV table ("ev_table_csv": true): <name>.csv.
+std::string batchCsvName(const BatchJob& job);
 
 }  // namespace explorer

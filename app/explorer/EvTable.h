@@ -42,4 +42,17 @@ std::vector<int> evTableOrder(const std::vector<EvRow>& rows, const EvFilter& fi
 // The valences present, ascending (for the filter's combo).
 std::vector<int> evValences(const std::vector<EvRow>& rows);
 
+// The table's filter and sort as text, for headless renders and batch jobs (--ev-table,
+// batch "ev_table"): comma-separated KEY=VALUE, every key optional, e.g.
+// "valence=9,curvature=unbounded,status=singular,sort=in-desc". Keys: valence (a number or
+// all), curvature (any, bounded, unbounded), status (any, focal, iteration-cap, singular),
+// sort (vertex, valence, curvature, alpha, in, out, in-b, out-b, each optionally -asc/-desc).
+// Throws medialoop::InputError naming the bad part.
+void parseEvTableSpec(const std::string& spec, EvFilter& filter, EvSort& sort);
+
+// The rows ORDER lists (evTableOrder) as CSV, a header line first: vertex, valence, curvature
+// (bounded/unbounded), alpha, then per radius (in, out; with B also in_b, out_b) the radius in D
+// (empty: none, inf: unbounded) and its status (medialoop::toString(SphereStatus)).
+std::string evTableCsv(const std::vector<EvRow>& rows, const std::vector<int>& order, bool withB);
+
 }  // namespace explorer

@@ -5,6 +5,7 @@
 #include "RunParameters.h"
 #include "Screenshot.h"
 
+#include "medialoop/base/AtomicFile.h"
 #include "medialoop/base/Errors.h"
 
 #include <chrono>
@@ -131,6 +132,7 @@ JobOutcome renderJob(const BatchJob& job, const BatchOptions& o, const std::stri
         throw InputError("focus_vertex " + std::to_string(job.focusVertex) + " is not a control vertex");
     if (job.framePick && !app.framePick()) throw InputError("frame_pick needs a pick (pick_vertex)");
     if (job.balls > 0) app.scene.find("balls")->setCount(job.balls);
+    if (!job.evTable.empty()) app.scene.find("extraordinary")->setTable(job.evTable);
     app.readout = job.readout;
     app.legend = job.legend;
     if (job.yawDeg) app.camera.yaw = float(*job.yawDeg * M_PI / 180.0);
@@ -159,6 +161,9 @@ JobOutcome renderJob(const BatchJob& job, const BatchOptions& o, const std::stri
     }
     if (imgui) imguiShutdown(nullptr);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (job.evTableCsv)
+        medialoop::writeTextFiles({{(fs::path(outDir) / batchCsvName(job)).string(),
+                                    app.scene.find("extraordinary")->tableCsv(app.shown.get(), app.scene.comparison())}});
     return out;
 }
 

@@ -92,7 +92,7 @@ void cbKey(GLFWwindow*, int key, int, int action, int mods) {
 // MSAA > 1 and resolved before readback; TRANSPARENT keeps the background's alpha 0.
 int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex, int focusVertex,
                 bool framePick,
-                const std::string& sliceSvg, int msaa, bool transparent) {
+                const std::string& sliceSvg, int msaa, bool transparent, const std::string& evCsv) {
     HeadlessContext ctx(w, h);
     app.initGl();
     const auto t0 = std::chrono::steady_clock::now();
@@ -143,6 +143,7 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
         std::vector<std::pair<std::string, std::string>> files;
         if (!screenshot.empty()) files.emplace_back(screenshot, encodePng(w, h, pixels));
         if (!sliceSvg.empty()) files.emplace_back(sliceSvg, app.slice.svgText(app.sliceStyle()));
+        if (!evCsv.empty()) files.emplace_back(evCsv, app.scene.find("extraordinary")->tableCsv(app.shown.get(), app.scene.comparison()));
         medialoop::writeTextFiles(files);
     } catch (const std::exception& e) {
         fail(e.what());
@@ -317,6 +318,12 @@ int main(int argc, char** argv) {
                    "Side by side: run B's ball count when it is to differ from A's (--balls); the panel then edits "
                    "one run at a time")
         ->check(CLI::Range(1, 2000));
+    std::string evTable, evTableCsv;
+    cli.add_option("--ev-table", evTable,
+                   "The EV panel's table filtered and sorted, e.g. valence=9,curvature=unbounded,status=singular,"
+                   "sort=in-desc (keys valence, curvature, status, sort; as the panel's filter row and headers)");
+    cli.add_option("--ev-table-csv", evTableCsv,
+                   "Headless: also write the EV table as --ev-table filters and sorts it (CSV, radii in D)");
     bool readout = false;
     cli.add_flag("--readout", readout,
                  "Draw the picked sphere's readout (foot, patch, u, v, radii, lfs) as a text box in the 3D view");
@@ -404,6 +411,7 @@ int main(int argc, char** argv) {
         app.settings.outerBoxScale = outerBox;
         if (!layerList.empty()) app.scene.applyLayerList(layerList);  // before --opacity
         if (balls > 0) app.scene.find("balls")->setCount(balls);
+        if (!evTable.empty()) app.scene.find("extraordinary")->setTable(evTable);
         // The replays (growth, eps-replay layers): checked against the trace once it is computed.
         if (growthSideOpt->count() > 0 || growthStepOpt->count() > 0) {
             if (growthSideOpt->count() > 0 && growthSide != "inner" && growthSide != "outer")
@@ -451,7 +459,7 @@ int main(int argc, char** argv) {
         if (upOpt->count() > 0) app.camera.up = Camera::parseUp(upAxis);
         if (!batch.empty()) {
             if (!headless) throw InputError("--batch needs --headless");
-            if (!opt.meshPath.empty() || !screenshot.empty() || !layerList.empty())
+            if (!opt.meshPath.empty() || !screenshot.empty() || !layerList.empty() || !evTableCsv.empty())
                 throw InputError("--batch takes the meshes, layers and file names from the jobs file");
             BatchOptions b;
             b.jobsPath = batch;
@@ -464,12 +472,13 @@ int main(int argc, char** argv) {
             HeadlessContext ctx(16, 16);  // every job renders into its own OffscreenTarget
             return runBatch(b);
         }
+        if (!evTableCsv.empty() && !headless) throw InputError("--ev-table-csv needs --headless");
         if (headless) {
             if (opt.meshPath.empty()) throw InputError("--headless needs a mesh (--mesh M)");
             if (screenshot.empty()) throw InputError("--headless needs --screenshot out.png");
             if (!sliceSvg.empty() && !slice) throw InputError("--slice-svg needs --slice");
             return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, framePickFlag, sliceSvg, msaa,
-                               transparent);
+                               transparent, evTableCsv);
         }
         return runWindow(app, w, h, vsync, msaa, frames, screenshot, alwaysRedraw);
     } catch (const InputError& e) {

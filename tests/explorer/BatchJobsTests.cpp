@@ -132,6 +132,21 @@ TEST(BatchJobs, TwoJobsWritingOnePngAreRefusedBeforeAnyRender) {
     EXPECT_NE(f.jobs[0].error.find("more than 100000"), std::string::npos) << f.jobs[0].error;
 }
 
+TEST(BatchJobs, EvTableFilterAndCsv) {
+    const BatchFile f = parseBatchJobs(R"({"jobs": [
+        {"mesh": "a.off", "name": "j1", "ev_table": "valence=8,sort=in-desc", "ev_table_csv": true},
+        {"mesh": "a.off", "name": "j2", "ev_table": "valence=eight"},
+        {"mesh": "a.off", "name": "j3", "ev_table_csv": "yes"}]})",
+                                       "/d");
+    ASSERT_EQ(f.jobs.size(), 3u);
+    EXPECT_TRUE(f.jobs[0].error.empty()) << f.jobs[0].error;
+    EXPECT_EQ(f.jobs[0].evTable, "valence=8,sort=in-desc");
+    EXPECT_TRUE(f.jobs[0].evTableCsv);
+    EXPECT_EQ(batchCsvName(f.jobs[0]), "j1.csv");
+    EXPECT_NE(f.jobs[1].error.find("eight"), std::string::npos) << "checked when the file is read: " << f.jobs[1].error;
+    EXPECT_NE(f.jobs[2].error.find("ev_table_csv"), std::string::npos) << f.jobs[2].error;
+}
+
 }  // namespace
 
 // Issue 23: legends in the picture and B's own ball count, optional per job.

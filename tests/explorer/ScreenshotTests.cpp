@@ -1349,3 +1349,68 @@ TEST_F(ExplorerScreenshots, ExtraordinaryVertexMarkersAreOnTheLimitSurface) {
     ASSERT_GT(marker, 300) << "the hand's 150 EV markers";
     EXPECT_LT(double(outside) / double(marker), 0.08) << outside << " of " << marker << " marker pixels off the surface";
 }
+
+// Issue 23: the EV table's filter and sort without a window (--ev-table, batch "ev_table"): the
+// panel in the picture shows the filtered table and --ev-table-csv / "ev_table_csv" write its
+// rows. The bipyramid has two valence-8 EVs (the apexes) and eight valence-4 ones.
+TEST_F(ExplorerScreenshots, EvTableFilterWithoutAWindow) {
+    const auto rowsOf = [](const std::string& csv) {
+        std::vector<std::vector<std::string>> rows;
+        std::istringstream in(csv);
+        std::string line;
+        std::getline(in, line);  // the header
+        while (std::getline(in, line)) {
+            std::vector<std::string> cells;
+            std::istringstream l(line);
+            std::string c;
+            while (std::getline(l, c, ',')) cells.push_back(c);
+            rows.push_back(cells);
+        }
+        return rows;
+    };
+    const std::string common = "--mesh bipyramid8.obj --camera cam-bipyramid-far.json --approx-level 3 "
+                               "--layers surface,ev-panel --compare --ui --no-timings --assets-dir . ";
+    fs::remove(out() / "ev-all.csv");
+    fs::remove(out() / "ev-8.csv");
+    const Image all = render("ev-table-all", common + "--ev-table-csv ev-all.csv", 1024, 640);
+    const Image eight = render("ev-table-8", common + "--ev-table valence=8,sort=in-asc --ev-table-csv ev-8.csv", 1024, 640);
+    const auto rowsAll = rowsOf(readText(out() / "ev-all.csv")), rows8 = rowsOf(readText(out() / "ev-8.csv"));
+    ASSERT_EQ(rowsAll.size(), 10u) << "every EV unfiltered";
+    for (std::size_t i = 1; i < rowsAll.size(); ++i)
+        EXPECT_LT(std::stoi(rowsAll[i - 1][0]), std::stoi(rowsAll[i][0])) << "by vertex unsorted";
+    ASSERT_EQ(rows8.size(), 2u) << "the two valence-8 apexes";
+    for (const auto& r : rows8) {
+        ASSERT_EQ(r.size(), 12u) << "with the comparison run's columns";
+        EXPECT_EQ(r[1], "8");
+    }
+    EXPECT_LT(std::stod(rows8[0][4]), std::stod(rows8[1][4])) << "smallest inner radius first";
+    EXPECT_EQ(rows8[0][0], "9") << "sorted by the radius, not by vertex";
+    // The panel shows the filtered table: the pictures differ (only) in the panel.
+    int panelDiff = 0, viewDiff = 0;
+    for (int y = 0; y < all.h; ++y)
+        for (int x = 0; x < all.w; ++x) {
+            bool d = false;
+            for (int c = 0; c < 3; ++c) d = d || std::abs(int(all.at(y * all.w + x)[c]) - int(eight.at(y * all.w + x)[c])) > 8;
+            if (d) ++(x < all.w / 3 ? panelDiff : viewDiff);
+        }
+    EXPECT_GT(panelDiff, 500) << "the table's rows";
+    EXPECT_LT(viewDiff, 50) << "the 3D view is the same";
+
+    // The same from a batch job, and a bad filter is that job's one-line error.
+    {
+        std::ofstream f(out() / "ev-jobs.json");
+        f << R"({"output_dir": ".", "defaults": {"size": "320x240", "camera": "cam-bipyramid-far.json"},
+  "jobs": [
+    {"name": "ev-batch-8", "mesh": "bipyramid8.obj", "approx_level": 3, "layers": "surface,ev-panel",
+     "compare_with": "evaluator=exact", "ev_table": "valence=8,sort=in-asc", "ev_table_csv": true},
+    {"name": "ev-batch-bad", "mesh": "bipyramid8.obj", "ev_table": "valence=eight"}]})";
+    }
+    fs::remove(out() / "ev-batch-8.csv");
+    const std::string cmd = "cd '" + out().string() + "' && '" + std::string(EXPLORER_BIN) +
+                            "' --headless --no-cache --batch ev-jobs.json > ev-batch.out 2> ev-batch.log";
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc));
+    EXPECT_EQ(WEXITSTATUS(rc), 1) << readText(out() / "ev-batch.log");
+    EXPECT_NE(readText(out() / "ev-batch.log").find("'eight'"), std::string::npos) << readText(out() / "ev-batch.log");
+    EXPECT_EQ(readText(out() / "ev-batch-8.csv"), readText(out() / "ev-8.csv")) << "the batch job's table is the command line's";
+}

@@ -75,6 +75,18 @@ public:
     std::vector<std::string> aliases() const override { return {"ev-panel"}; }
     void applyAlias(const std::string&) override { openSection_ = true; }
 
+    bool setTable(const std::string& spec) override {
+        parseEvTableSpec(spec, filter_, sort_);
+        sortGiven_ = true;
+        return true;
+    }
+
+    std::string tableCsv(const PipelineResult* r, const PipelineResult* other) const override {
+        if (!r || !r->mesh) return {};
+        const std::vector<EvRow> rows = tableRows(r, other);
+        return evTableCsv(rows, evTableOrder(rows, filter_, sort_), other != nullptr);
+    }
+
     void build(const PipelineResult& r, const Scene& scene) override {
         countStatuses(&r, shownCounts_);
         countStatuses(scene.comparison(), otherCounts_);
@@ -174,18 +186,33 @@ public:
         if (!table) return;
         ImGui::TableSetupScrollFreeze(0, 1);
         // Click a header to sort by it (again: descending, a third time: by vertex).
-        ImGui::TableSetupColumn("v", ImGuiTableColumnFlags_DefaultSort, 0.0f, ImGuiID(EvColumn::Vertex));
-        ImGui::TableSetupColumn("n", 0, 0.0f, ImGuiID(EvColumn::Valence));
-        ImGui::TableSetupColumn("curv", 0, 0.0f, ImGuiID(EvColumn::Curvature));
-        ImGui::TableSetupColumn("alpha", 0, 0.0f, ImGuiID(EvColumn::Alpha));
-        ImGui::TableSetupColumn("in", 0, 0.0f, ImGuiID(EvColumn::Inner));
-        ImGui::TableSetupColumn("out", 0, 0.0f, ImGuiID(EvColumn::Outer));
+        // The table opens sorted as sort_ says (--ev-table's sort=, else by vertex).
+        const auto column = [&](const char* label, EvColumn c) {
+            ImGuiTableColumnFlags f = 0;
+            if (c == sort_.column) f |= ImGuiTableColumnFlags_DefaultSort;
+            if (c == sort_.column && !sort_.ascending) f |= ImGuiTableColumnFlags_PreferSortDescending;
+            ImGui::TableSetupColumn(label, f, 0.0f, ImGuiID(c));
+        };
+        column("v", EvColumn::Vertex);
+        column("n", EvColumn::Valence);
+        column("curv", EvColumn::Curvature);
+        column("alpha", EvColumn::Alpha);
+        column("in", EvColumn::Inner);
+        column("out", EvColumn::Outer);
         if (other) {
-            ImGui::TableSetupColumn("in*", 0, 0.0f, ImGuiID(EvColumn::InnerB));
-            ImGui::TableSetupColumn("out*", 0, 0.0f, ImGuiID(EvColumn::OuterB));
+            column("in*", EvColumn::InnerB);
+            column("out*", EvColumn::OuterB);
         }
         ImGui::TableHeadersRow();
-        if (ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs()) {
+        // A sort given on the command line stays until a header is clicked (ImGui's first specs
+        // are the table's default, which may not yet know the sorted column: in*/out* without B).
+        ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs();
+        if (specs && sortGiven_ && specs->SpecsDirty && !ImGui::IsMouseClicked(0)) {
+            specs->SpecsDirty = false;
+            specs = nullptr;
+        }
+        if (specs && specs->SpecsDirty) {
+            sortGiven_ = false;
             if (specs->SpecsCount > 0) {
                 sort_.column = EvColumn(specs->Specs[0].ColumnUserID);
                 sort_.ascending = specs->Specs[0].SortDirection != ImGuiSortDirection_Descending;
@@ -367,6 +394,7 @@ private:
     int selected_ = -1;
     bool openSection_ = false;
     EvFilter filter_;
+    bool sortGiven_ = false;  // sort_ from setTable(): kept over ImGui's default specs
     EvSort sort_;
 };
 

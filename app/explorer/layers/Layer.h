@@ -132,6 +132,15 @@ public:
     virtual bool playing() const { return false; }
     virtual void tick() {}
 
+    // A layer with a table (the EV panel; --ev-table, batch "ev_table"): filters and sorts it by
+    // SPEC (EvTable.h, parseEvTableSpec) from now on; false if the layer has no table. Throws
+    // medialoop::InputError on a bad SPEC. Needs no GL context.
+    virtual bool setTable(const std::string& /*spec*/) { return false; }
+    // That table as the panel shows it (filtered, sorted) as CSV (--ev-table-csv), with the
+    // comparison run's columns when COMPARISON is given; empty if the layer has no table.
+    virtual std::string tableCsv(const medialoop::PipelineResult* /*shown*/,
+                                 const medialoop::PipelineResult* /*comparison*/) const { return {}; }
+
     // A layer that shows N of something: that N, -1 if the layer has no count.
     virtual int count() const { return -1; }
 
