@@ -73,6 +73,7 @@ add_library(medialoop_explorer_lib STATIC
   RunParameters.cpp
   OutputNames.cpp
   FrameTimes.cpp
+  WorkerPriority.cpp
   PickAnchor.cpp
   SliceView.cpp
   HeadlessContext.cpp

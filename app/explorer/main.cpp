@@ -8,6 +8,7 @@
 #include "ImGuiGlue.h"
 #include "OffscreenTarget.h"
 #include "Screenshot.h"
+#include "WorkerPriority.h"
 #include "medialoop/base/AtomicFile.h"
 
 #include "medialoop/base/Errors.h"
@@ -158,7 +159,11 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
 // a timeout, to pick up a finished run) and uses no CPU. ALWAYS_REDRAW: every frame, as for
 // frame-time measurements.
 int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, const std::string& screenshot,
-              bool alwaysRedraw) {
+              bool alwaysRedraw, int pipelineNice) {
+    // The pipeline's threads below this one, so that frames stay fast while a stage computes
+    // (swept once a frame: TBB starts its workers with the first run).
+    std::unique_ptr<WorkerPriority> lowered;
+    if (pipelineNice > 0) lowered = std::make_unique<WorkerPriority>(pipelineNice);
     WindowContext win(w, h, "medialoop explorer", vsync, msaa);
     glfwSetMouseButtonCallback(win.window(), cbMouseButton);
     glfwSetCursorPosCallback(win.window(), cbCursor);
@@ -190,6 +195,7 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
         g_inputSeen = false;
         if (!drawAnyway && framesWanted == 0 && !app.animating()) continue;  // woke by the timeout
         const auto workStart = std::chrono::steady_clock::now();
+        if (lowered) lowered->sweep();
         app.tick();
         app.syncWithModel();
         app.ensureComparison();
@@ -237,8 +243,9 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
             std::string stage = "idle";
             for (const auto& s : app.model.stages())
                 if (!s.done) stage = s.name + " " + std::to_string(int(s.fraction * 100)) + "%";
-            std::printf("frame-times: avg %.2f ms max %.2f ms render %.2f ms pipeline %s\n", app.avgFrameMs(),
-                        app.maxFrameMs(), app.lastRenderMs, app.model.busy() ? stage.c_str() : "idle");
+            std::printf("frame-times: avg %.2f ms max %.2f ms render %.2f ms pipeline %s (%d threads niced)\n",
+                        app.avgFrameMs(), app.maxFrameMs(), app.lastRenderMs, app.model.busy() ? stage.c_str() : "idle",
+                        lowered ? lowered->threadsLowered() : 0);
             std::fflush(stdout);
         }
         if (lastFrame) break;
@@ -367,6 +374,11 @@ int main(int argc, char** argv) {
                                   "resolved before readback")
         ->check(CLI::Range(0, 64))
         ->capture_default_str();
+    int pipelineNice = 10;
+    cli.add_option("--pipeline-nice", pipelineNice,
+                   "Window: run the pipeline's threads at this nice value, below the UI thread's (0: as the UI)")
+        ->check(CLI::Range(0, 19))
+        ->capture_default_str();
     bool alwaysRedraw = false;
     cli.add_flag("--always-redraw", alwaysRedraw,
                  "Window: draw every frame even when nothing changes (frame-time measurements)");
@@ -480,7 +492,7 @@ int main(int argc, char** argv) {
             return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, framePickFlag, sliceSvg, msaa,
                                transparent, evTableCsv);
         }
-        return runWindow(app, w, h, vsync, msaa, frames, screenshot, alwaysRedraw);
+        return runWindow(app, w, h, vsync, msaa, frames, screenshot, alwaysRedraw, pipelineNice);
     } catch (const InputError& e) {
         fail(e.what());
     } catch (const std::exception& e) {

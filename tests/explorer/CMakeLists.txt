@@ -32,7 +32,7 @@ gtest_discover_tests(explorer_screenshot_tests
 # Unit tests of the explorer's non-GL pieces, on real pipeline runs (no context needed).
 add_executable(explorer_unit_tests LfsDifferenceTests.cpp ComparisonSpecTests.cpp ModelCancelTests.cpp PickTests.cpp RunParametersTests.cpp
   OutputNamesTests.cpp FrameTimesTests.cpp StaleParametersTests.cpp BatchJobsTests.cpp CameraTests.cpp
-  SideBySideTests.cpp EvTableTests.cpp InputQueueTests.cpp PanelLayoutTests.cpp)
+  SideBySideTests.cpp EvTableTests.cpp InputQueueTests.cpp PanelLayoutTests.cpp WorkerPriorityTests.cpp)
 target_link_libraries(explorer_unit_tests PRIVATE medialoop_explorer_lib GTest::gtest_main)
 target_compile_options(explorer_unit_tests PRIVATE ${MEDIALOOP_WARNINGS})
 target_compile_definitions(explorer_unit_tests PRIVATE SCREENSHOT_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out"
