@@ -36,6 +36,36 @@ private:
     int count_ = 0;
 };
 
+// Balls drawn as impostors (shaders/ball.*): one instanced view-facing quad per ball, the
+// sphere ray-cast per fragment. Keeps a CPU copy, so that the renderer can draw them front to
+// back (opaque balls: the depth test then rejects the hidden ones' fragments early).
+struct GpuSphere {
+    glm::vec3 centre{0.0f};
+    float radius = 0.0f;
+    glm::vec4 color{1.0f};
+};
+
+class GpuSpheres {
+public:
+    GpuSpheres() = default;
+    ~GpuSpheres();
+    GpuSpheres(const GpuSpheres&) = delete;
+    GpuSpheres& operator=(const GpuSpheres&) = delete;
+    void upload(std::vector<GpuSphere> spheres);  // needs a current context
+    void clear();
+    // Draws them all, nearest centre first under VIEW (re-uploaded only when the order changes).
+    void draw(const glm::mat4& view) const;
+    bool empty() const { return spheres_.empty(); }
+    std::size_t size() const { return spheres_.size(); }
+
+private:
+    GLuint vao_ = 0, quad_ = 0, instances_ = 0;
+    std::vector<GpuSphere> spheres_;
+    mutable std::vector<int> order_;
+    mutable glm::vec3 orderedFor_{0.0f};  // the view direction the buffer is sorted along
+    mutable bool ordered_ = false;
+};
+
 // The unit sphere as an icosphere of LEVEL subdivisions, unrolled into triangles with radial
 // normals: the mesh the sphere-drawing layers scale and place with MeshStyle::model.
 std::vector<Vertex> unitSphereTriangles(int level);

@@ -12,7 +12,8 @@ namespace {
 // view, projection, clipping plane and outer-MA box already set.
 class FrameContext final : public DrawContext {
 public:
-    FrameContext(ShaderProgram& mesh, ShaderProgram& line) : mesh_(mesh), line_(line) {}
+    FrameContext(ShaderProgram& mesh, ShaderProgram& line, ShaderProgram& ball, const glm::mat4& view)
+        : mesh_(mesh), line_(line), ball_(ball), view_(view) {}
 
     void mesh(const GpuMesh& m, const glm::vec3& color, float opacity, const MeshStyle& s) override {
         if (m.empty()) return;
@@ -47,13 +48,23 @@ public:
         m.draw();
     }
 
+    void spheres(const GpuSpheres& b, float opacity) override {
+        if (b.empty()) return;
+        use(ball_);
+        ball_.set("uOpacity", opacity);
+        glDepthMask(opacity < 0.999f ? GL_FALSE : GL_TRUE);
+        b.draw(view_);
+        glDepthMask(GL_TRUE);
+    }
+
 private:
     void use(const ShaderProgram& p) {
         if (current_ == &p) return;
         p.use();
         current_ = &p;
     }
-    ShaderProgram &mesh_, &line_;
+    ShaderProgram &mesh_, &line_, &ball_;
+    glm::mat4 view_;
     const ShaderProgram* current_ = nullptr;
 };
 
@@ -85,6 +96,7 @@ void Renderer::init(const std::string& shaderDir) {
 void Renderer::reloadShaders() {
     mesh_.load(shaderDir_, "mesh");
     line_.load(shaderDir_, "line");
+    ball_.load(shaderDir_, "ball");
 }
 
 glm::vec4 Renderer::clipPlane(const Scene& scene, const ClipPlaneSettings& c) {
@@ -154,7 +166,15 @@ void Renderer::render(const Scene& scene, const Camera& cam, int x0, int fullW, 
     line_.set("uProj", proj);
     line_.set("uClipPlane", plane);
 
-    FrameContext ctx(mesh_, line_);
+    // The balls' programs: the plane in view space (a plane maps by the inverse transpose) and
+    // the window depth of a view z.
+    ball_.use();
+    ball_.set("uView", view);
+    ball_.set("uProj", proj);
+    ball_.set("uClipPlaneView", glm::transpose(glm::inverse(view)) * plane);
+    ball_.set("uDepthMap", glm::vec2(-proj[2][2], -proj[3][2]));
+
+    FrameContext ctx(mesh_, line_, ball_, view);
     ctx.pointSize = s.pointSize;
     const auto& layers = scene.layers();
     // Surfaces: opaque layers first, then transparent ones (without depth writes), each in

@@ -48,7 +48,7 @@ public:
 
 private:
     std::string shaderDir_;
-    ShaderProgram mesh_, line_;
+    ShaderProgram mesh_, line_, ball_;
     GLuint colormap_ = 0;
 };
 

@@ -21,6 +21,7 @@ public:
 
     void set(const char* name, int v);
     void set(const char* name, float v);
+    void set(const char* name, const glm::vec2& v);
     void set(const char* name, const glm::vec3& v);
     void set(const char* name, const glm::vec4& v);
     void set(const char* name, const glm::mat4& v);

@@ -3,13 +3,14 @@
 // chosen by core's coveringBallOrder (medial/BallSelection.h: largest first, skipping balls
 // whose centre lies in one already taken), drawn as opaque shaded spheres, so that their
 // union visibly fills out the shape as N grows. N is the panel's count slider (log scale,
-// 1..2000) or --balls N. One merged low-poly sphere mesh (fewer facets per ball the more
-// balls), so 2000 balls are one draw call.
+// 1..2000) or --balls N. Drawn as sphere impostors (GpuSpheres, shaders/ball.*: one instanced
+// quad per ball, ray-cast per fragment, nearest first), one draw call for 2000 balls: the
+// merged icosphere mesh they replace (480k vertices for 2000 balls) took 175 ms a frame under
+// llvmpipe (docs/PERFORMANCE.md).
 #include "layers/Layer.h"
 #include "PanelText.h"
 
 #include "medialoop/medial/BallSelection.h"
-#include "medialoop/mesh/ShapeGenerators.h"
 
 #include <imgui.h>
 
@@ -62,9 +63,7 @@ public:
     void draw(DrawPass pass, DrawContext& ctx, const Scene&) const override {
         if (pass != DrawPass::Surfaces) return;
         if (mesh_.empty()) return;
-        MeshStyle s;
-        s.colorMode = 1;
-        ctx.mesh(mesh_, color, opacity, s);
+        ctx.spheres(mesh_, opacity);
     }
 
     bool hasOpacitySlider() const override { return true; }
@@ -94,15 +93,8 @@ private:
             mesh_.clear();
             return;
         }
-        // Facets per ball: 1280 for a few, 320 for hundreds, 80 for thousands (the merged
-        // mesh stays below ~0.5 M vertices; smooth normals hide the facets).
-        const int level = n <= 60 ? 3 : n <= 400 ? 2 : 1;
-        if (level != unitLevel_) {
-            unit_ = makeIcosphere(level);
-            unitLevel_ = level;
-        }
-        std::vector<Vertex> v;
-        v.reserve(std::size_t(n) * unit_.faces.size() * 3);
+        std::vector<GpuSphere> v;
+        v.reserve(std::size_t(n));
         for (int k = 0; k < n; ++k) {
             const MedialSphere& s = spheres_->inner[std::size_t(order_[std::size_t(k)])];
             const glm::vec3 c = toGlm(s.centre);
@@ -111,25 +103,16 @@ private:
             // balls of the union stay apart.
             const float shade = 0.78f + 0.3f * float((k * 2654435761u) % 1000u) / 1000.0f;
             const glm::vec4 col(glm::min(color * shade, glm::vec3(1.0f)), 1.0f);
-            for (const Tri& t : unit_.faces)
-                for (std::size_t j = 0; j < 3; ++j) {
-                    Vertex x;
-                    x.normal = glm::normalize(toGlm(unit_.points[std::size_t(t[j])]));
-                    x.pos = c + r * x.normal;
-                    x.color = col;
-                    v.push_back(x);
-                }
+            v.push_back({c, r, col});
         }
-        mesh_.upload(v, GL_TRIANGLES);
+        mesh_.upload(std::move(v));
     }
 
     std::shared_ptr<const MedialSpheres> spheres_;
     std::vector<int> order_;  // coveringBallOrder of the inner spheres
     int count_ = 24;
     bool dirty_ = true;
-    TriMesh unit_;
-    int unitLevel_ = -1;
-    GpuMesh mesh_;
+    GpuSpheres mesh_;
 };
 
 }  // namespace

@@ -62,6 +62,9 @@ public:
     virtual ~DrawContext() = default;
     virtual void mesh(const GpuMesh& m, const glm::vec3& color, float opacity, const MeshStyle& style) = 0;
     virtual void lines(const GpuMesh& m, const glm::vec3& color, float opacity, const LineStyle& style) = 0;
+    // Balls as sphere impostors (GpuSpheres: per-fragment ray cast, correct depth), each in
+    // its own colour, nearest first.
+    virtual void spheres(const GpuSpheres& s, float opacity) = 0;
     float pointSize = 9.0f;  // marker size (RenderSettings::pointSize)
 };
 
