@@ -14,7 +14,27 @@ uniform vec4 uClipPlaneView;  // the clipping plane in view space (0, 0, 0, 1 wh
 uniform vec2 uDepthMap;       // z_ndc = uDepthMap.x + uDepthMap.y / z_view (perspective)
 uniform float uOpacity;
 
-out vec4 fragColor;
+layout(location = 0) out vec4 fragColor;
+
+// Weighted blended order-independent transparency (McGuire and Bavoil 2013; Renderer.cpp):
+// with uOit = 1 the translucent layers write the weighted premultiplied colour and the alpha
+// (target 0, summed; its alpha multiplies the revealage) and the weighted alpha (target 1,
+// summed), which the composite pass (oit.frag) divides: a result that does not depend on the
+// order of the triangles (no shards of a surface's far side drawn over its near side).
+uniform int uOit;
+layout(location = 1) out vec4 fragWeight;
+
+void emit(vec3 c, float a) {
+    if (uOit == 1) {
+        // Nearer fragments weigh more (the paper's weight from the window depth, eq. 10's range).
+        float w = a * clamp(3e3 * pow(1.0 - gl_FragCoord.z * 0.9, 3.0), 1e-2, 3e3);
+        fragColor = vec4(c * a * w, a);
+        fragWeight = vec4(a * w);
+    } else {
+        fragColor = vec4(c, a);
+        fragWeight = vec4(0.0);
+    }
+}
 
 void main() {
     vec3 c = vSphere.xyz;
@@ -52,5 +72,5 @@ void main() {
     float spec = s16 * s16 * s8;  // s^40
     vec3 col = vColor.rgb * (0.22 + 0.70 * diff) + vec3(0.18) * spec;
     if (back) col *= 0.55;
-    fragColor = vec4(col, uOpacity);
+    emit(col, uOpacity);
 }

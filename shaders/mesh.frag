@@ -19,7 +19,27 @@ uniform int uBoxClip;        // 1: discard outside [uBoxMin, uBoxMax] (outer MA)
 uniform vec3 uBoxMin;
 uniform vec3 uBoxMax;
 
-out vec4 fragColor;
+layout(location = 0) out vec4 fragColor;
+
+// Weighted blended order-independent transparency (McGuire and Bavoil 2013; Renderer.cpp):
+// with uOit = 1 the translucent layers write the weighted premultiplied colour and the alpha
+// (target 0, summed; its alpha multiplies the revealage) and the weighted alpha (target 1,
+// summed), which the composite pass (oit.frag) divides: a result that does not depend on the
+// order of the triangles (no shards of a surface's far side drawn over its near side).
+uniform int uOit;
+layout(location = 1) out vec4 fragWeight;
+
+void emit(vec3 c, float a) {
+    if (uOit == 1) {
+        // Nearer fragments weigh more (the paper's weight from the window depth, eq. 10's range).
+        float w = a * clamp(3e3 * pow(1.0 - gl_FragCoord.z * 0.9, 3.0), 1e-2, 3e3);
+        fragColor = vec4(c * a * w, a);
+        fragWeight = vec4(a * w);
+    } else {
+        fragColor = vec4(c, a);
+        fragWeight = vec4(0.0);
+    }
+}
 
 // Black-white stripes of the parameter S (one pair per unit), antialiased over a pixel's
 // change of S; 1 white, 0 black.
@@ -76,7 +96,7 @@ void main() {
         }
         vec3 zc = mix(vec3(0.06), vec3(0.97), stripes(s));
         if (back) zc *= 0.55;
-        fragColor = vec4(zc, uOpacity);
+        emit(zc, uOpacity);
         return;
     }
 
@@ -87,5 +107,5 @@ void main() {
     float spec = pow(max(dot(reflect(-L1, n), V), 0.0), 40.0);
     vec3 c = base * (0.22 + 0.70 * diff) + vec3(0.18) * spec;
     if (back) c *= 0.55;  // inside of a clipped surface
-    fragColor = vec4(c, uOpacity);
+    emit(c, uOpacity);
 }

@@ -3,8 +3,55 @@
 #include "Colormap.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace explorer {
+
+bool Renderer::OitTarget::ensure(int nw, int nh) {
+    if (fbo && nw == w && nh == h) return true;
+    release();
+    w = nw;
+    h = nh;
+    glGenFramebuffers(1, &fbo);
+    glGenTextures(1, &accum);
+    glGenTextures(1, &weight);
+    glGenRenderbuffers(1, &depth);
+    glGenVertexArrays(1, &emptyVao);
+    for (const GLuint t : {accum, weight}) {
+        glBindTexture(GL_TEXTURE_2D, t);
+        if (t == accum) glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, w, h, 0, GL_RGBA, GL_FLOAT, nullptr);
+        else glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, w, h, 0, GL_RED, GL_FLOAT, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, accum, 0);
+    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, weight, 0);
+    glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, buffers);
+    const bool complete = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous));
+    if (!complete) release();
+    return complete;
+}
+
+void Renderer::OitTarget::release() {
+    if (glAlive()) {
+        if (fbo) glDeleteFramebuffers(1, &fbo);
+        if (accum) glDeleteTextures(1, &accum);
+        if (weight) glDeleteTextures(1, &weight);
+        if (depth) glDeleteRenderbuffers(1, &depth);
+        if (emptyVao) glDeleteVertexArrays(1, &emptyVao);
+    }
+    fbo = accum = weight = depth = emptyVao = 0;
+    w = h = 0;
+}
 
 namespace {
 
@@ -58,20 +105,17 @@ public:
     }
 
 private:
-    void use(const ShaderProgram& p) {
-        if (current_ == &p) return;
-        p.use();
-        current_ = &p;
-    }
+    // Always bound again: the OIT pass switches programs outside this context.
+    void use(const ShaderProgram& p) { p.use(); }
     ShaderProgram &mesh_, &line_, &ball_;
     glm::mat4 view_;
-    const ShaderProgram* current_ = nullptr;
 };
 
 }  // namespace
 
 Renderer::~Renderer() {
     if (colormap_ && glAlive()) glDeleteTextures(1, &colormap_);
+    oitTarget_.release();
 }
 
 void Renderer::init(const std::string& shaderDir) {
@@ -97,6 +141,68 @@ void Renderer::reloadShaders() {
     mesh_.load(shaderDir_, "mesh");
     line_.load(shaderDir_, "line");
     ball_.load(shaderDir_, "ball");
+    oit_.load(shaderDir_, "oit");
+}
+
+bool Renderer::drawTransparentOit(const Scene& scene, DrawContext& ctx, const GLint vp[4]) {
+    const GLint x = vp[0], y = vp[1], w = vp[2], h = vp[3];
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    if (!oitTarget_.ensure(x + w, y + h)) return false;
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    // The opaque scene's depth, so that it hides the translucent fragments behind it (a
+    // multisampled target's resolved to one sample).
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target));
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, oitTarget_.fbo);
+    glBlitFramebuffer(x, y, x + w, y + h, x, y, x + w, y + h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    if (glGetError() != GL_NO_ERROR) {
+        std::fprintf(stderr, "medialoop-explorer: the depth buffer cannot be copied: translucent layers in triangle order\n");
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+        return false;
+    }
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
+    const GLfloat accum0[4] = {0.0f, 0.0f, 0.0f, 1.0f}, weight0[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, accum0);
+    glClearBufferfv(GL_COLOR, 1, weight0);
+    glDisable(GL_SCISSOR_TEST);
+    // Sums in colour, the product of (1 - a) in target 0's alpha (both targets blend alike; the
+    // weight target's alpha is unused).
+    glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+    for (ShaderProgram* p : {&mesh_, &ball_}) {
+        p->use();
+        p->set("uOit", 1);
+    }
+    for (const auto& l : scene.layers())
+        if (l->visible && l->transparent()) l->draw(DrawPass::Surfaces, ctx, scene);
+    for (ShaderProgram* p : {&mesh_, &ball_}) {
+        p->use();
+        p->set("uOit", 0);
+    }
+    // Composite over the opaque scene (premultiplied "over").
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+    glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    oit_.use();
+    oit_.set("uAccum", 1);
+    oit_.set("uWeight", 2);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, oitTarget_.accum);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, oitTarget_.weight);
+    glBindVertexArray(oitTarget_.emptyVao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    return true;
 }
 
 glm::vec4 Renderer::clipPlane(const Scene& scene, const ClipPlaneSettings& c) {
@@ -181,9 +287,19 @@ void Renderer::render(const Scene& scene, const Camera& cam, int x0, int fullW, 
     // registry order.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
-    for (const bool transparent : {false, true})
-        for (const auto& l : layers)
-            if (l->visible && l->transparent() == transparent) l->draw(DrawPass::Surfaces, ctx, scene);
+    for (const auto& l : layers)
+        if (l->visible && !l->transparent()) l->draw(DrawPass::Surfaces, ctx, scene);
+    bool anyTransparent = false;
+    for (const auto& l : layers) anyTransparent = anyTransparent || (l->visible && l->transparent());
+    if (anyTransparent) {
+        GLint vp[4];
+        glGetIntegerv(GL_VIEWPORT, vp);
+        if (!orderIndependentTransparency || !drawTransparentOit(scene, ctx, vp)) {
+            orderIndependentTransparency = false;
+            for (const auto& l : layers)
+                if (l->visible && l->transparent()) l->draw(DrawPass::Surfaces, ctx, scene);
+        }
+    }
     glDisable(GL_POLYGON_OFFSET_FILL);
     for (const DrawPass pass : {DrawPass::Wireframes, DrawPass::Features, DrawPass::Overlay})
         for (const auto& l : layers)

@@ -46,9 +46,28 @@ public:
     // World-space plane (n, d) with dot(n, x) + d >= 0 kept.
     static glm::vec4 clipPlane(const Scene& scene, const ClipPlaneSettings& c);
 
+    // Translucent layers with weighted blended order-independent transparency (McGuire and
+    // Bavoil 2013): accumulated in float targets of their own, then composited over the opaque
+    // scene. Off (--no-oit, or when the target's depth cannot be copied): drawn blended in
+    // triangle order, as before, which showed shards of a surface's far side over its near side.
+    bool orderIndependentTransparency = true;
+
 private:
+    // The OIT pass's framebuffer: RGBA32F (sum of c a w; revealage), R32F (sum of a w) and a
+    // depth buffer, the target's depth copied in before the translucent layers.
+    struct OitTarget {
+        GLuint fbo = 0, accum = 0, weight = 0, depth = 0, emptyVao = 0;
+        int w = 0, h = 0;
+        bool ensure(int w, int h);
+        void release();
+    };
+    // Draws the visible translucent layers of SCENE through OIT into the viewport VP of the
+    // current draw framebuffer; false (nothing drawn) when the depth cannot be copied.
+    bool drawTransparentOit(const Scene& scene, DrawContext& ctx, const GLint vp[4]);
+
     std::string shaderDir_;
-    ShaderProgram mesh_, line_, ball_;
+    ShaderProgram mesh_, line_, ball_, oit_;
+    OitTarget oitTarget_;
     GLuint colormap_ = 0;
 };
 

@@ -1414,3 +1414,32 @@ TEST_F(ExplorerScreenshots, EvTableFilterWithoutAWindow) {
     EXPECT_NE(readText(out() / "ev-batch.log").find("'eight'"), std::string::npos) << readText(out() / "ev-batch.log");
     EXPECT_EQ(readText(out() / "ev-batch-8.csv"), readText(out() / "ev-8.csv")) << "the batch job's table is the command line's";
 }
+
+// Issue 23: translucent layers are drawn with order-independent transparency (weighted blended
+// OIT, Renderer.cpp), so the picture does not depend on the order of the triangles. A translucent
+// torus, seen obliquely so that its near and far sides and the hole overlap, from one file and
+// from the same file with its triangles in reverse order: the two pictures are the same. Drawn
+// blended in triangle order (before), the far side's triangles drawn after the near side's came
+// out over it in shards, and the two orders gave different pictures.
+TEST_F(ExplorerScreenshots, TranslucentSurfaceDoesNotDependOnTriangleOrder) {
+    TriMesh torus = makeTorus(3, 1, 48, 24);
+    writeObj((out() / "torus-order.obj").string(), torus);
+    std::reverse(torus.faces.begin(), torus.faces.end());
+    writeObj((out() / "torus-reversed.obj").string(), torus);
+    const std::string common = "--mesh torus.obj --camera cam-torus.json --layers overlay-shaded --opacity overlay=0.45 ";
+    const Image forward = render("oit-order", common + "--overlay torus-order.obj", 480, 360);
+    const Image reversed = render("oit-reversed", common + "--overlay torus-reversed.obj", 480, 360);
+    ASSERT_EQ(forward.pixels(), reversed.pixels());
+    int shape = 0, differ = 0;
+    for (int i = 0; i < forward.pixels(); ++i) {
+        int d = 0, bg = 0;
+        for (int c = 0; c < 3; ++c) {
+            d = std::max(d, std::abs(int(forward.at(i)[c]) - int(reversed.at(i)[c])));
+            bg = std::max(bg, 255 - int(forward.at(i)[c]));
+        }
+        if (bg > 8) ++shape;
+        if (d > 3) ++differ;
+    }
+    ASSERT_GT(shape, forward.pixels() / 20) << "the torus is in the picture";
+    EXPECT_LT(differ, shape / 1000 + 1) << differ << " of " << shape << " torus pixels depend on the triangle order";
+}
