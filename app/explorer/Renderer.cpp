@@ -2,6 +2,7 @@
 
 #include "Colormap.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -144,11 +145,37 @@ void Renderer::reloadShaders() {
     oit_.load(shaderDir_, "oit");
 }
 
-bool Renderer::drawTransparentOit(const Scene& scene, DrawContext& ctx, const GLint vp[4]) {
-    const GLint x = vp[0], y = vp[1], w = vp[2], h = vp[3];
+bool Renderer::drawTransparentOit(const Scene& scene, DrawContext& ctx, const GLint vp[4], const glm::mat4& viewProj) {
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    if (!oitTarget_.ensure(x + w, y + h)) return false;
+    if (!oitTarget_.ensure(vp[0] + vp[2], vp[1] + vp[3])) return false;
+    // The depth copy, the clears and the composite only over the scene box's rectangle on the
+    // screen (the whole viewport if the eye is inside it): under llvmpipe each full-view pass
+    // of float targets costs milliseconds.
+    GLint x = vp[0], y = vp[1], w = vp[2], h = vp[3];
+    {
+        float x0 = 1.0f, y0 = 1.0f, x1 = -1.0f, y1 = -1.0f;
+        bool behind = false;
+        for (int k = 0; k < 8; ++k) {
+            const glm::vec4 c = viewProj * glm::vec4(k & 1 ? scene.hi.x : scene.lo.x, k & 2 ? scene.hi.y : scene.lo.y,
+                                                     k & 4 ? scene.hi.z : scene.lo.z, 1.0f);
+            if (c.w <= 1e-6f) {
+                behind = true;
+                break;
+            }
+            x0 = std::min(x0, c.x / c.w), x1 = std::max(x1, c.x / c.w);
+            y0 = std::min(y0, c.y / c.w), y1 = std::max(y1, c.y / c.w);
+        }
+        if (!behind) {
+            const auto px = [&](float ndc, GLint o, GLint size) {
+                return GLint(std::clamp(std::floor(float(o) + 0.5f * (ndc + 1.0f) * float(size)), float(o), float(o + size)));
+            };
+            const GLint ax = std::max(vp[0], px(x0, vp[0], vp[2]) - 2), bx = std::min(vp[0] + vp[2], px(x1, vp[0], vp[2]) + 3);
+            const GLint ay = std::max(vp[1], px(y0, vp[1], vp[3]) - 2), by = std::min(vp[1] + vp[3], px(y1, vp[1], vp[3]) + 3);
+            if (bx <= ax || by <= ay) return true;  // off the screen: nothing to draw
+            x = ax, y = ay, w = bx - ax, h = by - ay;
+        }
+    }
     while (glGetError() != GL_NO_ERROR) {
     }
     // The opaque scene's depth, so that it hides the translucent fragments behind it (a
@@ -192,9 +219,12 @@ bool Renderer::drawTransparentOit(const Scene& scene, DrawContext& ctx, const GL
     glBindTexture(GL_TEXTURE_2D, oitTarget_.accum);
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, oitTarget_.weight);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
     glBindVertexArray(oitTarget_.emptyVao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
+    glDisable(GL_SCISSOR_TEST);
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, 0);
@@ -294,7 +324,7 @@ void Renderer::render(const Scene& scene, const Camera& cam, int x0, int fullW, 
     if (anyTransparent) {
         GLint vp[4];
         glGetIntegerv(GL_VIEWPORT, vp);
-        if (!orderIndependentTransparency || !drawTransparentOit(scene, ctx, vp)) {
+        if (!orderIndependentTransparency || !drawTransparentOit(scene, ctx, vp, proj * view)) {
             orderIndependentTransparency = false;
             for (const auto& l : layers)
                 if (l->visible && l->transparent()) l->draw(DrawPass::Surfaces, ctx, scene);

@@ -62,8 +62,9 @@ private:
         void release();
     };
     // Draws the visible translucent layers of SCENE through OIT into the viewport VP of the
-    // current draw framebuffer; false (nothing drawn) when the depth cannot be copied.
-    bool drawTransparentOit(const Scene& scene, DrawContext& ctx, const GLint vp[4]);
+    // current draw framebuffer (VIEW_PROJ: the frame's); false (nothing drawn) when the depth
+    // cannot be copied.
+    bool drawTransparentOit(const Scene& scene, DrawContext& ctx, const GLint vp[4], const glm::mat4& viewProj);
 
     std::string shaderDir_;
     ShaderProgram mesh_, line_, ball_, oit_;
