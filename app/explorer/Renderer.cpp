@@ -9,7 +9,10 @@
 namespace explorer {
 
 bool Renderer::OitTarget::ensure(int nw, int nh) {
-    if (fbo && nw == w && nh == h) return true;
+    // Grows only: the two halves of a side-by-side view ask for different sizes every frame.
+    if (fbo && nw <= w && nh <= h) return true;
+    nw = std::max(nw, w);
+    nh = std::max(nh, h);
     release();
     w = nw;
     h = nh;
