@@ -8,6 +8,7 @@
 #include "ImGuiGlue.h"
 #include "OffscreenTarget.h"
 #include "Screenshot.h"
+#include "WorkerPriority.h"
 #include "medialoop/base/AtomicFile.h"
 
 #include "medialoop/base/Errors.h"
@@ -92,7 +93,7 @@ void cbKey(GLFWwindow*, int key, int, int action, int mods) {
 // MSAA > 1 and resolved before readback; TRANSPARENT keeps the background's alpha 0.
 int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool ui, int pickVertex, int focusVertex,
                 bool framePick,
-                const std::string& sliceSvg, int msaa, bool transparent) {
+                const std::string& sliceSvg, int msaa, bool transparent, const std::string& evCsv) {
     HeadlessContext ctx(w, h);
     app.initGl();
     const auto t0 = std::chrono::steady_clock::now();
@@ -143,6 +144,7 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
         std::vector<std::pair<std::string, std::string>> files;
         if (!screenshot.empty()) files.emplace_back(screenshot, encodePng(w, h, pixels));
         if (!sliceSvg.empty()) files.emplace_back(sliceSvg, app.slice.svgText(app.sliceStyle()));
+        if (!evCsv.empty()) files.emplace_back(evCsv, app.scene.find("extraordinary")->tableCsv(app.shown.get(), app.scene.comparison()));
         medialoop::writeTextFiles(files);
     } catch (const std::exception& e) {
         fail(e.what());
@@ -157,7 +159,11 @@ int runHeadless(Explorer& app, int w, int h, const std::string& screenshot, bool
 // a timeout, to pick up a finished run) and uses no CPU. ALWAYS_REDRAW: every frame, as for
 // frame-time measurements.
 int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, const std::string& screenshot,
-              bool alwaysRedraw) {
+              bool alwaysRedraw, int pipelineNice) {
+    // The pipeline's threads below this one, so that frames stay fast while a stage computes
+    // (swept once a frame: TBB starts its workers with the first run).
+    std::unique_ptr<WorkerPriority> lowered;
+    if (pipelineNice > 0) lowered = std::make_unique<WorkerPriority>(pipelineNice);
     WindowContext win(w, h, "medialoop explorer", vsync, msaa);
     glfwSetMouseButtonCallback(win.window(), cbMouseButton);
     glfwSetCursorPosCallback(win.window(), cbCursor);
@@ -189,6 +195,7 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
         g_inputSeen = false;
         if (!drawAnyway && framesWanted == 0 && !app.animating()) continue;  // woke by the timeout
         const auto workStart = std::chrono::steady_clock::now();
+        if (lowered) lowered->sweep();
         app.tick();
         app.syncWithModel();
         app.ensureComparison();
@@ -236,8 +243,9 @@ int runWindow(Explorer& app, int w, int h, bool vsync, int msaa, int maxFrames, 
             std::string stage = "idle";
             for (const auto& s : app.model.stages())
                 if (!s.done) stage = s.name + " " + std::to_string(int(s.fraction * 100)) + "%";
-            std::printf("frame-times: avg %.2f ms max %.2f ms render %.2f ms pipeline %s\n", app.avgFrameMs(),
-                        app.maxFrameMs(), app.lastRenderMs, app.model.busy() ? stage.c_str() : "idle");
+            std::printf("frame-times: avg %.2f ms max %.2f ms render %.2f ms pipeline %s (%d threads niced)\n",
+                        app.avgFrameMs(), app.maxFrameMs(), app.lastRenderMs, app.model.busy() ? stage.c_str() : "idle",
+                        lowered ? lowered->threadsLowered() : 0);
             std::fflush(stdout);
         }
         if (lastFrame) break;
@@ -317,6 +325,12 @@ int main(int argc, char** argv) {
                    "Side by side: run B's ball count when it is to differ from A's (--balls); the panel then edits "
                    "one run at a time")
         ->check(CLI::Range(1, 2000));
+    std::string evTable, evTableCsv;
+    cli.add_option("--ev-table", evTable,
+                   "The EV panel's table filtered and sorted, e.g. valence=9,curvature=unbounded,status=singular,"
+                   "sort=in-desc (keys valence, curvature, status, sort; as the panel's filter row and headers)");
+    cli.add_option("--ev-table-csv", evTableCsv,
+                   "Headless: also write the EV table as --ev-table filters and sorts it (CSV, radii in D)");
     bool readout = false;
     cli.add_flag("--readout", readout,
                  "Draw the picked sphere's readout (foot, patch, u, v, radii, lfs) as a text box in the 3D view");
@@ -364,6 +378,11 @@ int main(int argc, char** argv) {
                                   "resolved before readback")
         ->check(CLI::Range(0, 64))
         ->capture_default_str();
+    int pipelineNice = 10;
+    cli.add_option("--pipeline-nice", pipelineNice,
+                   "Window: run the pipeline's threads at this nice value, below the UI thread's (0: as the UI)")
+        ->check(CLI::Range(0, 19))
+        ->capture_default_str();
     bool alwaysRedraw = false;
     cli.add_flag("--always-redraw", alwaysRedraw,
                  "Window: draw every frame even when nothing changes (frame-time measurements)");
@@ -409,6 +428,7 @@ int main(int argc, char** argv) {
         if (!layerList.empty()) app.scene.applyLayerList(layerList);  // before --opacity
         if (balls > 0) app.scene.find("balls")->setCount(balls);
         if (matSpheres > 0) app.scene.find("medial-mesh")->setCount(matSpheres);
+        if (!evTable.empty()) app.scene.find("extraordinary")->setTable(evTable);
         // The replays (growth, eps-replay layers): checked against the trace once it is computed.
         if (growthSideOpt->count() > 0 || growthStepOpt->count() > 0) {
             if (growthSideOpt->count() > 0 && growthSide != "inner" && growthSide != "outer")
@@ -456,7 +476,7 @@ int main(int argc, char** argv) {
         if (upOpt->count() > 0) app.camera.up = Camera::parseUp(upAxis);
         if (!batch.empty()) {
             if (!headless) throw InputError("--batch needs --headless");
-            if (!opt.meshPath.empty() || !screenshot.empty() || !layerList.empty())
+            if (!opt.meshPath.empty() || !screenshot.empty() || !layerList.empty() || !evTableCsv.empty())
                 throw InputError("--batch takes the meshes, layers and file names from the jobs file");
             BatchOptions b;
             b.jobsPath = batch;
@@ -469,14 +489,15 @@ int main(int argc, char** argv) {
             HeadlessContext ctx(16, 16);  // every job renders into its own OffscreenTarget
             return runBatch(b);
         }
+        if (!evTableCsv.empty() && !headless) throw InputError("--ev-table-csv needs --headless");
         if (headless) {
             if (opt.meshPath.empty()) throw InputError("--headless needs a mesh (--mesh M)");
             if (screenshot.empty()) throw InputError("--headless needs --screenshot out.png");
             if (!sliceSvg.empty() && !slice) throw InputError("--slice-svg needs --slice");
             return runHeadless(app, w, h, screenshot, ui, pickVertex, focusVertex, framePickFlag, sliceSvg, msaa,
-                               transparent);
+                               transparent, evTableCsv);
         }
-        return runWindow(app, w, h, vsync, msaa, frames, screenshot, alwaysRedraw);
+        return runWindow(app, w, h, vsync, msaa, frames, screenshot, alwaysRedraw, pipelineNice);
     } catch (const InputError& e) {
         fail(e.what());
     } catch (const std::exception& e) {
