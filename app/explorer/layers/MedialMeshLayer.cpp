@@ -146,7 +146,7 @@ public:
         }
         ImGui::TextColored(ImVec4(kJunction.r, kJunction.g, kJunction.b, 1), "junction");
         ImGui::SameLine();
-        ImGui::TextColored(ImVec4(kRim.r, kRim.g, kRim.b, 1), "rim");
+        ImGui::TextColored(ImVec4(0.7f, 0.7f, 0.75f, 1), "rim (dark)");  // the lines' dark grey is unreadable here
         ImGui::SameLine();
         ImGui::TextColored(ImVec4(kLone.r, kLone.g, kLone.b, 1), "curve");
         if (!visible) ImGui::PopStyleVar();
