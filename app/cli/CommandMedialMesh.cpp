@@ -16,7 +16,7 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
     auto side = std::make_shared<std::string>("inner");
     auto envelopeLevel = std::make_shared<int>(0);
     auto target = std::make_shared<int>(0);
-    auto prune = std::make_shared<double>(PipelineParams{}.medialMeshPrune);
+    auto prune = std::make_shared<double>(PipelineParams{}.medialMeshPruneAngle);
     auto* sub = app.add_subcommand(
         "medial-mesh",
         "Write a clean medial mesh per side (vertices = medial spheres; the dual complex of the union of the "
@@ -34,9 +34,9 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
                     "medial_SIDE_simplified.{ma,ply,obj}")
         ->check(rangeOf(kMedialMeshSpheres));
     sub->add_option("--prune", *prune,
-                    "Prune to the lambda-medial axis, lambda = this many mean foot spacings (spikes and fins of features "
-                    "the foot points do not resolve; homotopy kept); 0: the full complex")
-        ->check(CLI::Range(0.0, 100.0))
+                    "Prune what only spheres seeing their two touch points under less than this many degrees span (spikes "
+                    "towards curvature ridges, fins at the sheets' rims; homotopy kept); 0: the full complex")
+        ->check(CLI::Range(0.0, 179.0))
         ->capture_default_str();
     cmds.add(sub, [=, &g] {
         a->params.computeSampling = false;
@@ -65,8 +65,7 @@ void registerMedialMesh(CLI::App& app, const GlobalOptions& g, Commands& cmds) {
             out["hidden_spheres"] = stats.hiddenSpheres;
             out["power_shape"] = {{"tetrahedra", stats.complexTetrahedra}, {"triangles", stats.complexTriangles}};
             out["collapsed"] = {{"tetrahedra", stats.collapsedTetrahedra}, {"triangles", stats.collapsedTriangles}};
-            out["pruned"] = {{"lambda_D", *prune * meanFootSpacing(*r->foot) / r->surface->diameter()},
-                             {"lambda_foot_spacings", *prune},
+            out["pruned"] = {{"angle_deg", *prune},
                              {"triangles", pruned.triangles},
                              {"edges", pruned.edges},
                              {"vertices", pruned.vertices}};

@@ -103,7 +103,7 @@ void runStudyMat(PipelineArgs& a, const std::string& counts, int envelopeLevel, 
                     uniformTessellationVertices(double(r->mesh->mesh.points.size()), double(r->mesh->mesh.faces.size()), sampleLevel),
                     "samples", a.force);
     ProgressBar bar(!g.quiet);
-    const MedialMesh full = buildPrunedMedialMesh(*r->foot, *r->spheres, MedialSide::Inner, a.params.medialMeshPrune, nullptr,
+    const MedialMesh full = buildPrunedMedialMesh(*r->foot, *r->spheres, MedialSide::Inner, a.params.medialMeshPruneAngle, nullptr,
                                                   nullptr, bar.callback(), &interruptToken());
     std::string text = "study mat of " + a.params.meshPath + " at l=" + std::to_string(a.params.level) + "\n";
     nlohmann::json rows = nlohmann::json::array();
@@ -188,9 +188,9 @@ void registerStudyMat(CLI::App* study, const GlobalOptions& g, Commands& cmds) {
     sub->add_option("--envelope-level", *envelopeLevel,
                     "Tessellation level of the surface samples the error is measured on (0: 2 l, at least 8)")
         ->check(rangeOf(kTessellationLevel));
-    sub->add_option("--prune", a->params.medialMeshPrune,
-                    "Prune the full mesh to the lambda-medial axis, lambda = this many mean foot spacings (0: not)")
-        ->check(CLI::Range(0.0, 100.0))
+    sub->add_option("--prune", a->params.medialMeshPruneAngle,
+                    "Prune the full mesh where its spheres see their touch points under less than this many degrees (0: not)")
+        ->check(CLI::Range(0.0, 179.0))
         ->capture_default_str();
     sub->add_flag("--no-plots", *noPlots, "Write the CSV and summary only");
     sub->add_option("--qmat", *qmat,

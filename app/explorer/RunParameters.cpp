@@ -13,7 +13,7 @@ auto runKey(const PipelineParams& p) {
     return std::make_tuple(p.meshPath, p.level, p.singularRings, p.startLevel, p.tolExp, usesEps ? p.eps : 0.0,
                            usesEps ? int(p.criterion) : 0, usesEps ? p.delta : 0.0, p.approxLevelSmooth, int(p.evaluator), p.computeAxis, p.computeSampling,
                            p.computeRates, p.useCache, int(p.search), int(p.method), p.displayLevel,
-                           p.lfsErrorTarget, p.nearFocalAccuracy, p.computeMedialMesh, p.medialMeshSpheres, p.medialMeshPrune);
+                           p.lfsErrorTarget, p.nearFocalAccuracy, p.computeMedialMesh, p.medialMeshSpheres, p.medialMeshPruneAngle);
 }
 }  // namespace
 

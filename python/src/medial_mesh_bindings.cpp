@@ -133,7 +133,7 @@ Vertices are medial spheres (centre, radius, foot point index, status).
     py::cpp_function medialMesh(
         [](const PyMedialAxis& ax, const std::string& side, double prune) {
             const MedialSide s = parseSide(side);
-            if (!(prune >= 0 && prune <= 100)) throw InputError("prune must be in [0, 100] foot spacings");
+            if (!(prune >= 0 && prune < 180)) throw InputError("prune must be in [0, 180) degrees");
             PyMedialMesh out;
             out.result = ax.result;
             out.side = s;
@@ -141,12 +141,12 @@ Vertices are medial spheres (centre, radius, foot point index, status).
             out.mesh = std::make_shared<const MedialMesh>(buildPrunedMedialMesh(*ax.result->foot, *ax.result->spheres, s, prune));
             return out;
         },
-        py::name("medial_mesh"), py::is_method(axis), py::arg("side") = "inner", py::arg("prune") = 2.0,
-        R"doc(medial_mesh(side='inner', prune=2.0) -> MedialMesh
+        py::name("medial_mesh"), py::is_method(axis), py::arg("side") = "inner", py::arg("prune") = 30.0,
+        R"doc(medial_mesh(side='inner', prune=30.0) -> MedialMesh
 
 The clean medial mesh of one side (`medialoop medial-mesh`): power crust's power shape of both
-sides' medial balls collapsed to sheets, pruned to the lambda-medial axis at prune mean foot
-spacings (0: not pruned).)doc");
+sides' medial balls collapsed to sheets, pruned where its spheres see their two touch points
+under less than prune degrees (0: not pruned).)doc");
     axis.attr("medial_mesh") = medialMesh;
 }
 

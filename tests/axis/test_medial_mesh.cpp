@@ -160,12 +160,12 @@ TEST(MedialMeshSelfIntersections, SeesCrossingsAndNotSharedFaces) {
 }  // namespace
 
 namespace {
-TEST(MedialMeshPruning, RemovesOnlyShortChordsAndKeepsTheTopology) {
+TEST(MedialMeshPruning, RemovesOnlySmallAnglesAndKeepsTheTopology) {
     for (const char* shape : {"hand480", "eight400"}) {
         const AxisRun& run = sharedAxis(shape, 3);
         const MedialMesh full = buildMedialMesh(run.spheres, MedialSide::Inner);
-        const std::vector<double> chord = medialChords(full, run.foot, run.spheres, MedialSide::Inner);
-        const double lambda = 2 * meanFootSpacing(run.foot);
+        const std::vector<double> chord = medialAngles(full, run.foot, run.spheres, MedialSide::Inner);
+        const double lambda = 30;  // degrees
         MedialPruningStatistics stats;
         const MedialMesh pruned = pruneMedialMesh(full, chord, lambda, &stats);
         const MedialMeshTopology before = medialMeshTopology(full), after = medialMeshTopology(pruned);

@@ -1,40 +1,31 @@
 #include "medialoop/medial/MedialMeshPruning.h"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <map>
 
 namespace medialoop {
 
-std::vector<double> medialChords(const MedialMesh& mesh, const Tessellation& foot, const MedialSpheres& spheres,
+std::vector<double> medialAngles(const MedialMesh& mesh, const Tessellation& foot, const MedialSpheres& spheres,
                                  MedialSide side) {
     const std::vector<MedialSphere>& list = side == MedialSide::Inner ? spheres.inner : spheres.outer;
-    std::vector<double> chord(mesh.centres.size(), 0.0);
-    for (std::size_t v = 0; v < chord.size(); ++v) {
+    std::vector<double> angle(mesh.centres.size(), 0.0);
+    for (std::size_t v = 0; v < angle.size(); ++v) {
         const std::size_t f = std::size_t(mesh.foot[v]);
         const MedialSphere& s = list[f];
-        if (s.status == SphereStatus::Converged || s.status == SphereStatus::IterationCap)
-            chord[v] = (s.touch - foot.vertices[f].geom.p).norm();
+        if (s.status != SphereStatus::Converged && s.status != SphereStatus::IterationCap) continue;
+        const Vec3 a = foot.vertices[f].geom.p - s.centre, b = s.touch - s.centre;
+        angle[v] = std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / M_PI;
     }
-    return chord;
+    return angle;
 }
 
-double meanFootSpacing(const Tessellation& foot) {
-    double sum = 0;
-    long n = 0;
-    for (const Tri& t : foot.triangles)
-        for (int k = 0; k < 3; ++k) {
-            sum += (foot.vertices[std::size_t(t[k])].geom.p - foot.vertices[std::size_t(t[(k + 1) % 3])].geom.p).norm();
-            ++n;
-        }
-    return n ? sum / double(n) : 0.0;
-}
-
-MedialMesh pruneMedialMesh(const MedialMesh& mesh, const std::vector<double>& chord, double lambda,
+MedialMesh pruneMedialMesh(const MedialMesh& mesh, const std::vector<double>& significance, double threshold,
                            MedialPruningStatistics* statistics) {
     using Edge = std::array<int, 2>;
     MedialPruningStatistics stats;
-    if (!mesh.tetrahedra.empty() || !(lambda > 0)) {  // a tetrahedron's faces are not free to go
+    if (!mesh.tetrahedra.empty() || !(threshold > 0)) {  // a tetrahedron's faces are not free to go
         if (statistics) *statistics = stats;
         return mesh;
     }
@@ -50,7 +41,7 @@ MedialMesh pruneMedialMesh(const MedialMesh& mesh, const std::vector<double>& ch
     for (std::size_t e = 0; e < mesh.edges.size(); ++e) triangleCount[e] = int(trianglesOfEdge[e].size());
     for (std::size_t v = 0; v < mesh.centres.size(); ++v) edgeCount[v] = int(edgesOfVertex[v].size());
     std::vector<char> triangleAlive(mesh.triangles.size(), 1), edgeAlive(mesh.edges.size(), 1), vertexAlive(mesh.centres.size(), 1);
-    auto small = [&](int v) { return chord[std::size_t(v)] < lambda; };
+    auto small = [&](int v) { return significance[std::size_t(v)] < threshold; };
 
     // Edges to look at, in index order first: a free edge whose triangle is all small goes with
     // it; a lone edge with a free small end goes with that end.
@@ -117,15 +108,15 @@ MedialMesh pruneMedialMesh(const MedialMesh& mesh, const std::vector<double>& ch
     return out;
 }
 
-MedialMesh buildPrunedMedialMesh(const Tessellation& foot, const MedialSpheres& spheres, MedialSide side, double pruneFactor,
+MedialMesh buildPrunedMedialMesh(const Tessellation& foot, const MedialSpheres& spheres, MedialSide side, double pruneAngle,
                                  MedialMeshStatistics* statistics, MedialPruningStatistics* pruning,
                                  const ProgressCallback& progress, const CancelToken* cancel) {
     const MedialMesh full = buildMedialMesh(spheres, side, statistics, progress, cancel);
-    if (!(pruneFactor > 0)) {
+    if (!(pruneAngle > 0)) {
         if (pruning) *pruning = {};
         return full;
     }
-    return pruneMedialMesh(full, medialChords(full, foot, spheres, side), pruneFactor * meanFootSpacing(foot), pruning);
+    return pruneMedialMesh(full, medialAngles(full, foot, spheres, side), pruneAngle, pruning);
 }
 
 }  // namespace medialoop

@@ -35,8 +35,8 @@ void checkPipelineParams(const PipelineParams& p) {
     checkEps(p.eps);
     checkRange(kApproxLevel, p.approxLevelSmooth);
     checkRange(kMedialMeshSpheres, p.medialMeshSpheres);
-    if (!(p.medialMeshPrune >= 0 && p.medialMeshPrune <= 100))
-        throw InputError("the medial mesh's pruning must be in [0, 100] foot spacings, got " + formatNumber(p.medialMeshPrune));
+    if (!(p.medialMeshPruneAngle >= 0 && p.medialMeshPruneAngle < 180))
+        throw InputError("the medial mesh's pruning angle must be in [0, 180) degrees, got " + formatNumber(p.medialMeshPruneAngle));
     if (!(p.lfsErrorTarget >= 0 && p.lfsErrorTarget < 1))
         throw InputError("the lfs error target must be in [0, 1), got " + formatNumber(p.lfsErrorTarget));
     if (!(p.nearFocalAccuracy >= 0 && p.nearFocalAccuracy < 1))
@@ -212,7 +212,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
             timed("lfs oracle", [&] { res->lfs = std::make_shared<LfsOracle>(*res->axis, margin); });
         }
         if (params.computeMedialMesh && res->spheres) {
-            if (prev && prev->medialMeshInner && prev->spheres == res->spheres && pp->medialMeshPrune == params.medialMeshPrune) {
+            if (prev && prev->medialMeshInner && prev->spheres == res->spheres && pp->medialMeshPruneAngle == params.medialMeshPruneAngle) {
                 res->medialMeshInner = prev->medialMeshInner;
                 res->medialMeshOuter = prev->medialMeshOuter;
             } else {
@@ -220,7 +220,7 @@ std::shared_ptr<const PipelineResult> runPipeline(
                     for (const MedialSide side : {MedialSide::Inner, MedialSide::Outer})
                         (side == MedialSide::Inner ? res->medialMeshInner : res->medialMeshOuter) =
                             std::make_shared<const MedialMesh>(buildPrunedMedialMesh(
-                                *res->foot, *res->spheres, side, params.medialMeshPrune, nullptr, nullptr, progress, cancel));
+                                *res->foot, *res->spheres, side, params.medialMeshPruneAngle, nullptr, nullptr, progress, cancel));
                 });
             }
             if (params.medialMeshSpheres > 0) {

@@ -1,35 +1,34 @@
 #pragma once
-// Pruning of a medial mesh (MedialMesh.h) to its lambda-medial axis (Chazal and Lieutier 2005):
-// the parts whose spheres touch the surface at two points closer than lambda (the chord between
-// foot and touch point) are the medial axis of features below lambda, spikes towards every
-// curvature ridge and fins the sampled union of balls leaves at the sheets' rims. They are
-// removed by elementary collapses from the outside in (a triangle with a free edge, an edge
-// with a free end, when all their vertices' chords are below lambda), so the pruned mesh keeps
-// the homotopy type: chi and the components stay, and no sheet that a chord above lambda holds
-// is touched.
+// Pruning of a medial mesh (MedialMesh.h) by the angle its spheres see their two touch points
+// under (the theta-medial axis of Foskey, Lin and Manocha 2003; Amenta's poles use the same
+// measure): near a sheet's focal rim the foot and the touch point merge and the angle goes to 0,
+// and the spikes towards every curvature ridge and the fins the sampled union of balls leaves at
+// the rims are such parts. A thin plate keeps its sheet (its spheres see their touch points
+// under nearly 180 degrees), unlike a pruning by the chord length (the lambda-medial axis), which
+// took bunny440's ears. The parts are removed by elementary collapses from the outside in (a
+// triangle with a free edge, an edge with a free end, when all their vertices' angles are below
+// the threshold), so the pruned mesh keeps the homotopy type: chi and the components stay, and
+// no simplex with a vertex above the threshold is touched.
 #include "medialoop/medial/MedialMesh.h"
 #include "medialoop/surface/Tessellation.h"
 
 namespace medialoop {
 
-// Per vertex of MESH (of SIDE's SPHERES over FOOT): |touch point - foot point|; 0 for a sphere
-// without a second touch point (focal, singular).
-std::vector<double> medialChords(const MedialMesh& mesh, const Tessellation& foot, const MedialSpheres& spheres,
+// Per vertex of MESH (of SIDE's SPHERES over FOOT): the angle in degrees between its foot and its
+// touch point seen from the centre; 0 for a sphere without a second touch point (focal, singular).
+std::vector<double> medialAngles(const MedialMesh& mesh, const Tessellation& foot, const MedialSpheres& spheres,
                                  MedialSide side);
 
 struct MedialPruningStatistics {
     int triangles = 0, edges = 0, vertices = 0;  // removed
 };
 
-MedialMesh pruneMedialMesh(const MedialMesh& mesh, const std::vector<double>& chord, double lambda,
+// Collapses away what only vertices with SIGNIFICANCE below THRESHOLD span (see above).
+MedialMesh pruneMedialMesh(const MedialMesh& mesh, const std::vector<double>& significance, double threshold,
                            MedialPruningStatistics* statistics = nullptr);
 
-// The foot tessellation's mean edge length: the scale below which the foot points resolve no
-// feature, the default lambda.
-double meanFootSpacing(const Tessellation& foot);
-
-// buildMedialMesh, then pruned at lambda = PRUNE_FACTOR * meanFootSpacing(FOOT) (0: not pruned).
-MedialMesh buildPrunedMedialMesh(const Tessellation& foot, const MedialSpheres& spheres, MedialSide side, double pruneFactor,
+// buildMedialMesh, then pruned at PRUNE_ANGLE degrees (0: not pruned).
+MedialMesh buildPrunedMedialMesh(const Tessellation& foot, const MedialSpheres& spheres, MedialSide side, double pruneAngle,
                                  MedialMeshStatistics* statistics = nullptr, MedialPruningStatistics* pruning = nullptr,
                                  const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
 

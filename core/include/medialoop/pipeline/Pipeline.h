@@ -50,8 +50,9 @@ struct PipelineParams {
     // medialMeshSpheres > 0 also the inner one simplified to that many spheres and its envelope.
     bool computeMedialMesh = false;
     int medialMeshSpheres = 0;
-    // Pruned to the lambda-medial axis at this many mean foot spacings (MedialMeshPruning.h).
-    double medialMeshPrune = 2.0;
+    // Pruned where the spheres see their two touch points under less than this many degrees
+    // (MedialMeshPruning.h); 0: not pruned.
+    double medialMeshPruneAngle = 30.0;
     bool useCache = true;
     // Also the patch BVH when the spheres come from the cache (or a baseline), so that a
     // viewer can trace one sphere's search (SphereGrowthTrace) on any run.
