@@ -23,7 +23,7 @@ shift || true
 MESHES=("$@")
 TMP=$(mktemp -d); trap 'rm -rf "$TMP"' EXIT
 if [ ${#MESHES[@]} -eq 0 ]; then
-  "$BIN" -q generate torus -o "$TMP/torus.off" >/dev/null
+  "$BIN" -q generate torus --nu 24 --nv 12 -o "$TMP/torus.off" >/dev/null
   MESHES=(assets/bunny440.off assets/eight400.off assets/hand480.off assets/knot640.off assets/elephant560.off "$TMP/torus.off")
 fi
 SPHERES=${SPHERES:-50,100,200,500,1000}

@@ -50,7 +50,7 @@ def main(folder):
     ax.set_xlabel("spheres (vertices of the simplified medial mesh)")
     ax.set_ylabel("error / D")
     chi = sorted({r["euler_characteristic"] for r in rows})
-    ax.set_title("envelope vs limit surface; chi = %s at every count%s" %
+    ax.set_title("envelope vs limit surface; medialoop: chi = %s at every count%s" %
                  (", ".join(chi), "" if len(chi) == 1 else " (differs!)"), fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
