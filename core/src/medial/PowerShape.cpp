@@ -1,10 +1,5 @@
 #include "medialoop/medial/PowerShape.h"
-#include "base/CgalKernel.h"
-
-#include <CGAL/Regular_triangulation_3.h>
-#include <CGAL/Regular_triangulation_cell_base_3.h>
-#include <CGAL/Regular_triangulation_vertex_base_3.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include "medial/IndexedRegularTriangulation.h"
 
 #include <algorithm>
 #include <array>
@@ -13,11 +8,7 @@
 namespace medialoop {
 namespace {
 using cgal::Kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<int, Kernel, CGAL::Regular_triangulation_vertex_base_3<Kernel>>;
-using CellBase = CGAL::Regular_triangulation_cell_base_3<Kernel, CGAL::Triangulation_cell_base_3<Kernel>,
-                                                         CGAL::Discard_hidden_points>;
-using Tds = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
-using Regular = CGAL::Regular_triangulation_3<Kernel, Tds>;
+using Regular = cgal::IndexedRegularTriangulation;
 
 enum Label : unsigned char { kInner = 1, kOuter = 2 };
 
