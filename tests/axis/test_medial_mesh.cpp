@@ -7,6 +7,7 @@
 
 #include "medialoop/medial/MedialMesh.h"
 #include "medialoop/medial/MedialMeshCheck.h"
+#include "medialoop/medial/MedialEnvelope.h"
 #include "medialoop/medial/MedialMeshPruning.h"
 
 #include <CGAL/AABB_traits.h>
@@ -189,5 +190,27 @@ TEST(MedialMeshPruning, RemovesOnlySmallAnglesAndKeepsTheTopology) {
                 << shape;
         }
     }
+}
+}  // namespace
+
+namespace {
+TEST(MedialMeshPruning, FinsGoAndTheSheetsAndTheirEnvelopeStay) {
+    // Before: 2,193 "junction" edges on hand480 at l = 4 where its medial axis has a few curves
+    // of them; the fins the collapses leave standing on the sheets made them.
+    const AxisRun& run = sharedAxis("hand480", 3);
+    const MedialMesh full = buildMedialMesh(run.spheres, MedialSide::Inner);
+    MedialPruningStatistics stats;
+    const MedialMesh clean = removeFins(full, kFinTriangles, &stats);
+    const MedialMeshTopology before = medialMeshTopology(full), after = medialMeshTopology(clean);
+    EXPECT_EQ(after.eulerCharacteristic, before.eulerCharacteristic);
+    EXPECT_EQ(after.components, before.components);
+    EXPECT_GT(stats.triangles, 0);
+    EXPECT_LT(3 * after.nonManifoldEdges, before.nonManifoldEdges)
+        << before.nonManifoldEdges << " -> " << after.nonManifoldEdges;
+    EXPECT_EQ(medialMeshSelfIntersections(clean), 0);
+    // The envelope against the surface's own level-8 samples hardly changes: fins are small.
+    const EnvelopeError a = medialEnvelopeError(full, *run.surface, 8, MedialSide::Inner);
+    const EnvelopeError b = medialEnvelopeError(clean, *run.surface, 8, MedialSide::Inner);
+    EXPECT_LT(b.hausdorff, 1.5 * a.hausdorff + 1e-4) << a.hausdorff << " -> " << b.hausdorff;
 }
 }  // namespace

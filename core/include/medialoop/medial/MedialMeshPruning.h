@@ -27,7 +27,14 @@ struct MedialPruningStatistics {
 MedialMesh pruneMedialMesh(const MedialMesh& mesh, const std::vector<double>& significance, double threshold,
                            MedialPruningStatistics* statistics = nullptr);
 
-// buildMedialMesh, then pruned at PRUNE_ANGLE degrees (0: not pruned).
+// Fins: patches (triangles joined across edges of two triangles) of at most MAX_TRIANGLES that
+// touch an edge of three or more, as the collapses leave them standing on the sheets; each goes
+// through its free edges (elementary collapses) as far as it can, and the edges it leaves in no
+// triangle go with their free ends. Large patches, the sheets, are never touched.
+MedialMesh removeFins(const MedialMesh& mesh, int maxTriangles, MedialPruningStatistics* statistics = nullptr);
+constexpr int kFinTriangles = 4;
+
+// buildMedialMesh, then pruned at PRUNE_ANGLE degrees and its fins removed (0: neither).
 MedialMesh buildPrunedMedialMesh(const Tessellation& foot, const MedialSpheres& spheres, MedialSide side, double pruneAngle,
                                  MedialMeshStatistics* statistics = nullptr, MedialPruningStatistics* pruning = nullptr,
                                  const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
