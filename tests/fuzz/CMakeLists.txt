@@ -32,8 +32,10 @@ target_include_directories(fuzz_camera PRIVATE ${PROJECT_SOURCE_DIR}/app/explore
 target_include_directories(fuzz_camera SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
 target_compile_definitions(fuzz_camera PRIVATE GLM_FORCE_RADIANS)
 
+# BatchJobs reads "ev_table" with EvTable's spec parser, which names sphere statuses (medial).
 medialoop_fuzz_target(fuzz_batch
-  SOURCES ${PROJECT_SOURCE_DIR}/app/explorer/BatchJobs.cpp ${PROJECT_SOURCE_DIR}/app/common/UntrustedJson.cpp
-  LIBS medialoop_base nlohmann_json::nlohmann_json)
+  SOURCES ${PROJECT_SOURCE_DIR}/app/explorer/BatchJobs.cpp ${PROJECT_SOURCE_DIR}/app/explorer/EvTable.cpp
+          ${PROJECT_SOURCE_DIR}/app/common/UntrustedJson.cpp
+  LIBS medialoop_medial nlohmann_json::nlohmann_json)
 target_include_directories(fuzz_batch PRIVATE ${PROJECT_SOURCE_DIR}/app/explorer ${PROJECT_SOURCE_DIR}/app/common)
 medialoop_fuzz_target(fuzz_candidate LIBS medialoop_sampling)
