@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${1:-60}
 BUILD_DIR=${FUZZ_BUILD_DIR:-build-fuzz}
 FINDINGS=${FUZZ_FINDINGS_DIR:-/tmp/fuzz-findings}
-TARGETS=(${FUZZ_TARGETS:-off obj ply stl cache refine camera batch candidate})
+TARGETS=(${FUZZ_TARGETS:-off obj ply stl cache refine camera batch candidate ma})
 
 command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (run scripts/setup.sh)" >&2; exit 2; }
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then

@@ -7,6 +7,7 @@
 #   fuzz_camera                           explorer::Camera::load (JSON)
 #   fuzz_batch                            explorer::parseBatchJobs (the --batch job list, JSON)
 #   fuzz_candidate                        evaluate's candidate mesh: read, scale check, distances
+#   fuzz_ma                               readMedialMeshMa (a medial mesh in Q-MAT's .ma layout)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 function(medialoop_fuzz_target name)
@@ -23,6 +24,7 @@ foreach(format off obj ply stl)
   medialoop_fuzz_target(fuzz_${format} LIBS medialoop_mesh)
 endforeach()
 medialoop_fuzz_target(fuzz_cache LIBS medialoop_medial)
+medialoop_fuzz_target(fuzz_ma LIBS medialoop_io)
 medialoop_fuzz_target(fuzz_refine LIBS medialoop_medial)
 # Camera.cpp from the explorer, compiled here as it is (it needs no GL).
 medialoop_fuzz_target(fuzz_camera
